@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(monocle VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Environment-sensitive monocular obstacle agents")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Layout of the build tree mirrors an install: bin/monocle finds its plugins in
+# ../lib/monocle/plugins relative to itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(MONOCLE_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/monocle/plugins)
+
+option(MONOCLE_BUILD_TESTS "Build the test suite" ON)
+option(MONOCLE_BUILD_BENCH "Build the benchmarks" ON)
+option(MONOCLE_WERROR "Treat warnings as errors" OFF)
+
+set(MONOCLE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+if(MONOCLE_WERROR)
+  list(APPEND MONOCLE_WARNINGS -Werror)
+endif()
+
+# Real clips live beside the project (../shared/data); tests skip when absent.
+get_filename_component(MONOCLE_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video features2d calib3d)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(sdk)
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(tools)
+
+if(MONOCLE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MONOCLE_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  add_subdirectory(bench)
+endif()

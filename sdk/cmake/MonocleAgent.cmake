@@ -1,0 +1,31 @@
+# monocle_add_agent(<target> SOURCES <src>... [LIBRARIES <lib>...] [OUTPUT_DIR <dir>])
+#
+# Builds an agent plugin the way the host expects it: a MODULE library that
+# exports exactly one symbol (monocle_agent_entry_v1), with hidden visibility
+# everywhere else and -z defs so an undefined symbol fails at link time rather
+# than at load time on a user's machine. Usable from outside the monocle tree:
+#   include(<monocle>/sdk/cmake/MonocleAgent.cmake)
+set(_MONOCLE_SDK_DIR "${CMAKE_CURRENT_LIST_DIR}/.." CACHE INTERNAL "")
+
+function(monocle_add_agent target)
+  cmake_parse_arguments(ARG "" "OUTPUT_DIR" "SOURCES;LIBRARIES" ${ARGN})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  set_target_properties(${target} PROPERTIES
+    PREFIX ""
+    CXX_VISIBILITY_PRESET hidden
+    C_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  if(ARG_OUTPUT_DIR)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIR})
+  elseif(DEFINED MONOCLE_PLUGIN_OUTPUT_DIR)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MONOCLE_PLUGIN_OUTPUT_DIR})
+  endif()
+  target_include_directories(${target} PRIVATE ${_MONOCLE_SDK_DIR}/include)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES})
+  target_link_options(${target} PRIVATE
+    -Wl,-z,defs
+    -Wl,--version-script=${_MONOCLE_SDK_DIR}/cmake/agent.map)
+  if(DEFINED MONOCLE_WARNINGS)
+    target_compile_options(${target} PRIVATE ${MONOCLE_WARNINGS})
+  endif()
+endfunction()

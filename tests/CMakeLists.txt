@@ -1,0 +1,57 @@
+# One test executable per file (spdlog's habit: one tests/test_<feature>.cpp
+# per feature), all registered with CTest through gtest_discover_tests.
+include(GoogleTest)
+
+set(MONOCLE_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+
+function(monocle_add_test source)
+  get_filename_component(_name ${source} NAME_WE)
+  add_executable(${_name} ${source})
+  target_compile_options(${_name} PRIVATE ${MONOCLE_WARNINGS})
+  target_link_libraries(${_name} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
+  target_compile_definitions(${_name} PRIVATE
+    MONOCLE_SHARED_DATA_DIR="${MONOCLE_SHARED_DATA_DIR}"
+    MONOCLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    MONOCLE_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    MONOCLE_PLUGIN_DIR="${MONOCLE_PLUGIN_OUTPUT_DIR}"
+    MONOCLE_TEST_PLUGIN_DIR="${MONOCLE_TEST_PLUGIN_DIR}"
+    MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>")
+  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456")
+endfunction()
+
+# Helpers shared by the tests: frames from cv::Mat, synthetic scenes.
+file(GLOB _support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(monocle_test_support STATIC ${_support_sources})
+target_include_directories(monocle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_options(monocle_test_support PRIVATE ${MONOCLE_WARNINGS})
+target_link_libraries(monocle_test_support PUBLIC monocle::sdk ${OpenCV_LIBS})
+
+# Test plugins built through the real ABI (good and deliberately broken ones).
+add_subdirectory(plugins)
+
+# Host unit and end-to-end tests: link the host library.
+file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(_src IN LISTS _unit_tests)
+  monocle_add_test(${_src} monocle_core monocle_test_support)
+  get_filename_component(_name ${_src} NAME_WE)
+  add_dependencies(${_name} monocle monocle_test_plugins)
+endforeach()
+
+# Agent tests: tests/agents/<agent_id>/test_*.cpp link that agent's
+# implementation library (monocle_agent_<agent_id>_impl) and the test support.
+file(GLOB _agent_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/agents/*)
+foreach(_dir IN LISTS _agent_dirs)
+  if(IS_DIRECTORY ${_dir})
+    get_filename_component(_agent ${_dir} NAME)
+    file(GLOB _agent_tests CONFIGURE_DEPENDS ${_dir}/test_*.cpp)
+    foreach(_src IN LISTS _agent_tests)
+      monocle_add_test(${_src} monocle_agent_${_agent}_impl monocle_test_support)
+    endforeach()
+  endif()
+endforeach()
+
+# ABI header compiles as C11 (and as C++ through every other test).
+add_library(monocle_abi_c_check OBJECT abi_c_check.c)
+target_compile_options(monocle_abi_c_check PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(monocle_abi_c_check PRIVATE monocle::sdk)
