@@ -23,7 +23,7 @@ typedef struct monocle_message {
   const char* sender;   /* agent id or "host"; filled in by the host on post */
   const char* receiver; /* agent id, or NULL for a broadcast */
   int32_t performative; /* a monocle_performative */
-  const char* concept;  /* ontology concept: "confidence", "obstacle", "ttc", ... */
+  const char* concept_name; /* ontology concept: "confidence", "obstacle", "ttc", ... */
   const char* content;  /* free text, may be NULL */
   double value;         /* the concept's number, when it has one */
   uint64_t frame;       /* sequence of the frame the message is about */

@@ -51,7 +51,7 @@ class Host {
   void warn(const std::string& message) const noexcept { log(MONOCLE_LOG_WARN, message); }
 
   // Posts a message (sender is set by the host). Returns false if refused.
-  bool post(monocle_performative performative, const char* concept, double value,
+  bool post(monocle_performative performative, const char* concept_name, double value,
             uint64_t frame, const char* receiver = nullptr,
             const char* content = nullptr) const noexcept {
     if (host_ == nullptr || host_->post_message == nullptr) return false;
@@ -59,7 +59,7 @@ class Host {
     message.struct_size = sizeof(message);
     message.receiver = receiver;
     message.performative = performative;
-    message.concept = concept;
+    message.concept_name = concept_name;
     message.content = content;
     message.value = value;
     message.frame = frame;
