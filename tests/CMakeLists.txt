@@ -25,7 +25,9 @@ file(GLOB _support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support
 add_library(monocle_test_support STATIC ${_support_sources})
 target_include_directories(monocle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(monocle_test_support PRIVATE ${MONOCLE_WARNINGS})
-target_link_libraries(monocle_test_support PUBLIC monocle::sdk ${OpenCV_LIBS})
+target_link_libraries(monocle_test_support PUBLIC monocle::sdk ${OpenCV_LIBS} GTest::gtest
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>")
 
 # Test plugins built through the real ABI (good and deliberately broken ones).
 add_subdirectory(plugins)
@@ -47,6 +49,9 @@ foreach(_dir IN LISTS _agent_dirs)
     file(GLOB _agent_tests CONFIGURE_DEPENDS ${_dir}/test_*.cpp)
     foreach(_src IN LISTS _agent_tests)
       monocle_add_test(${_src} monocle_agent_${_agent}_impl monocle_test_support)
+      get_filename_component(_name ${_src} NAME_WE)
+      # Some agent tests also load the built plugin through the real ABI.
+      add_dependencies(${_name} monocle_agent_${_agent})
     endforeach()
   endif()
 endforeach()

@@ -1,1 +1,75 @@
-int main() { return 0; }
+// monocle: is something in my way, and how soon do I hit it?
+#include "commands.hpp"
+
+#include <monocle/core/diagnostics.hpp>
+#include <monocle/core/session.hpp>
+
+#include <boost/program_options/errors.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <malloc.h>
+
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: monocle <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run      run the agents on a camera or video and write one decision per frame\n"
+    "  check    validate an ontology and the plugins it needs, without opening a source\n"
+    "  plugins  list the agent plugins found, with their parameters\n"
+    "\n"
+    "'monocle <command> --help' shows the command's options.\n";
+
+extern "C" void on_stop_signal(int /*signal*/) { monocle::stop_requested().store(true); }
+
+void configure_process() {
+  // Touching fresh pages is slow on the machines we run on; keep large
+  // per-frame buffers in the heap instead of mmapping and unmapping them.
+  mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  // Logs go to stderr so that `--out -` leaves stdout to the decisions.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("monocle"));
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  configure_process();
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return monocle::app::kExitBadInput;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "run") return monocle::app::run_command(args);
+    if (command == "check") return monocle::app::check_command(args);
+    if (command == "plugins") return monocle::app::plugins_command(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::fputs(kUsage, stdout);
+      return monocle::app::kExitOk;
+    }
+    std::fprintf(stderr, "monocle: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+    return monocle::app::kExitBadInput;
+  } catch (const monocle::InputError& error) {
+    std::fprintf(stderr, "%s\n", error.what());
+    return monocle::app::kExitBadInput;
+  } catch (const boost::program_options::error& error) {
+    std::fprintf(stderr, "monocle %s: %s (see 'monocle %s --help')\n", command.c_str(),
+                 error.what(), command.c_str());
+    return monocle::app::kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "monocle %s: error: %s\n", command.c_str(), error.what());
+    return monocle::app::kExitFailure;
+  }
+}

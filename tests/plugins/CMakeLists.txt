@@ -1,4 +1,41 @@
-# Plugins the ABI tests load through the real loader: one good, and one for
-# each way a plugin can be wrong. Built into their own folder so the host's
-# real plugin folder stays clean.
+# Plugins the ABI tests load through the real loader: good ones, and one for
+# each way a plugin can be wrong. Each case gets its own folder under
+# ${MONOCLE_TEST_PLUGIN_DIR} so a test scans exactly the case it means.
 add_custom_target(monocle_test_plugins)
+
+function(monocle_test_plugin target case)
+  monocle_add_agent(${target} SOURCES ${ARGN} LIBRARIES opencv_core
+                    OUTPUT_DIR ${MONOCLE_TEST_PLUGIN_DIR}/${case})
+  add_dependencies(monocle_test_plugins ${target})
+endfunction()
+
+# good/: usable agents, including one that fails on purpose.
+monocle_test_plugin(monocle_agent_test_good good test_good_agent.cpp)
+monocle_test_plugin(monocle_agent_test_failing good test_failing_agent.cpp)
+
+# abi/: refuses the host's ABI range, or answers outside it.
+monocle_test_plugin(monocle_agent_refuses_abi abi refuses_abi.cpp)
+monocle_test_plugin(monocle_agent_answers_abi_99 abi answers_abi_99.cpp)
+
+# no_entry/: a shared library without the entry point.
+monocle_test_plugin(not_a_plugin no_entry not_a_plugin.cpp)
+
+# missing_functions/: a table with NULL entries.
+monocle_test_plugin(monocle_agent_missing_functions missing_functions missing_functions.cpp)
+
+# duplicate/: two files declaring the same agent id.
+monocle_test_plugin(duplicate_first duplicate test_good_agent.cpp)
+monocle_test_plugin(duplicate_second duplicate test_good_agent.cpp)
+
+# undefined/: links despite an unresolved symbol (no -z defs), fails at load.
+add_library(monocle_agent_undefined_symbol MODULE undefined_symbol.cpp)
+set_target_properties(monocle_agent_undefined_symbol PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${MONOCLE_TEST_PLUGIN_DIR}/undefined)
+target_link_libraries(monocle_agent_undefined_symbol PRIVATE monocle::sdk)
+add_dependencies(monocle_test_plugins monocle_agent_undefined_symbol)
+
+# garbage/: a file named like a plugin that is not a shared object at all.
+add_custom_command(TARGET monocle_test_plugins POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${MONOCLE_TEST_PLUGIN_DIR}/garbage
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/garbage.txt
+          ${MONOCLE_TEST_PLUGIN_DIR}/garbage/monocle_agent_garbage.so)

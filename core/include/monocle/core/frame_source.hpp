@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace monocle {
 
@@ -54,7 +55,20 @@ class FrameSource {
   [[nodiscard]] virtual SourceKind kind() const noexcept = 0;
   [[nodiscard]] virtual std::string describe() const = 0;  // for logs and summaries
   [[nodiscard]] virtual double nominal_fps() const noexcept = 0;  // 0 if unknown
+
+  // Why the stream stopped early, once next() has returned false: empty at a
+  // clean end of input, otherwise the logged reason (a camera that vanished, a
+  // file cut short, an image that does not decode). Lets the caller tell a run
+  // that saw all of its input from one that did not, without exceptions.
+  [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
+
+// How open_frame_source reads a --source string. Decided from the text first
+// so the rule is predictable: digits only or /dev/videoN -> camera; contains
+// '!' -> GStreamer pipeline; scheme:// -> network stream (both
+// pipeline_or_url); anything else is a path: an existing directory is an
+// image folder, everything else a video file. A file named "0" needs "./0".
+[[nodiscard]] SourceKind classify_source(std::string_view source);
 
 // Opens the source the options name. Throws InputError (file, reason, what to
 // do) when it cannot be opened, or when the IMU file is malformed.

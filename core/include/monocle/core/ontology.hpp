@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace monocle {
@@ -31,7 +32,11 @@ struct HostSettings {
 struct ParamValue {
   std::string key;
   monocle_param_type type = MONOCLE_PARAM_DOUBLE;
-  double number = 0.0;
+  double number = 0.0;     // BOOL (0 or 1), INT, DOUBLE
+  // CHOICE: the chosen text. In AgentSettings::given_params (before binding,
+  // when the declared type is not known yet) every value keeps the scalar as
+  // written, and `type` says how it reads: BOOL for true/false, DOUBLE for a
+  // plain number, CHOICE for anything else (including quoted numbers).
   std::string text;
   bool defaulted = false;  // true when the YAML did not set it
 };
@@ -44,7 +49,8 @@ struct AgentSettings {
   int max_period = 10;     // at most every min_period frames (1 = every frame)
   std::vector<ParamValue> params;  // after bind_agents: one per declared param, in order
   SourceMark mark;                 // where the agent's entry starts in the YAML
-  std::map<std::string, SourceMark> param_marks;  // where each given param was
+  std::map<std::string, SourceMark> param_marks;  // where each given param was (its key)
+  std::map<std::string, SourceMark> param_value_marks;  // where each given param's value was
   std::map<std::string, ParamValue> given_params;  // as read, before binding
 };
 
@@ -54,6 +60,8 @@ struct Ontology {
   std::vector<AgentSettings> agents;  // in file order
 
   [[nodiscard]] std::vector<const AgentSettings*> enabled_agents() const;
+  // The agent listed under `id`, or nullptr.
+  [[nodiscard]] const AgentSettings* find_agent(std::string_view id) const;
 };
 
 // Parses and validates the file's structure (keys, types, ranges) without

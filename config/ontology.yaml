@@ -1,0 +1,74 @@
+# monocle ontology: which obstacle-detection agents run, how much the arbiter
+# trusts each, how often they run, and how the host behaves.
+#
+# Every key is checked when monocle starts: a misspelt key, a value of the
+# wrong type or out of range, or an agent no plugin provides stops the start
+# with file:line:column and the valid choices. Nothing is ignored silently.
+# Run `monocle check` to validate an edited file without opening a camera.
+# Every key is described in docs/ontology.md.
+
+version: 1  # format of this file; must be 1
+
+# How the host runs the agents. Every key is optional; the values below are
+# the defaults.
+host:
+  # Where agent plugins are looked for. Left out, the host uses its own plugin
+  # folder (../lib/monocle/plugins next to the monocle executable). A relative
+  # path is relative to this file's folder, not to the working directory.
+  # plugin_path: ../build/lib/monocle/plugins
+
+  # adaptive: each agent runs its full estimation every min..max frames,
+  #   more often when it is confident in the scene (the paper's behaviour).
+  # all-threads: every enabled agent runs on every frame.
+  schedule: adaptive
+
+  # How one answer is chosen: most_confident picks the agent whose
+  # confidence x weight is highest (the paper's policy).
+  arbiter: most_confident
+
+  # 0..1: how much higher a challenger's confidence x weight must be to take
+  # over from the agent that currently wins, so the choice does not flicker.
+  hysteresis: 0.05
+
+  # 1..64: worker threads the agents run on.
+  threads: 2
+
+  # 1..1000: consecutive failures after which an agent is quarantined (no
+  # longer called) while the others carry on.
+  quarantine_after: 5
+
+  # trace | debug | info | warn | error | off
+  log_level: info
+
+# The agents to run, by the id their plugin declares (`monocle plugins` lists
+# the ids found and each agent's parameters). For each agent:
+#   enabled: true | false       default true; a disabled agent needs no plugin
+#   weight:  0..100             default 1; multiplies the agent's confidence
+#   period:  {min: 1, max: 10}  default; full estimation every min..max
+#                               frames (1 <= min <= max <= 1000), nearer min
+#                               when the agent is confident
+#   params:  {name: value}      the agent's own parameters; any left out take
+#                               the agent's default, which is logged at start
+agents:
+  # Tracks feature points between frames; confident where the image has many
+  # edges (paper: confidence grows with gradient magnitude).
+  optical_flow:
+    enabled: true
+    weight: 1.0
+    period: {min: 1, max: 10}
+    params: {}
+
+  # Compares local appearance (Shannon entropy) to spot a near obstacle;
+  # confident on plain scenes such as a wall in front of the camera.
+  appearance_variation:
+    enabled: true
+    weight: 1.0
+    period: {min: 1, max: 10}
+    params: {}
+
+  # Segments the floor; confident when the camera points down at it.
+  floor_detection:
+    enabled: true
+    weight: 1.0
+    period: {min: 1, max: 10}
+    params: {}

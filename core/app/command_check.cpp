@@ -1,0 +1,43 @@
+#include "commands.hpp"
+#include "options.hpp"
+
+#include <monocle/core/host_setup.hpp>
+
+#include <iostream>
+
+namespace monocle::app {
+
+namespace po = boost::program_options;
+
+int check_command(const std::vector<std::string>& args) {
+  po::options_description description("monocle check");
+  // clang-format off
+  description.add_options()
+    ("help,h", "show this help")
+    ("config,c", po::value<std::string>()->required(), "ontology YAML file")
+    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("log-level", po::value<std::string>()->default_value("warn"),
+     "trace | debug | info | warn | error | off");
+  // clang-format on
+  po::variables_map values;
+  if (!parse_options("check", args, description, values)) return kExitOk;
+
+  HostSetupOptions options;
+  options.config = values["config"].as<std::string>();
+  if (values.count("plugin-path") > 0) options.plugin_path = values["plugin-path"].as<std::string>();
+  const PreparedHost host = prepare_host(options);
+
+  std::cout << options.config.string() << ": ok; " << host.active_ids.size()
+            << " agent(s) enabled from " << host.catalog.folder().string() << '\n';
+  for (const std::string& id : host.active_ids) {
+    const auto plugin = host.catalog.find(id);
+    std::cout << "  " << id << ' ' << plugin->schema().version << "  ("
+              << plugin->file().filename().string() << ")\n";
+  }
+  for (const PluginProblem& problem : host.catalog.problems()) {
+    std::cout << "  warning: " << problem.file.string() << ": " << problem.reason << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace monocle::app

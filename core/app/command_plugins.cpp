@@ -1,0 +1,94 @@
+#include "commands.hpp"
+#include "options.hpp"
+
+#include <monocle/core/plugin_catalog.hpp>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+namespace monocle::app {
+
+namespace po = boost::program_options;
+
+namespace {
+
+std::string describe_range(const ParamSpec& param) {
+  switch (param.type) {
+    case MONOCLE_PARAM_BOOL: return param.default_number != 0.0 ? "true" : "false";
+    case MONOCLE_PARAM_CHOICE: return fmt::format("{} (one of {})", param.default_text,
+                                                  fmt::join(param.choices, ", "));
+    default: return fmt::format("{:g} in [{:g}, {:g}]{}", param.default_number, param.min,
+                                param.max, param.unit.empty() ? "" : " " + param.unit);
+  }
+}
+
+nlohmann::json to_json(const AgentSchema& schema) {
+  nlohmann::json params = nlohmann::json::array();
+  for (const ParamSpec& param : schema.params) {
+    nlohmann::json entry = {{"key", param.key}, {"type", param_type_name(param.type)},
+                            {"unit", param.unit}, {"help", param.help}};
+    if (param.type == MONOCLE_PARAM_CHOICE) {
+      entry["default"] = param.default_text;
+      entry["choices"] = param.choices;
+    } else {
+      entry["default"] = param.default_number;
+      entry["min"] = param.min;
+      entry["max"] = param.max;
+    }
+    params.push_back(std::move(entry));
+  }
+  return {{"id", schema.id}, {"name", schema.name}, {"version", schema.version},
+          {"abi", schema.abi_version}, {"file", schema.library.string()},
+          {"description", schema.description}, {"params", params}};
+}
+
+}  // namespace
+
+int plugins_command(const std::vector<std::string>& args) {
+  po::options_description description("monocle plugins");
+  // clang-format off
+  description.add_options()
+    ("help,h", "show this help")
+    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("json", "print as JSON")
+    ("log-level", po::value<std::string>()->default_value("warn"),
+     "trace | debug | info | warn | error | off");
+  // clang-format on
+  po::variables_map values;
+  if (!parse_options("plugins", args, description, values)) return kExitOk;
+
+  const std::filesystem::path folder = values.count("plugin-path") > 0
+                                           ? std::filesystem::path(values["plugin-path"].as<std::string>())
+                                           : default_plugin_folder();
+  const PluginCatalog catalog = PluginCatalog::scan(folder);
+  if (values.count("json") > 0) {
+    nlohmann::json out = {{"folder", catalog.folder().string()},
+                          {"plugins", nlohmann::json::array()},
+                          {"problems", nlohmann::json::array()}};
+    for (const auto& plugin : catalog.plugins()) out["plugins"].push_back(to_json(plugin->schema()));
+    for (const PluginProblem& problem : catalog.problems()) {
+      out["problems"].push_back({{"file", problem.file.string()}, {"reason", problem.reason}});
+    }
+    std::cout << out.dump(2) << '\n';
+    return catalog.problems().empty() ? kExitOk : kExitFailure;
+  }
+  std::cout << "plugins in " << catalog.folder().string() << ":\n";
+  for (const auto& plugin : catalog.plugins()) {
+    const AgentSchema& schema = plugin->schema();
+    std::cout << fmt::format("\n{} {} (ABI {}) - {}\n  {}\n  file: {}\n", schema.id, schema.version,
+                             schema.abi_version, schema.name, schema.description,
+                             schema.library.string());
+    for (const ParamSpec& param : schema.params) {
+      std::cout << fmt::format("    {:<24} {:<7} {}\n      {}\n", param.key,
+                               param_type_name(param.type), describe_range(param), param.help);
+    }
+  }
+  for (const PluginProblem& problem : catalog.problems()) {
+    std::cout << "\nproblem: " << problem.file.string() << ": " << problem.reason << '\n';
+  }
+  return catalog.problems().empty() ? kExitOk : kExitFailure;
+}
+
+}  // namespace monocle::app

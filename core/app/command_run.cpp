@@ -1,0 +1,88 @@
+#include "commands.hpp"
+#include "options.hpp"
+
+#include <monocle/core/schedulers.hpp>
+#include <monocle/core/session.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+namespace monocle::app {
+
+namespace po = boost::program_options;
+
+namespace {
+
+ScheduleKind parse_schedule(const std::string& name) {
+  if (name == "adaptive") return ScheduleKind::adaptive;
+  if (name == "all-threads") return ScheduleKind::all_threads;
+  throw po::error("--schedule '" + name + "': use adaptive or all-threads");
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& args) {
+  po::options_description description("monocle run");
+  // clang-format off
+  description.add_options()
+    ("help,h", "show this help")
+    ("config,c", po::value<std::string>()->required(), "ontology YAML file")
+    ("source,s", po::value<std::string>()->required(),
+     "video file, folder of images, camera index or /dev/videoN, GStreamer pipeline or stream URL")
+    ("out,o", po::value<std::string>()->default_value("-"), "decisions as JSON lines; - = stdout")
+    ("imu", po::value<std::string>(), "camera orientation CSV (t,pitch_deg,roll_deg)")
+    ("pitch", po::value<float>(), "fixed camera pitch in degrees (0 level, -90 down)")
+    ("fps", po::value<double>(), "frame rate of an image folder (overrides a file's)")
+    ("only", po::value<std::string>(), "run this agent alone")
+    ("schedule", po::value<std::string>(), "adaptive | all-threads (overrides the ontology)")
+    ("realtime", "pace a file at its frame rate, dropping frames like a camera")
+    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("summary", po::value<std::string>(), "write the run summary as JSON here")
+    ("messages", po::value<std::string>(), "record the message space as JSON lines here")
+    ("show-messages", po::value<std::string>()->default_value("off"),
+     "show the message space on stderr: off | decisions | all")
+    ("max-frames", po::value<uint64_t>(), "stop after this many frames")
+    ("log-level", po::value<std::string>()->default_value("info"),
+     "trace | debug | info | warn | error | off");
+  // clang-format on
+  po::variables_map values;
+  if (!parse_options("run", args, description, values)) return kExitOk;
+
+  RunOptions options;
+  options.setup.config = values["config"].as<std::string>();
+  if (values.count("plugin-path") > 0) options.setup.plugin_path = values["plugin-path"].as<std::string>();
+  if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
+  options.source.source = values["source"].as<std::string>();
+  if (values.count("imu") > 0) options.source.imu = values["imu"].as<std::string>();
+  if (values.count("pitch") > 0) {
+    const float pitch = values["pitch"].as<float>();
+    if (pitch < -90.0F || pitch > 90.0F) throw po::error("--pitch must be within -90..90 degrees");
+    options.source.fixed_pitch_deg = pitch;
+  }
+  if (values.count("imu") > 0 && values.count("pitch") > 0) {
+    throw po::error("--imu and --pitch both give the camera orientation; pass only one");
+  }
+  if (values.count("fps") > 0) {
+    const double fps = values["fps"].as<double>();
+    if (!(fps > 0.0 && fps <= 1000.0)) throw po::error("--fps must be within (0, 1000]");
+    options.source.fps = fps;
+  }
+  options.source.realtime = values.count("realtime") > 0;
+  options.out = values["out"].as<std::string>();
+  if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
+  if (values.count("messages") > 0) options.messages = values["messages"].as<std::string>();
+  options.show_messages = values["show-messages"].as<std::string>();
+  if (options.show_messages != "off" && options.show_messages != "decisions" &&
+      options.show_messages != "all") {
+    throw po::error("--show-messages '" + options.show_messages + "': use off, decisions or all");
+  }
+  if (values.count("schedule") > 0) options.schedule = parse_schedule(values["schedule"].as<std::string>());
+  if (values.count("max-frames") > 0) options.max_frames = values["max-frames"].as<uint64_t>();
+
+  const RunSummary summary = run_session(options);
+  std::cerr << to_text(summary);
+  return kExitOk;
+}
+
+}  // namespace monocle::app

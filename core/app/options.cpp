@@ -1,0 +1,35 @@
+#include "options.hpp"
+
+#include "commands.hpp"
+
+#include <monocle/core/diagnostics.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+namespace monocle::app {
+
+namespace po = boost::program_options;
+
+bool parse_options(const std::string& command, const std::vector<std::string>& args,
+                   const po::options_description& description, po::variables_map& values) {
+  po::store(po::command_line_parser(args).options(description).run(), values);
+  if (values.count("help") > 0) {
+    std::cout << "usage: monocle " << command << " [options]\n\n" << description << '\n';
+    return false;
+  }
+  po::notify(values);
+  if (values.count("log-level") > 0) set_log_level(values["log-level"].as<std::string>());
+  return true;
+}
+
+void set_log_level(const std::string& level) {
+  const spdlog::level::level_enum parsed = spdlog::level::from_str(level);
+  if (parsed == spdlog::level::off && level != "off") {
+    throw po::error("--log-level '" + level + "': use trace, debug, info, warn, error or off");
+  }
+  spdlog::set_level(parsed);
+}
+
+}  // namespace monocle::app

@@ -1,0 +1,35 @@
+// Everything that happens before the first frame: read the ontology, find
+// the plugins, validate the one against the other. Shared by `monocle run`
+// and `monocle check`, so check validates exactly what run would use.
+#ifndef MONOCLE_CORE_HOST_SETUP_HPP
+#define MONOCLE_CORE_HOST_SETUP_HPP
+
+#include "ontology.hpp"
+#include "plugin_catalog.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace monocle {
+
+struct HostSetupOptions {
+  std::filesystem::path config;
+  std::optional<std::filesystem::path> plugin_path;  // --plugin-path, replaces the ontology's
+  std::optional<std::string> only;                   // --only ID: that agent alone
+};
+
+struct PreparedHost {
+  Ontology ontology;
+  PluginCatalog catalog;
+  std::vector<std::string> active_ids;  // agents to create, in ontology order
+};
+
+// Throws InputError listing every problem (config errors with file:line:col,
+// plugins that are missing or broken).
+PreparedHost prepare_host(const HostSetupOptions& options);
+
+}  // namespace monocle
+
+#endif

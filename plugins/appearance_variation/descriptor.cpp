@@ -1,0 +1,53 @@
+#include "descriptor.hpp"
+
+#include <monocle/sdk/agent_plugin.hpp>
+
+#include <array>
+
+namespace {
+
+namespace keys = monocle::agents::appearance_variation::keys;
+using monocle::sdk::double_param;
+using monocle::sdk::int_param;
+
+constexpr std::array kParams{
+    double_param(keys::kThreshold, 3.0, 0.5, 8.0, "bits",
+                 "Central-region gray entropy below which the view is taken for a close obstacle."),
+    int_param(keys::kBins, 32, 8, 256, "bins",
+              "Gray-level histogram bins; fewer bins keep a noisy plain wall's entropy low."),
+    double_param(keys::kCentralFraction, 0.5, 0.1, 1.0, nullptr,
+                 "Width and height of the central region the robot heads into, as a share of the frame's."),
+    int_param(keys::kWorkingWidth, 160, 32, 1920, "px",
+              "Width the gray image is area-averaged down to before analysis (denoises and saves time)."),
+    double_param(keys::kBlurSigma, 0.8, 0.0, 5.0, "px",
+                 "Gaussian blur sigma on the working image, in working pixels (0 = none)."),
+    double_param(keys::kPlainShare, 0.45, 0.1, 1.0, nullptr,
+                 "Share of the central region one connected low-entropy area must cover to be an obstacle."),
+    int_param(keys::kGridColumns, 16, 2, 64, "cells",
+              "Columns of the cell grid searched for the low-variation region."),
+    int_param(keys::kGridRows, 12, 2, 64, "cells",
+              "Rows of the cell grid searched for the low-variation region."),
+    double_param(keys::kSurfaceStep, 12.0, 1.0, 128.0, "gray",
+                 "Largest mean gray step between neighbouring cells of one plain surface."),
+    double_param(keys::kSoftness, 0.5, 0.05, 4.0, "bits",
+                 "Entropy margin over which confidence moves from even to nearly sure."),
+    double_param(keys::kFloorPitchStart, 20.0, 0.0, 90.0, "deg",
+                 "Downward pitch from which a known floor view starts lowering confidence."),
+    double_param(keys::kFloorPitchFull, 45.0, 0.0, 90.0, "deg",
+                 "Downward pitch at which the view is a floor and confidence is at its floor value."),
+};
+
+constexpr monocle_agent_descriptor kDescriptor{
+    sizeof(monocle_agent_descriptor),
+    "appearance_variation",
+    "Appearance variation",
+    "1.0.0",
+    "Low gray-level entropy in the central region ahead means a close, feature-poor "
+    "obstacle (a wall). Reports where the low-variation area is, and lowers its "
+    "confidence when the camera is known to look down at the floor.",
+    kParams.data(),
+    static_cast<uint32_t>(kParams.size())};
+
+}  // namespace
+
+const monocle_agent_descriptor& appearance_variation_descriptor() { return kDescriptor; }

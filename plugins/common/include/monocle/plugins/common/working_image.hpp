@@ -1,0 +1,48 @@
+// The reduced gray image both surface agents analyse.
+//
+// Why reduce: area averaging over k x k source pixels divides sensor noise by
+// k (a noisy plain wall keeps a low entropy), and every later step (cells,
+// Sobel, back-projection) costs k^2 less. The buffer is a member, so after the
+// first frame of a given size nothing is allocated.
+#ifndef MONOCLE_PLUGINS_COMMON_WORKING_IMAGE_HPP
+#define MONOCLE_PLUGINS_COMMON_WORKING_IMAGE_HPP
+
+#include <monocle/agent_abi.h>
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+
+namespace monocle::plugins::common {
+
+class WorkingImage {
+ public:
+  // `width` is the working width in pixels; the height keeps the aspect ratio.
+  // `blur_sigma` (working pixels, 0 = none) smooths what area averaging leaves.
+  WorkingImage(int width, double blur_sigma);
+
+  // Rebuilds the image from `frame`'s gray plane unless it was already built
+  // for this frame sequence number (evaluate_confidence and process share it).
+  // Returns false when the frame has no usable gray plane.
+  bool update(const monocle_frame& frame);
+
+  [[nodiscard]] const cv::Mat& gray() const noexcept { return reduced_; }
+  // Source pixels per working pixel, to map working rectangles back.
+  [[nodiscard]] double scale_x() const noexcept { return scale_x_; }
+  [[nodiscard]] double scale_y() const noexcept { return scale_y_; }
+  [[nodiscard]] cv::Rect to_source(const cv::Rect& working) const;
+
+ private:
+  int width_;
+  double blur_sigma_;
+  cv::Mat reduced_;
+  double scale_x_ = 1.0;
+  double scale_y_ = 1.0;
+  bool has_frame_ = false;
+  uint64_t sequence_ = 0;
+  const uint8_t* source_data_ = nullptr;
+};
+
+}  // namespace monocle::plugins::common
+
+#endif

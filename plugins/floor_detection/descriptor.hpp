@@ -1,0 +1,22 @@
+// Identity and declared parameters of the floor_detection agent.
+#ifndef MONOCLE_FLOOR_DETECTION_DESCRIPTOR_HPP
+#define MONOCLE_FLOOR_DETECTION_DESCRIPTOR_HPP
+
+#include <monocle/agent_abi.h>
+
+namespace monocle::agents::floor_detection::keys {
+inline constexpr const char* kActivePitch = "active_pitch_deg";
+inline constexpr const char* kWorkingWidth = "working_width";
+inline constexpr const char* kReferenceWidth = "reference_width_share";
+inline constexpr const char* kReferenceHeight = "reference_height_share";
+inline constexpr const char* kGrayBins = "gray_bins";
+inline constexpr const char* kTextureBins = "texture_bins";
+inline constexpr const char* kCellSize = "cell_size";
+inline constexpr const char* kMatchThreshold = "floor_match_threshold";
+inline constexpr const char* kMinObstacleShare = "min_obstacle_share";
+inline constexpr const char* kModelMemory = "model_memory";
+}  // namespace monocle::agents::floor_detection::keys
+
+const monocle_agent_descriptor& floor_detection_descriptor();
+
+#endif

@@ -1,0 +1,6 @@
+// The floor_detection plugin's single exported entry point.
+#include "descriptor.hpp"
+#include "floor_detection_agent.hpp"
+
+MONOCLE_AGENT_PLUGIN(monocle::agents::floor_detection::FloorDetectionAgent,
+                     floor_detection_descriptor())

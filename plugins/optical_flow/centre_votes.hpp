@@ -1,0 +1,39 @@
+// The paper's time to contact: one TTC per flow vector, taking the image
+// centre as the focus of expansion, and an obstacle when enough vectors say
+// contact is near. Kept for reproduction; it mistakes an off-centre approach
+// or a pan for expansion about the centre (see docs/agents-optical-flow.md).
+#ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_CENTRE_VOTES_HPP
+#define MONOCLE_PLUGINS_OPTICAL_FLOW_CENTRE_VOTES_HPP
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace monocle::optical_flow {
+
+struct CentreVotes {
+  int counted = 0;          // vectors far enough from the centre to vote
+  double share_below = 0.0; // share of counted vectors with TTC < threshold
+  double median_ttc_s = 0.0;  // median over counted vectors (infinite if receding)
+};
+
+class CentreVoter {
+ public:
+  CentreVoter(double ttc_threshold_s, double min_radius_px, double max_ttc_s)
+      : ttc_threshold_s_(ttc_threshold_s), min_radius_px_(min_radius_px), max_ttc_s_(max_ttc_s) {}
+
+  // Per vector: TTC = r / (dr/dt) = dt * r_now / (r_now - r_before), with r
+  // the distance from `centre`.
+  CentreVotes vote(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                   const cv::Point2f& centre, double dt_s);
+
+ private:
+  double ttc_threshold_s_;
+  double min_radius_px_;
+  double max_ttc_s_;
+  std::vector<double> ttcs_;
+};
+
+}  // namespace monocle::optical_flow
+
+#endif

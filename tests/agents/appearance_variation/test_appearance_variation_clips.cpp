@@ -1,0 +1,106 @@
+// appearance_variation on the shared cup_plain_wall clip: a static camera at
+// a plain white wall with a black cup moved about in front of it. The wall
+// is a close obstacle in every frame. Prints the figures quoted in
+// docs/agents-appearance-variation.md:
+//   build/bin/test_appearance_variation_clips --gtest_also_run_disabled_tests
+#include "appearance_variation_agent.hpp"
+#include "descriptor.hpp"
+#include "surface_scenes.hpp"
+#include "test_frame.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/videoio.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using monocle::agents::appearance_variation::AppearanceVariationAgent;
+
+struct FrameFigures {
+  double central_bits = 0.0;
+  double whole_bits = 0.0;
+  bool obstacle = false;
+  float confidence = 0.0F;
+  float cheap_confidence = 0.0F;
+};
+
+double value_of(const monocle_result& result, const std::string& name) {
+  for (uint32_t i = 0; i < result.value_count; ++i) {
+    if (name == result.values[i].name) return result.values[i].value;
+  }
+  return 0.0;
+}
+
+std::vector<FrameFigures> run_cup_clip() {
+  const std::filesystem::path clip =
+      std::filesystem::path(MONOCLE_SHARED_DATA_DIR) / "cup_plain_wall" / "cup.mp4";
+  std::vector<FrameFigures> figures;
+  if (!std::filesystem::exists(clip)) return figures;
+  cv::VideoCapture capture(clip.string());
+  if (!capture.isOpened()) return figures;
+  const monocle::test::DefaultParams params(appearance_variation_descriptor());
+  AppearanceVariationAgent agent(monocle::sdk::Host(nullptr), params.params());
+  cv::Mat image;
+  for (uint64_t index = 0; capture.read(image); ++index) {
+    // Static camera facing the wall: level (pitch 0) as the host would know.
+    const monocle::test::TestFrame frame(image, index, static_cast<double>(index) / 30.0, 0.0F);
+    FrameFigures row;
+    row.cheap_confidence = agent.evaluate_confidence(frame.frame());
+    monocle_result result{};
+    result.struct_size = sizeof(result);
+    monocle::sdk::Result writer(result);
+    agent.process(frame.frame(), writer);
+    row.obstacle = result.obstacle != 0;
+    row.confidence = result.confidence;
+    row.central_bits = value_of(result, "entropy_central_bits");
+    row.whole_bits = value_of(result, "entropy_whole_bits");
+    figures.push_back(row);
+  }
+  return figures;
+}
+
+TEST(AppearanceVariationClips, CupPlainWallIsAConfidentObstacle) {
+  const std::vector<FrameFigures> figures = run_cup_clip();
+  if (figures.empty()) GTEST_SKIP() << "cup_plain_wall clip not available";
+  size_t obstacle_frames = 0;
+  size_t confident_obstacle_frames = 0;
+  double central_min = 99.0;
+  double central_max = 0.0;
+  double central_sum = 0.0;
+  for (const FrameFigures& row : figures) {
+    obstacle_frames += row.obstacle ? 1 : 0;
+    confident_obstacle_frames += (row.obstacle && row.confidence >= 0.7F) ? 1 : 0;
+    central_min = std::min(central_min, row.central_bits);
+    central_max = std::max(central_max, row.central_bits);
+    central_sum += row.central_bits;
+  }
+  const double frames = static_cast<double>(figures.size());
+  std::printf("cup_plain_wall: %zu frames, obstacle %.1f %%, obstacle with confidence >= 0.7 "
+              "%.1f %%, central entropy min %.2f mean %.2f max %.2f bits\n",
+              figures.size(), 100.0 * static_cast<double>(obstacle_frames) / frames,
+              100.0 * static_cast<double>(confident_obstacle_frames) / frames, central_min,
+              central_sum / frames, central_max);
+  // The cup and the hand cover up to half of the central region, so the wall
+  // is "the way ahead" only on part of the clip (figures in the docs); these
+  // bounds guard the measured rates.
+  EXPECT_GE(static_cast<double>(obstacle_frames) / frames, 0.55);
+  EXPECT_GE(static_cast<double>(confident_obstacle_frames) / frames, 0.35);
+}
+
+// Per-frame table, for tuning (disabled: prints only).
+TEST(AppearanceVariationClips, DISABLED_PrintCupPerFrame) {
+  const std::vector<FrameFigures> figures = run_cup_clip();
+  if (figures.empty()) GTEST_SKIP() << "cup_plain_wall clip not available";
+  for (size_t i = 0; i < figures.size(); ++i) {
+    std::printf("%zu central %.2f whole %.2f obstacle %d confidence %.2f cheap %.2f\n", i,
+                figures[i].central_bits, figures[i].whole_bits, figures[i].obstacle ? 1 : 0,
+                figures[i].confidence, figures[i].cheap_confidence);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,45 @@
+// Runs the real monocle binary for end-to-end tests and captures its output.
+#ifndef MONOCLE_TESTS_HOST_PROCESS_HPP
+#define MONOCLE_TESTS_HOST_PROCESS_HPP
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace monocle::test {
+
+struct HostRun {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs `monocle <args>` (the binary the build made), arguments shell-quoted.
+HostRun run_host(const std::vector<std::string>& args);
+
+// A fresh, empty folder under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  TempDir(TempDir&&) = delete;
+  TempDir& operator=(TempDir&&) = delete;
+  ~TempDir();
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+void write_text(const std::filesystem::path& file, const std::string& text);
+std::string read_text(const std::filesystem::path& file);
+// Every line of a JSONL file, parsed (a malformed line fails the test with its number).
+std::vector<nlohmann::json> read_json_lines(const std::filesystem::path& file);
+
+}  // namespace monocle::test
+
+#endif

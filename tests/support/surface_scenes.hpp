@@ -1,0 +1,67 @@
+// Synthetic scenes for the surface-appearance agents (appearance_variation,
+// floor_detection), and agent parameters built from declared defaults.
+// Every generator is deterministic for a given seed.
+#ifndef MONOCLE_TESTS_SURFACE_SCENES_HPP
+#define MONOCLE_TESTS_SURFACE_SCENES_HPP
+
+#include <monocle/agent_abi.h>
+#include <monocle/sdk/agent_plugin.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace monocle::test {
+
+inline constexpr int kSceneWidth = 640;
+inline constexpr int kSceneHeight = 480;
+
+// A plain painted wall filling the view: one gray `level`, darkened towards
+// the corners by `vignetting` (0.2 = corners 20 % darker), plus Gaussian
+// sensor noise of `noise_sigma` gray levels. BGR.
+cv::Mat plain_wall(uint8_t level, double noise_sigma, double vignetting, uint64_t seed);
+
+// A cluttered, feature-rich view: overlapping shapes of random colours and
+// sizes, lines and fine texture, plus sensor noise. BGR.
+cv::Mat textured_scene(uint64_t seed);
+
+// A plain wall ahead whose left and right `clutter_share` of the width is
+// textured (shelves, posters): the whole frame varies, the centre does not.
+cv::Mat wall_with_side_clutter(double clutter_share, uint64_t seed);
+
+enum class FloorStyle {
+  kPlain,   // uniform floor paint with sensor noise and lighting falloff
+  kCarpet,  // fine random texture
+  kTiles,   // square tiles with grout lines
+};
+
+struct FloorScene {
+  cv::Mat image;                    // BGR, kSceneWidth x kSceneHeight
+  std::optional<cv::Rect> object;   // true image box of the object, if any
+};
+
+// A floor seen from above with the camera pitched `pitch_deg` (-90 = straight
+// down; perspective narrows the far part for shallower pitches). With
+// `with_object`, a box lies on the floor ahead of the robot (above the image
+// centre, off the bottom reference strip).
+FloorScene floor_from_above(double pitch_deg, FloorStyle style, bool with_object, uint64_t seed);
+
+// One validated value per declared parameter (the descriptor's defaults),
+// with overrides; keeps the strings the values point at alive.
+class DefaultParams {
+ public:
+  explicit DefaultParams(const monocle_agent_descriptor& descriptor);
+  // Overrides a declared numeric parameter; throws for an unknown key.
+  DefaultParams& set(const std::string& key, double value);
+  [[nodiscard]] sdk::Params params() const;
+
+ private:
+  std::vector<monocle_param_value> values_;
+};
+
+}  // namespace monocle::test
+
+#endif

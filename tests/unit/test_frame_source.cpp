@@ -1,0 +1,519 @@
+// Frame sources: video files the test writes itself, image folders, live
+// sources stood in for by pipelines and file:// URLs, real clips when present.
+#include "monocle/core/diagnostics.hpp"
+#include "monocle/core/frame_source.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+namespace monocle {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int width = 160;
+constexpr int height = 120;
+constexpr double video_fps = 25.0;
+constexpr int video_frames = 30;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "monocle-frames-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  [[nodiscard]] fs::path operator/(const std::string& name) const { return path_ / name; }
+  [[nodiscard]] const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// A frame whose brightness encodes its index (survives lossy codecs), with a
+// coloured bar so the gray plane differs from any single channel.
+cv::Mat numbered_frame(int index) {
+  cv::Mat frame(height, width, CV_8UC3, cv::Scalar::all(20 + 6 * index));
+  cv::rectangle(frame, {10, 10, 40, 30}, cv::Scalar(255, 0, 0), cv::FILLED);
+  return frame;
+}
+
+int index_of(const cv::Mat& gray) {
+  const double level = cv::mean(gray(cv::Rect(80, 60, 60, 50)))[0];
+  return static_cast<int>(std::lround((level - 20.0) / 6.0));
+}
+
+fs::path write_video(const TempDir& dir, const std::string& name, const char (&fourcc)[5],
+                     int frames = video_frames) {
+  const fs::path file = dir / name;
+  cv::VideoWriter writer(file.string(), cv::CAP_FFMPEG,
+                         cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]),
+                         video_fps, {width, height});
+  if (!writer.isOpened()) throw std::runtime_error("cannot write " + file.string());
+  for (int i = 0; i < frames; ++i) writer.write(numbered_frame(i));
+  return file;
+}
+
+std::vector<CapturedFrame> read_all(FrameSource& source) {
+  std::vector<CapturedFrame> frames;
+  CapturedFrame frame;
+  while (source.next(frame)) {
+    CapturedFrame copy = frame;  // the source overwrites its buffers
+    copy.image = frame.image.clone();
+    copy.gray = frame.gray.clone();
+    frames.push_back(std::move(copy));
+  }
+  EXPECT_FALSE(source.next(frame)) << "a finished source stays finished";
+  return frames;
+}
+
+std::string error_text(const SourceOptions& options) {
+  try {
+    (void)open_frame_source(options);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no InputError for " << options.source;
+  return {};
+}
+
+// Options a test sets by name; designated initializers would trip
+// -Wmissing-field-initializers for every field left out.
+class Options {
+ public:
+  explicit Options(std::string source) { value_.source = std::move(source); }
+  Options& fps(double fps) { value_.fps = fps; return *this; }
+  Options& imu(const fs::path& file) { value_.imu = file; return *this; }
+  Options& pitch(float pitch_deg) { value_.fixed_pitch_deg = pitch_deg; return *this; }
+  Options& realtime() { value_.realtime = true; return *this; }
+  operator const SourceOptions&() const { return value_; }  // NOLINT: implicit on purpose
+
+ private:
+  SourceOptions value_;
+};
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// ---- classification -------------------------------------------------------
+
+TEST(ClassifySource, ByTextThenByPath) {
+  const TempDir dir;
+  EXPECT_EQ(classify_source("0"), SourceKind::camera);
+  EXPECT_EQ(classify_source("12"), SourceKind::camera);
+  EXPECT_EQ(classify_source("/dev/video2"), SourceKind::camera);
+  EXPECT_EQ(classify_source("videotestsrc ! appsink"), SourceKind::pipeline_or_url);
+  EXPECT_EQ(classify_source("udp://127.0.0.1:5000"), SourceKind::pipeline_or_url);
+  EXPECT_EQ(classify_source("rtsp://cam.local/stream"), SourceKind::pipeline_or_url);
+  EXPECT_EQ(classify_source(dir.path().string()), SourceKind::image_folder);
+  EXPECT_EQ(classify_source((dir / "clip.mp4").string()), SourceKind::video_file);
+  EXPECT_EQ(classify_source("./0"), SourceKind::video_file);
+}
+
+// ---- video files ----------------------------------------------------------
+
+struct Container {
+  const char* name;
+  char fourcc[5];
+};
+
+class VideoFile : public testing::TestWithParam<Container> {};
+
+TEST_P(VideoFile, FramesSizesTimestampsAndGray) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, GetParam().name, GetParam().fourcc);
+  const auto source = open_frame_source(Options(file.string()));
+  EXPECT_EQ(source->kind(), SourceKind::video_file);
+  EXPECT_DOUBLE_EQ(source->nominal_fps(), video_fps);
+
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), static_cast<size_t>(video_frames));
+  EXPECT_FALSE(source->failure().has_value());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const CapturedFrame& frame = frames[i];
+    EXPECT_EQ(frame.sequence, i);
+    EXPECT_EQ(frame.image.size(), cv::Size(width, height));
+    EXPECT_EQ(frame.image.type(), CV_8UC3);
+    ASSERT_EQ(frame.gray.type(), CV_8UC1);
+    ASSERT_EQ(frame.gray.size(), frame.image.size());
+    cv::Mat expected_gray;
+    cv::cvtColor(frame.image, expected_gray, cv::COLOR_BGR2GRAY);
+    EXPECT_EQ(cv::norm(frame.gray, expected_gray, cv::NORM_INF), 0.0);
+    EXPECT_EQ(index_of(frame.gray), static_cast<int>(i)) << "frames in order";
+    EXPECT_NEAR(frame.timestamp_s, static_cast<double>(i) / video_fps, 0.25 / video_fps);
+    if (i > 0) {
+      EXPECT_GT(frame.timestamp_s, frames[i - 1].timestamp_s);
+    }
+    EXPECT_FALSE(frame.orientation.has_value());
+  }
+  EXPECT_EQ(frames.front().timestamp_s, 0.0);
+}
+
+TEST_P(VideoFile, ReusesItsBuffers) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, GetParam().name, GetParam().fourcc);
+  const auto source = open_frame_source(Options(file.string()));
+  CapturedFrame frame;
+  ASSERT_TRUE(source->next(frame));
+  const uchar* const image_data = frame.image.data;
+  const uchar* const gray_data = frame.gray.data;
+  while (source->next(frame)) {
+    ASSERT_EQ(frame.image.data, image_data) << "frame " << frame.sequence;
+    ASSERT_EQ(frame.gray.data, gray_data) << "frame " << frame.sequence;
+  }
+}
+
+TEST_P(VideoFile, FpsOptionOverridesContainerTiming) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, GetParam().name, GetParam().fourcc);
+  const auto source = open_frame_source(Options(file.string()).fps(5.0));
+  EXPECT_DOUBLE_EQ(source->nominal_fps(), 5.0);
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), static_cast<size_t>(video_frames));
+  for (size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_DOUBLE_EQ(frames[i].timestamp_s, static_cast<double>(i) / 5.0);
+  }
+}
+
+TEST_P(VideoFile, DescribeNamesPathSizeRateAndBackend) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, GetParam().name, GetParam().fourcc);
+  const std::string text = open_frame_source(Options(file.string()))->describe();
+  EXPECT_EQ(text, "video file " + file.string() + " (160x120, 25 fps, FFMPEG)");
+}
+
+// Cut in half: the container may not open at all (mp4 keeps its index at the
+// end) or play until the cut (avi); either way no crash and a clear outcome.
+TEST_P(VideoFile, TruncatedFileOpensOrErrorsCleanly) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, GetParam().name, GetParam().fourcc);
+  fs::resize_file(file, fs::file_size(file) / 2);
+  std::unique_ptr<FrameSource> source;
+  try {
+    source = open_frame_source(Options(file.string()));
+  } catch (const InputError& error) {
+    EXPECT_TRUE(contains(error.what(), file.string())) << error.what();
+    return;
+  }
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  EXPECT_LT(frames.size(), static_cast<size_t>(video_frames));
+  ASSERT_TRUE(source->failure().has_value()) << "a file cut short is reported, not a clean end";
+  EXPECT_TRUE(contains(*source->failure(), file.string())) << *source->failure();
+  for (const CapturedFrame& frame : frames) {
+    EXPECT_EQ(frame.gray.size(), cv::Size(width, height));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Containers, VideoFile,
+                         testing::Values(Container{"clip.avi", "MJPG"}, Container{"clip.mp4", "mp4v"}),
+                         [](const auto& test_info) { return std::string(test_info.param.fourcc); });
+
+TEST(VideoFileErrors, MissingPathIsNamed) {
+  const std::string text = error_text(Options("/nonexistent/monocle/clip.mp4"));
+  EXPECT_TRUE(contains(text, "/nonexistent/monocle/clip.mp4")) << text;
+  EXPECT_TRUE(contains(text, "not found")) << text;
+}
+
+TEST(VideoFileErrors, UndecodableFileSuggestsCheckingTheCodec) {
+  const TempDir dir;
+  const fs::path file = dir / "notes.mp4";
+  std::ofstream(file) << "this is not a video\n";
+  const std::string text = error_text(Options(file.string()));
+  EXPECT_TRUE(contains(text, file.string())) << text;
+  EXPECT_TRUE(contains(text, "codec")) << text;
+}
+
+TEST(VideoFileErrors, NonPositiveFpsIsRejected) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 2);
+  EXPECT_TRUE(contains(error_text(Options(file.string()).fps(0.0)), "--fps"));
+  EXPECT_TRUE(contains(error_text(Options(file.string()).fps(-3.0)), "--fps"));
+}
+
+TEST(VideoFileErrors, EmptySourceSaysWhatToPass) {
+  EXPECT_TRUE(contains(error_text(Options("")), "camera index"));
+}
+
+// ---- orientation and pacing ----------------------------------------------
+
+TEST(SourceOrientation, FixedPitchHasZeroRoll) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 3);
+  const auto source = open_frame_source(Options(file.string()).pitch(-30.0F));
+  for (const CapturedFrame& frame : read_all(*source)) {
+    ASSERT_TRUE(frame.orientation.has_value());
+    EXPECT_FLOAT_EQ(frame.orientation->pitch_deg, -30.0F);
+    EXPECT_FLOAT_EQ(frame.orientation->roll_deg, 0.0F);
+  }
+}
+
+TEST(SourceOrientation, ImuTrackIsInterpolatedToFrameTimes) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 5);
+  const fs::path imu = dir / "imu.csv";
+  std::ofstream(imu) << "t,pitch_deg,roll_deg\n0,0,0\n1,-50,10\n";
+  const auto source =
+      open_frame_source(Options(file.string()).fps(10.0).imu(imu).pitch(5.0F));
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), 5U);
+  for (const CapturedFrame& frame : frames) {
+    ASSERT_TRUE(frame.orientation.has_value());
+    EXPECT_NEAR(frame.orientation->pitch_deg, -50.0 * frame.timestamp_s, 1e-4);
+    EXPECT_NEAR(frame.orientation->roll_deg, 10.0 * frame.timestamp_s, 1e-4);
+  }
+  EXPECT_NEAR(frames[3].orientation->pitch_deg, -15.0, 1e-4);
+}
+
+TEST(SourceOrientation, MalformedImuFailsBeforeTheVideoOpens) {
+  const TempDir dir;
+  const fs::path imu = dir / "imu.csv";
+  std::ofstream(imu) << "t,pitch_deg,roll_deg\n0,level,0\n";
+  const std::string text = error_text(Options("/nonexistent/clip.mp4").imu(imu));
+  EXPECT_TRUE(contains(text, imu.string() + ":2:3:")) << text;
+}
+
+TEST(SourcePacing, RealtimeKeepsFramesAndTimestamps) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 4);
+  const auto source = open_frame_source(Options(file.string()).fps(100.0).realtime());
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), 4U);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_DOUBLE_EQ(frames[i].timestamp_s, static_cast<double>(i) / 100.0);
+    EXPECT_EQ(index_of(frames[i].gray), static_cast<int>(i));
+  }
+}
+
+// ---- image folders --------------------------------------------------------
+
+void write_gray_image(const fs::path& file, int index) {
+  cv::imwrite(file.string(), cv::Mat(height, width, CV_8UC1, cv::Scalar::all(20 + 6 * index)));
+}
+
+TEST(ImageFolder, NaturalOrderIgnoringOtherFiles) {
+  const TempDir dir;
+  // Written out of order; natural order is 1, 2, 10, 11, img20.
+  write_gray_image(dir / "10.png", 2);
+  write_gray_image(dir / "2.png", 1);
+  write_gray_image(dir / "1.png", 0);
+  write_gray_image(dir / "11.PNG", 3);
+  cv::imwrite((dir / "img20.jpg").string(), numbered_frame(4));
+  write_gray_image(dir / ".hidden.png", 9);
+  std::ofstream(dir / "labels.csv") << "frame,obstacle\n";
+  std::ofstream(dir / "README") << "not an image\n";
+  fs::create_directory(dir / "sub.png");
+
+  const auto source = open_frame_source(Options(dir.path().string()).fps(10.0));
+  EXPECT_EQ(source->kind(), SourceKind::image_folder);
+  EXPECT_EQ(source->describe(),
+            "image folder " + dir.path().string() + " (5 images, 160x120, 10 fps)");
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), 5U);
+  EXPECT_FALSE(source->failure().has_value());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i].sequence, i);
+    EXPECT_EQ(index_of(frames[i].gray), static_cast<int>(i));
+    EXPECT_DOUBLE_EQ(frames[i].timestamp_s, static_cast<double>(i) / 10.0);
+  }
+  EXPECT_EQ(frames[0].image.type(), CV_8UC1) << "gray images stay gray";
+  EXPECT_EQ(frames[4].image.type(), CV_8UC3);
+  EXPECT_EQ(frames[4].gray.type(), CV_8UC1);
+}
+
+TEST(ImageFolder, ConvertsSixteenBitAndAlphaToEightBit) {
+  const TempDir dir;
+  cv::imwrite((dir / "0.png").string(), cv::Mat(height, width, CV_16UC1, cv::Scalar::all(65535)));
+  cv::imwrite((dir / "1.png").string(),
+              cv::Mat(height, width, CV_8UC4, cv::Scalar(0, 0, 255, 128)));
+  const auto source = open_frame_source(Options(dir.path().string()).fps(1.0));
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), 2U);
+  EXPECT_EQ(frames[0].image.type(), CV_8UC1);
+  EXPECT_EQ(frames[0].gray.at<uchar>(0, 0), 255);
+  EXPECT_EQ(frames[1].image.type(), CV_8UC3);
+  EXPECT_EQ(frames[1].image.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(frames[1].gray.type(), CV_8UC1);
+  EXPECT_EQ(frames[1].gray.at<uchar>(0, 0), 76);  // 0.299 * 255, red only
+}
+
+TEST(ImageFolder, ReusesItsBuffers) {
+  const TempDir dir;
+  for (int i = 0; i < 4; ++i) {
+    cv::imwrite((dir / (std::to_string(i) + ".png")).string(), numbered_frame(i));
+  }
+  const auto source = open_frame_source(Options(dir.path().string()).fps(10.0));
+  CapturedFrame frame;
+  ASSERT_TRUE(source->next(frame));
+  const uchar* const image_data = frame.image.data;
+  const uchar* const gray_data = frame.gray.data;
+  int count = 1;
+  while (source->next(frame)) {
+    ++count;
+    EXPECT_EQ(frame.image.data, image_data);
+    EXPECT_EQ(frame.gray.data, gray_data);
+  }
+  EXPECT_EQ(count, 4);
+}
+
+TEST(ImageFolder, MissingFpsTellsToPassIt) {
+  const TempDir dir;
+  write_gray_image(dir / "0.png", 0);
+  const std::string text = error_text(Options(dir.path().string()));
+  EXPECT_TRUE(contains(text, dir.path().string())) << text;
+  EXPECT_TRUE(contains(text, "--fps")) << text;
+}
+
+TEST(ImageFolder, EmptyFolderIsAnError) {
+  const TempDir dir;
+  std::ofstream(dir / "notes.txt") << "nothing to see\n";
+  const std::string text = error_text(Options(dir.path().string()).fps(10.0));
+  EXPECT_TRUE(contains(text, dir.path().string())) << text;
+  EXPECT_TRUE(contains(text, "no images")) << text;
+}
+
+TEST(ImageFolder, UndecodableImageEndsTheStreamNamingIt) {
+  const TempDir dir;
+  write_gray_image(dir / "0.png", 0);
+  write_gray_image(dir / "1.png", 1);
+  std::ofstream(dir / "2.png") << "not a png";
+  write_gray_image(dir / "3.png", 3);
+  const auto source = open_frame_source(Options(dir.path().string()).fps(10.0));
+  EXPECT_EQ(read_all(*source).size(), 2U) << "stops at the bad image, never skips it";
+  ASSERT_TRUE(source->failure().has_value());
+  EXPECT_TRUE(contains(*source->failure(), (dir / "2.png").string())) << *source->failure();
+}
+
+TEST(ImageFolder, UndecodableFirstImageIsAnInputError) {
+  const TempDir dir;
+  std::ofstream(dir / "0.jpg") << "not a jpeg";
+  const std::string text = error_text(Options(dir.path().string()).fps(10.0));
+  EXPECT_TRUE(contains(text, (dir / "0.jpg").string())) << text;
+}
+
+TEST(ImageFolder, SizeChangeEndsTheStreamNamingTheImage) {
+  const TempDir dir;
+  write_gray_image(dir / "0.png", 0);
+  cv::imwrite((dir / "1.png").string(), cv::Mat(60, 80, CV_8UC1, cv::Scalar::all(0)));
+  const auto source = open_frame_source(Options(dir.path().string()).fps(10.0));
+  EXPECT_EQ(read_all(*source).size(), 1U);
+  ASSERT_TRUE(source->failure().has_value());
+  EXPECT_TRUE(contains(*source->failure(), (dir / "1.png").string())) << *source->failure();
+  EXPECT_TRUE(contains(*source->failure(), "80x60")) << *source->failure();
+}
+
+// ---- live sources ---------------------------------------------------------
+
+void expect_clock_timestamps(const std::vector<CapturedFrame>& frames) {
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.front().timestamp_s, 0.0);
+  for (size_t i = 1; i < frames.size(); ++i) {
+    EXPECT_GE(frames[i].timestamp_s, frames[i - 1].timestamp_s);
+    EXPECT_EQ(frames[i].sequence, i);
+  }
+}
+
+TEST(LiveSource, GStreamerPipelineYieldsItsBuffers) {
+  if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER)) {
+    GTEST_SKIP() << "OpenCV built without GStreamer";
+  }
+  const std::string pipeline =
+      "videotestsrc num-buffers=10 ! video/x-raw,width=160,height=120 ! videoconvert ! appsink";
+  std::unique_ptr<FrameSource> source;
+  try {
+    source = open_frame_source(Options(pipeline));
+  } catch (const InputError& error) {
+    // The backend is there but the plugins (gstreamer1.0-plugins-base) may not be.
+    GTEST_SKIP() << "GStreamer pipeline unavailable here: " << error.what();
+  }
+  EXPECT_EQ(source->kind(), SourceKind::pipeline_or_url);
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  EXPECT_EQ(frames.size(), 10U);
+  expect_clock_timestamps(frames);
+  EXPECT_EQ(frames.front().gray.size(), cv::Size(160, 120));
+  EXPECT_FALSE(source->failure().has_value()) << "EOS is an end, not a failure";
+}
+
+// A file:// URL takes the live path (clock time, no container timing), so
+// stream behaviour is tested without a camera or a sender.
+TEST(LiveSource, StreamUrlIsTimedByTheClockAndEndsCleanly) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 6);
+  const auto source = open_frame_source(Options("file://" + file.string()));
+  EXPECT_EQ(source->kind(), SourceKind::pipeline_or_url);
+  EXPECT_TRUE(contains(source->describe(), "network stream file://")) << source->describe();
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  EXPECT_EQ(frames.size(), 6U);
+  expect_clock_timestamps(frames);
+  EXPECT_FALSE(source->failure().has_value());
+}
+
+TEST(LiveSource, MissingCameraDeviceIsNamed) {
+  const std::string text = error_text(Options("/dev/video97"));
+  EXPECT_TRUE(contains(text, "/dev/video97")) << text;
+  EXPECT_TRUE(contains(text, "not found")) << text;
+}
+
+TEST(LiveSource, UnreachableStreamIsNamed) {
+  const std::string text = error_text(Options("file:///nonexistent/monocle/stream.ts"));
+  EXPECT_TRUE(contains(text, "/nonexistent/monocle/stream.ts")) << text;
+}
+
+// ---- real clips -----------------------------------------------------------
+
+fs::path shared_data(const std::string& relative) {
+  return fs::path(MONOCLE_SHARED_DATA_DIR) / relative;
+}
+
+TEST(RealClips, CastleSimuFramesAtTenFps) {
+  const fs::path folder = shared_data("castle_simu/frames");
+  if (!fs::is_directory(folder)) GTEST_SKIP() << folder << " not present";
+  const auto source = open_frame_source(Options(folder.string()).fps(10.0));
+  CapturedFrame frame;
+  uint64_t count = 0;
+  double last_t = 0.0;
+  while (source->next(frame)) {
+    ++count;
+    last_t = frame.timestamp_s;
+    ASSERT_EQ(frame.gray.size(), cv::Size(640, 480));
+    ASSERT_EQ(frame.gray.type(), CV_8UC1);
+  }
+  EXPECT_EQ(count, 40U);
+  EXPECT_DOUBLE_EQ(last_t, 3.9);
+  EXPECT_FALSE(source->failure().has_value());
+}
+
+TEST(RealClips, CupMp4Has217Frames) {
+  const fs::path file = shared_data("cup_plain_wall/cup.mp4");
+  if (!fs::exists(file)) GTEST_SKIP() << file << " not present";
+  const auto source = open_frame_source(Options(file.string()));
+  CapturedFrame frame;
+  uint64_t count = 0;
+  double last_t = -1.0;
+  while (source->next(frame)) {
+    ++count;
+    ASSERT_GT(frame.timestamp_s, last_t) << "frame " << frame.sequence;
+    last_t = frame.timestamp_s;
+    ASSERT_EQ(frame.gray.size(), cv::Size(640, 480));
+  }
+  EXPECT_EQ(count, 217U);
+  EXPECT_FALSE(source->failure().has_value());
+}
+
+}  // namespace
+}  // namespace monocle
