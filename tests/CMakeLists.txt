@@ -60,3 +60,10 @@ endforeach()
 add_library(monocle_abi_c_check OBJECT abi_c_check.c)
 target_compile_options(monocle_abi_c_check PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_libraries(monocle_abi_c_check PRIVATE monocle::sdk)
+
+# A plugin built out of tree from sdk/ alone, dropped in beside the real
+# agents and enabled in a YAML file, through the real binary.
+add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR}
+          ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)

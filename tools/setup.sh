@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian bookworm machine (as root) to a first run:
+# installs what is missing, builds (Release), and runs the host on the
+# bundled sample clip, no camera needed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/install-deps.sh
+tools/build.sh
+mkdir -p out
+build/bin/monocle run --config config/ontology.yaml \
+  --source samples/mixed_tour/video.avi --imu samples/mixed_tour/imu.csv \
+  --out out/sample-decisions.jsonl --summary out/sample-summary.json \
+  --messages out/sample-messages.jsonl --log-level warn
+echo "decisions: $(pwd)/out/sample-decisions.jsonl (one JSON object per frame)"
+echo "summary:   $(pwd)/out/sample-summary.json; messages: $(pwd)/out/sample-messages.jsonl"
