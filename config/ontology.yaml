@@ -56,7 +56,11 @@ agents:
     enabled: true
     weight: 1.0
     period: {min: 1, max: 10}
-    params: {}
+    params:
+      # robust_fit (default): RANSAC similarity fit of the flow field, immune
+      # to pans and rotations; per_vector_centre: the paper's method.
+      ttc_method: robust_fit
+      ttc_threshold_s: 2.0   # obstacle when time to contact is below this
 
   # Compares local appearance (Shannon entropy) to spot a near obstacle;
   # confident on plain scenes such as a wall in front of the camera.
@@ -64,7 +68,8 @@ agents:
     enabled: true
     weight: 1.0
     period: {min: 1, max: 10}
-    params: {}
+    params:
+      entropy_threshold_bits: 3.0  # central entropy below this = close plain obstacle
 
   # Segments the floor; confident when the camera points down at it.
   floor_detection:

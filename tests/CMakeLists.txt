@@ -33,11 +33,19 @@ target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<T
 add_subdirectory(plugins)
 
 # Host unit and end-to-end tests: link the host library.
+file(GLOB _real_plugin_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/plugins/*)
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(_src IN LISTS _unit_tests)
   monocle_add_test(${_src} monocle_core monocle_test_support)
   get_filename_component(_name ${_src} NAME_WE)
   add_dependencies(${_name} monocle monocle_test_plugins)
+  # End-to-end tests use the real agents from the default plugin folder.
+  foreach(_plugin_dir IN LISTS _real_plugin_dirs)
+    get_filename_component(_agent ${_plugin_dir} NAME)
+    if(TARGET monocle_agent_${_agent})
+      add_dependencies(${_name} monocle_agent_${_agent})
+    endif()
+  endforeach()
 endforeach()
 
 # Agent tests: tests/agents/<agent_id>/test_*.cpp link that agent's

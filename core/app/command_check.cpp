@@ -16,8 +16,8 @@ int check_command(const std::vector<std::string>& args) {
     ("help,h", "show this help")
     ("config,c", po::value<std::string>()->required(), "ontology YAML file")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
-    ("log-level", po::value<std::string>()->default_value("warn"),
-     "trace | debug | info | warn | error | off");
+    ("log-level", po::value<std::string>(),
+     "trace | debug | info | warn | error | off (default: the ontology's host.log_level)");
   // clang-format on
   po::variables_map values;
   if (!parse_options("check", args, description, values)) return kExitOk;
@@ -25,6 +25,7 @@ int check_command(const std::vector<std::string>& args) {
   HostSetupOptions options;
   options.config = values["config"].as<std::string>();
   if (values.count("plugin-path") > 0) options.plugin_path = values["plugin-path"].as<std::string>();
+  options.log_level_from_command_line = values.count("log-level") > 0;
   const PreparedHost host = prepare_host(options);
 
   std::cout << options.config.string() << ": ok; " << host.active_ids.size()

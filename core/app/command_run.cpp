@@ -43,8 +43,8 @@ int run_command(const std::vector<std::string>& args) {
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<uint64_t>(), "stop after this many frames")
-    ("log-level", po::value<std::string>()->default_value("info"),
-     "trace | debug | info | warn | error | off");
+    ("log-level", po::value<std::string>(),
+     "trace | debug | info | warn | error | off (default: the ontology's host.log_level)");
   // clang-format on
   po::variables_map values;
   if (!parse_options("run", args, description, values)) return kExitOk;
@@ -53,6 +53,7 @@ int run_command(const std::vector<std::string>& args) {
   options.setup.config = values["config"].as<std::string>();
   if (values.count("plugin-path") > 0) options.setup.plugin_path = values["plugin-path"].as<std::string>();
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
+  options.setup.log_level_from_command_line = values.count("log-level") > 0;
   options.source.source = values["source"].as<std::string>();
   if (values.count("imu") > 0) options.source.imu = values["imu"].as<std::string>();
   if (values.count("pitch") > 0) {

@@ -17,6 +17,9 @@ std::filesystem::path choose_plugin_folder(const HostSetupOptions& options, cons
 
 PreparedHost prepare_host(const HostSetupOptions& options) {
   Ontology ontology = load_ontology(options.config);
+  if (!options.log_level_from_command_line) {
+    spdlog::set_level(spdlog::level::from_str(ontology.host.log_level));
+  }
 
   std::vector<std::string> active;
   if (options.only.has_value()) {

@@ -59,6 +59,11 @@ constexpr std::array kParams{
                  "confidence reported when the scene gives flow nothing to work with"),
     double_param("confidence_ceiling", 0.95, 0.0, 1.0, "probability",
                  "confidence reported with ideal texture and tracking"),
+    double_param("floor_pitch_start_deg", 20.0, 0.0, 90.0, "deg",
+                 "downward camera pitch (when known) from which confidence starts to fall: "
+                 "looking at the floor, flow sees the floor pass by, not an obstacle ahead"),
+    double_param("floor_pitch_full_deg", 45.0, 0.0, 90.0, "deg",
+                 "downward camera pitch at which confidence reaches confidence_floor"),
 };
 
 const monocle_agent_descriptor kDescriptor{

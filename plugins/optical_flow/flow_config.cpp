@@ -37,6 +37,11 @@ FlowConfig read_flow_config(const sdk::Params& params) {
   config.confidence.full_support_points = params.integer("full_support_points");
   config.confidence.floor = params.number("confidence_floor");
   config.confidence.ceiling = params.number("confidence_ceiling");
+  config.confidence.floor_pitch_start_deg = params.number("floor_pitch_start_deg");
+  config.confidence.floor_pitch_full_deg = params.number("floor_pitch_full_deg");
+  if (config.confidence.floor_pitch_full_deg < config.confidence.floor_pitch_start_deg) {
+    throw std::invalid_argument("floor_pitch_full_deg must not be below floor_pitch_start_deg");
+  }
 
   if (config.confidence.floor > config.confidence.ceiling) {
     throw std::invalid_argument("confidence_floor must not exceed confidence_ceiling");

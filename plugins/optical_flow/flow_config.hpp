@@ -28,6 +28,11 @@ struct ConfidenceSettings {
   int full_support_points = 60;
   double floor = 0.1;
   double ceiling = 0.95;
+  // A camera known to look down at the floor sees the floor sliding past, not
+  // something ahead: flow's answer is moot there and confidence falls to the
+  // floor value between these downward pitches (the floor agent's scene).
+  double floor_pitch_start_deg = 20.0;
+  double floor_pitch_full_deg = 45.0;
 };
 
 struct FlowConfig {

@@ -41,14 +41,16 @@ double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv:
 
 float OpticalFlowAgent::evaluate_confidence(const monocle_frame& frame) {
   const double share = textured_share_of(frame, checked_gray(frame));
-  return static_cast<float>(
-      scene_confidence(texture_quality(share, config_.confidence), config_.confidence));
+  const double texture_q =
+      texture_quality(share, config_.confidence) * forward_view_quality(frame, config_.confidence);
+  return static_cast<float>(scene_confidence(texture_q, config_.confidence));
 }
 
 void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) {
   const cv::Mat gray = checked_gray(frame);
   const double share = textured_share_of(frame, gray);
-  const double texture_q = texture_quality(share, config_.confidence);
+  const double texture_q =
+      texture_quality(share, config_.confidence) * forward_view_quality(frame, config_.confidence);
   const double dt_s = frame.timestamp_s - reference_time_s_;
 
   const bool can_track = tracker_.has_reference() && dt_s > 0.0 && dt_s <= config_.max_gap_s;

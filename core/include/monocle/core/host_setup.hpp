@@ -18,6 +18,7 @@ struct HostSetupOptions {
   std::filesystem::path config;
   std::optional<std::filesystem::path> plugin_path;  // --plugin-path, replaces the ontology's
   std::optional<std::string> only;                   // --only ID: that agent alone
+  bool log_level_from_command_line = false;          // else host.log_level applies
 };
 
 struct PreparedHost {
