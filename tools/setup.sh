@@ -8,7 +8,7 @@ tools/install-deps.sh
 tools/build.sh
 mkdir -p out
 build/bin/monocle run --config config/ontology.yaml \
-  --source samples/mixed_tour/video.avi --imu samples/mixed_tour/imu.csv \
+  --source tests/data/sample/video.avi --imu tests/data/sample/imu.csv \
   --out out/sample-decisions.jsonl --summary out/sample-summary.json \
   --messages out/sample-messages.jsonl --log-level warn
 echo "decisions: $(pwd)/out/sample-decisions.jsonl (one JSON object per frame)"
