@@ -24,6 +24,7 @@ constexpr const char* kUsage =
     "  run      run the agents on a camera or video and write one decision per frame\n"
     "  check    validate an ontology and the plugins it needs, without opening a source\n"
     "  plugins  list the agent plugins found, with their parameters\n"
+    "  eval     score the system and each agent alone against labelled clips\n"
     "\n"
     "'monocle <command> --help' shows the command's options.\n";
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     if (command == "run") return monocle::app::run_command(args);
     if (command == "check") return monocle::app::check_command(args);
     if (command == "plugins") return monocle::app::plugins_command(args);
+    if (command == "eval") return monocle::app::eval_command(args);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return monocle::app::kExitOk;

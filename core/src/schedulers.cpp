@@ -1,5 +1,10 @@
 #include "monocle/core/schedulers.hpp"
 
+#include "monocle/core/adaptive_scheduler.hpp"
+#include "monocle/core/all_threads_scheduler.hpp"
+
+#include <cmath>
+
 namespace monocle {
 
 const char* to_string(ScheduleKind kind) noexcept {
@@ -10,12 +15,20 @@ const char* to_string(ScheduleKind kind) noexcept {
   return "unknown";
 }
 
-std::unique_ptr<Scheduler> make_scheduler(ScheduleKind /*kind*/,
+std::chrono::microseconds frame_budget_for(double fps) noexcept {
+  const double rate = (std::isfinite(fps) && fps > 0.0) ? fps : 30.0;
+  return std::chrono::microseconds(static_cast<int64_t>(std::llround(1e6 / rate)));
+}
+
+std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,
                                           const std::vector<std::unique_ptr<AgentInstance>>& agents,
-                                          const HostSettings& /*settings*/) {
-  // The adaptive and all-threads schedules arrive with the scheduler work;
-  // until then every schedule runs every agent on every frame, in order.
-  return make_sequential_scheduler(agents);
+                                          const HostSettings& settings,
+                                          const SchedulerOptions& options) {
+  switch (kind) {
+    case ScheduleKind::all_threads: return make_all_threads_scheduler(agents);
+    case ScheduleKind::adaptive: break;
+  }
+  return std::make_unique<AdaptiveScheduler>(agents, settings.threads, options);
 }
 
 }  // namespace monocle

@@ -109,7 +109,12 @@ RunSummary run_session(const RunOptions& options) {
     agents.push_back(std::make_unique<AgentInstance>(host.catalog.find(id), *settings, space,
                                                      host.ontology.host.quarantine_after));
   }
-  std::unique_ptr<Scheduler> scheduler = make_scheduler(schedule, agents, host.ontology.host);
+  SchedulerOptions scheduling;
+  scheduling.realtime = options.source.realtime || source->kind() == SourceKind::camera ||
+                        source->kind() == SourceKind::pipeline_or_url;
+  scheduling.frame_budget = frame_budget_for(source->nominal_fps());
+  std::unique_ptr<Scheduler> scheduler =
+      make_scheduler(schedule, agents, host.ontology.host, scheduling);
   Arbiter arbiter(host.ontology.host.hysteresis);
 
   RunSummary summary;

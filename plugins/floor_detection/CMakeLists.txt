@@ -1,6 +1,7 @@
 add_library(monocle_agent_floor_detection_impl STATIC
   descriptor.cpp
-  floor_appearance_model.cpp
+  cell_descriptors.cpp
+  floor_exemplar_model.cpp
   floor_detection_agent.cpp)
 target_include_directories(monocle_agent_floor_detection_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(monocle_agent_floor_detection_impl PRIVATE ${MONOCLE_WARNINGS})

@@ -19,28 +19,41 @@ constexpr std::array kParams{
                  "Width of the bottom-centre reference strip assumed to be floor, share of the frame."),
     double_param(keys::kReferenceHeight, 0.2, 0.05, 0.6, nullptr,
                  "Height of the bottom-centre reference strip assumed to be floor, share of the frame."),
-    int_param(keys::kGrayBins, 12, 4, 64, "bins",
-              "Bins of local mean gray level in the floor appearance histogram."),
-    int_param(keys::kTextureBins, 8, 2, 32, "bins",
-              "Bins of local gradient energy (texture) in the floor appearance histogram."),
     int_param(keys::kCellSize, 8, 2, 64, "px",
-              "Side of the square cells (working pixels) floor likelihood is averaged over."),
-    double_param(keys::kMatchThreshold, 0.08, 0.0, 1.0, nullptr,
-                 "Cell floor likelihood (share of the reference's most common appearance) below which a cell is not floor."),
+              "Side of the square cells (working pixels) the floor is described and judged in."),
+    int_param(keys::kGrayBins, 8, 4, 64, "bins",
+              "Bins of each cell's gray-level histogram (soft-binned)."),
+    int_param(keys::kGradientBins, 5, 2, 12, "bins",
+              "Octaves of each cell's gradient-strength histogram; the first bin holds flat pixels."),
+    double_param(keys::kFlatGradient, 1.0, 0.1, 16.0, "gray levels/px",
+                 "Gradient below which a working pixel counts as flat (above sensor noise after averaging)."),
+    double_param(keys::kShadingScale, 0.2, 0.0, 1.0, nullptr,
+                 "Sigma of the Gaussian that estimates shading (light falloff), share of the width; "
+                 "gray levels are divided by it before binning. 0 = off."),
+    monocle::sdk::bool_param(keys::kPooling, true,
+                 "Average each cell's histograms with its 3x3 neighbours, so patterns coarser than a cell "
+                 "(tile grout) describe every cell alike."),
+    double_param(keys::kNoveltyThreshold, 4.0, 0.5, 20.0, "robust z",
+                 "Cell novelty (distance to the nearest floor exemplar, in MADs of the reference "
+                 "cells' own novelty above their median) above which a cell is not floor."),
+    double_param(keys::kMinNoveltySpread, 0.1, 0.001, 2.0, "chi-square",
+                 "Least novelty scale: on a uniform floor the reference cells agree almost exactly "
+                 "and their MAD alone would make shading look novel."),
+    int_param(keys::kExemplarMemory, 0, 0, 30, "frames",
+              "Earlier frames whose reference cells (minus outliers) remain floor exemplars."),
     double_param(keys::kMinObstacleShare, 0.015, 0.0, 1.0, nullptr,
-                 "Smallest non-floor blob, as a share of the image, reported as an obstacle."),
-    double_param(keys::kModelMemory, 0.8, 0.0, 0.99, nullptr,
-                 "Weight of the floor model learnt on earlier frames against the current reference strip."),
+                 "Smallest non-floor blob, as a share of the cells, reported as an obstacle."),
 };
 
 constexpr monocle_agent_descriptor kDescriptor{
     sizeof(monocle_agent_descriptor),
     "floor_detection",
     "Floor detection",
-    "1.0.0",
+    "2.0.0",
     "Active when the camera looks down at the floor: learns the floor's appearance "
-    "(local gray level and texture) from a strip just ahead of the robot and reports "
-    "the largest blob that does not match it as an obstacle lying on the floor.",
+    "(per-cell gray-level and gradient-strength histograms) from a strip just ahead of the "
+    "robot and reports the blob of cells unlike any floor exemplar that lies most in the "
+    "robot's path as an obstacle lying on the floor.",
     kParams.data(),
     static_cast<uint32_t>(kParams.size())};
 

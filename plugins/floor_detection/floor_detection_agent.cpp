@@ -24,11 +24,16 @@ Settings Settings::from(const sdk::Params& params) {
                   params.integer(keys::kWorkingWidth),
                   params.number(keys::kReferenceWidth),
                   params.number(keys::kReferenceHeight),
-                  AppearanceModelSettings{params.integer(keys::kGrayBins),
-                                          params.integer(keys::kTextureBins),
-                                          params.integer(keys::kCellSize),
-                                          params.number(keys::kModelMemory)},
-                  params.number(keys::kMatchThreshold),
+                  DescriptorSettings{params.integer(keys::kCellSize),
+                                     params.integer(keys::kGrayBins),
+                                     params.integer(keys::kGradientBins),
+                                     params.number(keys::kFlatGradient),
+                                     params.number(keys::kShadingScale),
+                                     params.flag(keys::kPooling)},
+                  ExemplarModelSettings{params.integer(keys::kExemplarMemory),
+                                        params.number(keys::kMinNoveltySpread),
+                                        params.number(keys::kNoveltyThreshold)},
+                  params.number(keys::kNoveltyThreshold),
                   params.number(keys::kMinObstacleShare)};
 }
 
@@ -41,17 +46,42 @@ double floor_view_confidence(const Settings& settings, std::optional<double> dow
   return kMostSure * (1.0 - (1.0 - ramp) * (1.0 - ramp));
 }
 
+double path_weight(cv::Point2d centre, cv::Size grid) {
+  const double half_width = grid.width / 2.0;
+  const double lateral = std::min(1.0, std::fabs(centre.x - half_width) / half_width);
+  const double nearness = std::clamp(centre.y / grid.height, 0.0, 1.0);
+  return (1.0 - lateral * lateral) * (0.5 + 0.5 * nearness);
+}
+
 FloorDetectionAgent::FloorDetectionAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
       settings_(Settings::from(params)),
       working_(settings_.working_width, 0.0),
-      model_(settings_.model) {}
+      descriptors_(settings_.descriptors),
+      model_(settings_.exemplars) {}
 
-cv::Rect FloorDetectionAgent::reference_region(const cv::Size& size) const {
-  const int width = std::max(1, static_cast<int>(std::lround(size.width * settings_.reference_width_share)));
-  const int height =
-      std::max(1, static_cast<int>(std::lround(size.height * settings_.reference_height_share)));
-  return {(size.width - width) / 2, size.height - height, width, height};
+cv::Rect FloorDetectionAgent::reference_cells(const cv::Size& grid) const {
+  const int width = std::clamp(
+      static_cast<int>(std::lround(grid.width * settings_.reference_width_share)), 1, grid.width);
+  const int height = std::clamp(
+      static_cast<int>(std::lround(grid.height * settings_.reference_height_share)), 1, grid.height);
+  return {(grid.width - width) / 2, grid.height - height, width, height};
+}
+
+int FloorDetectionAgent::blob_in_the_way(int blobs) const {
+  int best = 0;
+  double best_score = 0.0;
+  for (int label = 1; label < blobs; ++label) {
+    const cv::Point2d centre(centroids_.at<double>(label, 0) + 0.5,
+                             centroids_.at<double>(label, 1) + 0.5);
+    const double score =
+        stats_.at<int>(label, cv::CC_STAT_AREA) * path_weight(centre, not_floor_.size());
+    if (score > best_score) {
+      best_score = score;
+      best = label;
+    }
+  }
+  return best;
 }
 
 float FloorDetectionAgent::evaluate_confidence(const monocle_frame& frame) {
@@ -67,62 +97,52 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
     return;
   }
   const cv::Mat& gray = working_.gray();
-  const cv::Rect reference = reference_region(gray.size());
-  model_.update(gray, reference);
+  descriptors_.compute(gray);
+  const cv::Size grid = descriptors_.grid();
+  reference_mask_.create(grid, CV_8UC1);
+  reference_mask_.setTo(0);
+  reference_mask_(reference_cells(grid)).setTo(255);
+  model_.update(descriptors_, reference_mask_);
 
-  // Cells that do not look like the floor, minus the reference strip (floor
-  // by assumption), cleaned of isolated cells.
-  const cv::Mat& likelihood = model_.cell_likelihood();
-  cv::compare(likelihood, settings_.match_threshold, not_floor_, cv::CMP_LT);
-  const int cell = model_.cell_size();
-  reference_cells_.create(likelihood.size(), CV_8UC1);
-  reference_cells_.setTo(0);
-  const cv::Rect reference_in_cells(reference.x / cell, reference.y / cell,
-                                    (reference.width + cell - 1) / cell,
-                                    (reference.height + cell - 1) / cell);
-  reference_cells_(reference_in_cells & cv::Rect(cv::Point(), likelihood.size())).setTo(255);
-  not_floor_.setTo(0, reference_cells_);
-  cv::morphologyEx(not_floor_, not_floor_, cv::MORPH_OPEN,
-                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2, 2)));
+  // Cells unlike every floor exemplar, minus the reference strip (floor by
+  // assumption).
+  cv::compare(model_.novelty_z(), settings_.novelty_threshold, not_floor_, cv::CMP_GT);
+  not_floor_.setTo(0, reference_mask_);
 
   const int blobs = cv::connectedComponentsWithStats(not_floor_, labels_, stats_, centroids_, 8,
                                                      CV_32S);
-  int largest = 0;
-  for (int label = 1; label < blobs; ++label) {
-    if (largest == 0 || stats_.at<int>(label, cv::CC_STAT_AREA) >
-                            stats_.at<int>(largest, cv::CC_STAT_AREA)) {
-      largest = label;
-    }
-  }
-  const int total_cells = likelihood.rows * likelihood.cols;
-  const int reference_count = cv::countNonZero(reference_cells_);
-  const int blob_cells = largest > 0 ? stats_.at<int>(largest, cv::CC_STAT_AREA) : 0;
+  const int chosen = blob_in_the_way(blobs);
+  const int total_cells = grid.area();
+  const int reference_count = cv::countNonZero(reference_mask_);
+  const int not_floor_count = cv::countNonZero(not_floor_);
+  const int blob_cells = chosen > 0 ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;
   const bool obstacle =
       blob_cells > 0 && blob_cells >= settings_.min_obstacle_share * total_cells;
   // How well the rest of the floor matches the model: a floor that looks
   // like its reference everywhere but in one blob is a trustworthy answer;
   // mismatches scattered all over mean the model does not describe it.
   const int other_cells = total_cells - reference_count - (obstacle ? blob_cells : 0);
-  const int other_mismatches = cv::countNonZero(not_floor_) - (obstacle ? blob_cells : 0);
+  const int other_mismatches = not_floor_count - (obstacle ? blob_cells : 0);
   const double consistency =
       other_cells > 0 ? 1.0 - static_cast<double>(other_mismatches) / other_cells : 1.0;
 
   result.set_obstacle(obstacle);
   result.set_confidence(static_cast<float>(view_confidence * (0.5 + 0.5 * consistency)));
   if (obstacle) {
-    // Grown by one cell on every side: the object's border cells mix object
-    // and floor, match the floor well enough and are left out of the blob.
-    const cv::Rect blob((stats_.at<int>(largest, cv::CC_STAT_LEFT) - 1) * cell,
-                        (stats_.at<int>(largest, cv::CC_STAT_TOP) - 1) * cell,
-                        (stats_.at<int>(largest, cv::CC_STAT_WIDTH) + 2) * cell,
-                        (stats_.at<int>(largest, cv::CC_STAT_HEIGHT) + 2) * cell);
+    const int cell = descriptors_.cell_size();
+    const cv::Rect blob(stats_.at<int>(chosen, cv::CC_STAT_LEFT) * cell,
+                        stats_.at<int>(chosen, cv::CC_STAT_TOP) * cell,
+                        stats_.at<int>(chosen, cv::CC_STAT_WIDTH) * cell,
+                        stats_.at<int>(chosen, cv::CC_STAT_HEIGHT) * cell);
     const cv::Rect box = working_.to_source(blob & cv::Rect(cv::Point(), gray.size()));
     result.set_region(box.x, box.y, box.width, box.height);
   }
   result.add_value("floor_view_confidence", view_confidence);
   result.add_value("floor_consistency", consistency);
+  result.add_value("reference_novelty_median", model_.reference_median());
+  result.add_value("reference_novelty_spread", model_.reference_spread());
   result.add_value("obstacle_cells", blob_cells);
-  result.add_value("not_floor_cells", cv::countNonZero(not_floor_));
+  result.add_value("not_floor_cells", not_floor_count);
   result.add_value("cells", total_cells);
 }
 

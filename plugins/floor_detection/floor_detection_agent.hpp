@@ -1,11 +1,13 @@
 // floor_detection: when the camera faces the floor, find what lies on it.
 // Confidence follows the camera's downward pitch (the paper's floor agent);
-// detection is appearance-based ground detection (floor_appearance_model.hpp).
+// detection is appearance-based ground detection against floor exemplars
+// (cell_descriptors.hpp, floor_exemplar_model.hpp).
 // Method, parameters and formulas: docs/agents-floor-detection.md.
 #ifndef MONOCLE_FLOOR_DETECTION_AGENT_HPP
 #define MONOCLE_FLOOR_DETECTION_AGENT_HPP
 
-#include "floor_appearance_model.hpp"
+#include "cell_descriptors.hpp"
+#include "floor_exemplar_model.hpp"
 
 #include <monocle/plugins/common/working_image.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
@@ -19,8 +21,9 @@ struct Settings {
   int working_width;
   double reference_width_share;
   double reference_height_share;
-  AppearanceModelSettings model;
-  double match_threshold;
+  DescriptorSettings descriptors;
+  ExemplarModelSettings exemplars;
+  double novelty_threshold;
   double min_obstacle_share;
 
   static Settings from(const sdk::Params& params);
@@ -31,6 +34,12 @@ struct Settings {
 [[nodiscard]] double floor_view_confidence(const Settings& settings,
                                            std::optional<double> downward_pitch_deg);
 
+// How much a blob centred at `centre` (cell coordinates) on a grid of
+// `grid` cells is in the robot's way: 1 at the bottom centre, falling off
+// sideways (quadratically, 0 at the image edge) and with distance (to one
+// half at the top edge).
+[[nodiscard]] double path_weight(cv::Point2d centre, cv::Size grid);
+
 class FloorDetectionAgent final : public sdk::Agent {
  public:
   FloorDetectionAgent(const sdk::Host& host, const sdk::Params& params);
@@ -39,14 +48,18 @@ class FloorDetectionAgent final : public sdk::Agent {
   void process(const monocle_frame& frame, sdk::Result& result) override;
 
  private:
-  [[nodiscard]] cv::Rect reference_region(const cv::Size& size) const;
+  // The reference strip in cells: whole cells of the bottom-centre strip.
+  [[nodiscard]] cv::Rect reference_cells(const cv::Size& grid) const;
+  // Label of the not-floor blob most in the robot's way, 0 if none.
+  [[nodiscard]] int blob_in_the_way(int blobs) const;
 
   sdk::Host host_;
   Settings settings_;
   plugins::common::WorkingImage working_;
-  FloorAppearanceModel model_;
-  cv::Mat not_floor_;     // per cell, 255 = does not look like the floor
-  cv::Mat reference_cells_;  // per cell, 255 = inside the reference strip
+  CellDescriptors descriptors_;
+  FloorExemplarModel model_;
+  cv::Mat reference_mask_;  // per cell, 255 = inside the reference strip
+  cv::Mat not_floor_;       // per cell, 255 = unlike every floor exemplar
   cv::Mat labels_, stats_, centroids_;
 };
 

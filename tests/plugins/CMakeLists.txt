@@ -39,3 +39,7 @@ add_custom_command(TARGET monocle_test_plugins POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${MONOCLE_TEST_PLUGIN_DIR}/garbage
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/garbage.txt
           ${MONOCLE_TEST_PLUGIN_DIR}/garbage/monocle_agent_garbage.so)
+
+# scheduling/: an agent with steerable confidence and speed that detects
+# being called from two threads at once, for the scheduler tests.
+monocle_test_plugin(monocle_agent_scheduling_probe scheduling scheduling_probe_agent.cpp)

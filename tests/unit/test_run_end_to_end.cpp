@@ -39,6 +39,7 @@ host:
 agents:
   test_good:
     weight: 1.0
+    period: {min: 1, max: 1}   # every frame, whatever its confidence
     params:
       dark_below: 100
       confidence: 0.6

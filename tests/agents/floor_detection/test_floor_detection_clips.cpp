@@ -21,8 +21,16 @@ namespace {
 using monocle::agents::floor_detection::FloorDetectionAgent;
 
 // The cube's box drawn by hand on a few frames (looked at, not computed).
-const std::map<int, cv::Rect> kCubeBoxes{
-    {0, cv::Rect(182, 75, 68, 70)}, {40, cv::Rect(145, 98, 83, 92)}, {79, cv::Rect(100, 68, 122, 124)}};
+const std::map<int, cv::Rect> kCubeBoxes{{0, cv::Rect(182, 75, 68, 70)},
+                                          {20, cv::Rect(178, 82, 68, 66)},
+                                          {40, cv::Rect(145, 98, 83, 92)},
+                                          {60, cv::Rect(115, 80, 107, 110)},
+                                          {79, cv::Rect(100, 68, 122, 124)}};
+
+// A region "lands on the cube" when its intersection over union with the
+// hand-drawn box reaches this: loose, since the boxes are drawn by eye and
+// the region is quantised to cells.
+constexpr double kMinCubeIou = 0.3;
 
 struct ClipFigures {
   int total = 0;
@@ -62,11 +70,13 @@ ClipFigures run_visp_clip(const std::filesystem::path& frames) {
       ++labelled;
       const cv::Rect region(result.region.x, result.region.y, result.region.width,
                             result.region.height);
-      const bool hit = result.has_region != 0 && (region & box->second).area() > 0;
+      const double iou = static_cast<double>((region & box->second).area()) /
+                         static_cast<double>((region | box->second).area());
+      const bool hit = result.has_region != 0 && iou >= kMinCubeIou;
       labelled_hits += hit ? 1 : 0;
-      std::printf("frame %d: region %d,%d %dx%d, cube %d,%d %dx%d, overlap %d\n", index, region.x,
+      std::printf("frame %d: region %d,%d %dx%d, cube %d,%d %dx%d, IoU %.2f\n", index, region.x,
                   region.y, region.width, region.height, box->second.x, box->second.y,
-                  box->second.width, box->second.height, (region & box->second).area());
+                  box->second.width, box->second.height, result.has_region != 0 ? iou : 0.0);
     }
   }
   std::printf("visp_cube_floor: %d frames, obstacle on %d (%.1f %%), mean confidence %.2f, "
@@ -88,8 +98,9 @@ TEST(FloorDetectionClips, VispCubeFloorIsAFloorView) {
   EXPECT_GT(figures.min_cheap_confidence, 0.4F);
 }
 
-// The target, not yet met (see docs/agents-floor-detection.md): the poster's
-// panels differ more from the reference strip than the cube does.
+// The target, not yet met (see docs/agents-floor-detection.md): with the
+// defaults that keep every generated floor clean, the cube is found on 57 %
+// of the frames, and on 3 of the 5 hand-labelled frames with IoU >= 0.3.
 TEST(FloorDetectionClips, DISABLED_VispCubeFloorObstacleOnMostFrames) {
   if (!std::filesystem::exists(visp_frames())) GTEST_SKIP() << "visp_cube_floor not available";
   const ClipFigures figures = run_visp_clip(visp_frames());

@@ -5,14 +5,29 @@
 #include "ontology.hpp"
 #include "scheduler.hpp"
 
+#include <chrono>
 #include <memory>
 #include <vector>
 
 namespace monocle {
 
+struct SchedulerOptions {
+  // Live sources and --realtime: latest frame wins. A busy agent skips
+  // frames instead of queueing them, and run_frame waits at most
+  // `frame_budget` for the agents it handed the frame to. Off (file
+  // replays): run_frame waits for every agent, so decisions are repeatable.
+  bool realtime = false;
+  std::chrono::microseconds frame_budget{33'333};
+};
+
+// The budget of one frame at `fps` (the source's nominal rate; 0 = unknown,
+// then 30 fps is assumed).
+[[nodiscard]] std::chrono::microseconds frame_budget_for(double fps) noexcept;
+
 std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,
                                           const std::vector<std::unique_ptr<AgentInstance>>& agents,
-                                          const HostSettings& settings);
+                                          const HostSettings& settings,
+                                          const SchedulerOptions& options = {});
 
 const char* to_string(ScheduleKind kind) noexcept;
 

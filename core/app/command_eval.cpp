@@ -1,0 +1,58 @@
+// `monocle eval`: the system against each agent alone and the all-threads
+// baseline, on the clips of a manifest, scored against their labels.
+#include "commands.hpp"
+#include "options.hpp"
+
+#include <monocle/core/eval_report.hpp>
+#include <monocle/core/eval_runner.hpp>
+
+#include <boost/algorithm/string/split.hpp>
+#include <boost/algorithm/string/classification.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+
+namespace monocle::app {
+
+namespace po = boost::program_options;
+
+int eval_command(const std::vector<std::string>& args) {
+  po::options_description description("monocle eval");
+  // clang-format off
+  description.add_options()
+    ("help,h", "show this help")
+    ("manifest,m", po::value<std::string>()->required(), "YAML list of clips (eval/*.yaml)")
+    ("out,o", po::value<std::string>()->required(), "folder for report.json, report.md, decisions, pictures")
+    ("config,c", po::value<std::string>()->default_value("config/ontology.yaml"),
+     "ontology YAML file (default: the repository's, run from its root)")
+    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
+     "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>")
+    ("no-pictures", "skip the confidence plots and contact sheets")
+    ("log-level", po::value<std::string>()->default_value("warn"),
+     "trace | debug | info | warn | error | off");
+  // clang-format on
+  po::variables_map values;
+  if (!parse_options("eval", args, description, values)) return kExitOk;
+
+  EvalOptions options;
+  options.manifest = values["manifest"].as<std::string>();
+  options.out_dir = values["out"].as<std::string>();
+  options.config = values["config"].as<std::string>();
+  if (values.count("plugin-path") > 0) options.plugin_path = values["plugin-path"].as<std::string>();
+  options.modes.clear();
+  boost::split(options.modes, values["modes"].as<std::string>(), boost::is_any_of(","), boost::token_compress_on);
+  std::erase(options.modes, std::string());
+  options.pictures = values.count("no-pictures") == 0;
+
+  const EvalReport report = run_evaluation(options);
+  const OverallSummary overall = summarize(report);
+  for (const ModeTally& tally : overall.modes) {
+    std::fprintf(stderr, "%-28s scenarios detected %d / %d, %.2f CPU ms/frame\n", tally.mode.c_str(), tally.detected,
+                 tally.scored, tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0);
+  }
+  std::fprintf(stderr, "report: %s\n", (options.out_dir / "report.md").string().c_str());
+  return kExitOk;
+}
+
+}  // namespace monocle::app

@@ -1,0 +1,119 @@
+#include "cell_descriptors.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace monocle::agents::floor_detection {
+
+namespace {
+
+// A 3x3 Sobel answers 8 for a ramp of one gray level per pixel.
+constexpr float kSobelGain = 8.0F;
+
+// Octave of a gradient magnitude above the flat level: bin 0 = flat, bin k
+// = [flat * 2^(k-1), flat * 2^k), the last bin open-ended. Octaves because
+// texture strength spans orders of magnitude (sensor noise to ink edges).
+int gradient_octave(float magnitude, float flat, int bins) noexcept {
+  if (magnitude < flat) return 0;
+  const int octave = 1 + static_cast<int>(std::log2(magnitude / flat));
+  return std::min(bins - 1, octave);
+}
+
+}  // namespace
+
+CellDescriptors::CellDescriptors(const DescriptorSettings& settings) : settings_(settings) {}
+
+void CellDescriptors::compute(const cv::Mat& gray) {
+  const int cell = settings_.cell_size;
+  grid_ = cv::Size(std::max(1, gray.cols / cell), std::max(1, gray.rows / cell));
+  cv::Sobel(gray, dx_, CV_32F, 1, 0);
+  cv::Sobel(gray, dy_, CV_32F, 0, 1);
+  cv::magnitude(dx_, dy_, magnitude_);
+
+  const int gray_bins = settings_.gray_bins;
+  const int gradient_bins = settings_.gradient_bins;
+  descriptors_.create(grid_.area(), length(), CV_32F);
+  descriptors_.setTo(0.0F);
+  const float flat = static_cast<float>(settings_.flat_gradient) * kSobelGain;
+  const float pixel_weight = 1.0F / static_cast<float>(cell * cell);
+  const float bins_per_level = static_cast<float>(gray_bins) / 256.0F;
+  // Shading (light falloff, vignetting) is removed before binning: gray is
+  // divided by its large-scale blur, so the far, dimmer floor bins like the
+  // near floor, while anything darker or brighter than its surroundings at
+  // the scale of an object keeps its difference.
+  const cv::Mat* levels = &gray;
+  if (settings_.shading_sigma > 0.0) {
+    // Blurred at cell resolution and interpolated back: shading varies
+    // slowly, and a full-resolution Gaussian this wide would cost ~100x more.
+    cv::resize(gray, coarse_, grid_, 0.0, 0.0, cv::INTER_AREA);
+    const double sigma = settings_.shading_sigma * grid_.width;
+    cv::GaussianBlur(coarse_, coarse_, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+    cv::resize(coarse_, shading_, gray.size(), 0.0, 0.0, cv::INTER_LINEAR);
+    const double overall = cv::mean(gray)[0];
+    cv::divide(gray, shading_, normalised_, overall, CV_8U);
+    levels = &normalised_;
+  }
+  const int rows = std::min(gray.rows, grid_.height * cell);
+  const int cols = std::min(gray.cols, grid_.width * cell);
+  for (int y = 0; y < rows; ++y) {
+    const auto* level = levels->ptr<uint8_t>(y);
+    const auto* strength = magnitude_.ptr<float>(y);
+    const int cell_row = y / cell;
+    for (int x = 0; x < cols; ++x) {
+      float* descriptor = descriptors_.ptr<float>(cell_row * grid_.width + x / cell);
+      // Gray level soft-binned between the two nearest bin centres: a slight
+      // shading change moves weight between bins gradually instead of
+      // flipping a whole cell into the next bin.
+      // Gray level soft-binned between the two nearest bin centres: a slight
+      // shading change moves weight between bins gradually instead of
+      // flipping a whole cell into the next bin.
+      const float position = (static_cast<float>(level[x]) + 0.5F) * bins_per_level - 0.5F;
+      const int lower = static_cast<int>(std::floor(position));
+      const float upper_share = position - static_cast<float>(lower);
+      descriptor[std::clamp(lower, 0, gray_bins - 1)] += (1.0F - upper_share) * pixel_weight;
+      descriptor[std::clamp(lower + 1, 0, gray_bins - 1)] += upper_share * pixel_weight;
+      descriptor[gray_bins + gradient_octave(strength[x], flat, gradient_bins)] += pixel_weight;
+    }
+  }
+  if (settings_.pooling) pool_neighbours();
+}
+
+void CellDescriptors::pool_neighbours() {
+  // Each cell's histograms averaged with its 8 neighbours (3x3, clipped at
+  // the border): a pattern coarser than one cell (tile grout, poster ink
+  // strokes) then gives every cell the same mix, wherever the cell grid
+  // happens to cut it, while an object a few cells wide keeps its own.
+  descriptors_.copyTo(pooled_);
+  for (int cy = 0; cy < grid_.height; ++cy) {
+    for (int cx = 0; cx < grid_.width; ++cx) {
+      float* out = pooled_.ptr<float>(cy * grid_.width + cx);
+      std::fill(out, out + descriptors_.cols, 0.0F);
+      int count = 0;
+      for (int ny = std::max(0, cy - 1); ny <= std::min(grid_.height - 1, cy + 1); ++ny) {
+        for (int nx = std::max(0, cx - 1); nx <= std::min(grid_.width - 1, cx + 1); ++nx) {
+          const float* in = descriptors_.ptr<float>(ny * grid_.width + nx);
+          for (int i = 0; i < descriptors_.cols; ++i) out[i] += in[i];
+          ++count;
+        }
+      }
+      for (int i = 0; i < descriptors_.cols; ++i) out[i] /= static_cast<float>(count);
+    }
+  }
+  std::swap(descriptors_, pooled_);
+}
+
+float chi_square_distance(const float* a, const float* b, int length) noexcept {
+  float sum = 0.0F;
+  for (int i = 0; i < length; ++i) {
+    const float total = a[i] + b[i];
+    if (total > 0.0F) {
+      const float difference = a[i] - b[i];
+      sum += difference * difference / total;
+    }
+  }
+  return sum;
+}
+
+}  // namespace monocle::agents::floor_detection

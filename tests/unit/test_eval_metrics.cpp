@@ -1,0 +1,98 @@
+// The evaluation's arithmetic: confusion counts, ratios, the paper's
+// per-scenario success, TTC error and the improvement formula.
+#include <monocle/core/eval_metrics.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using monocle::FrameLabel;
+using monocle::FrameOutcome;
+using monocle::score_clip;
+
+std::vector<FrameLabel> labels_of(const std::vector<int>& values) {
+  std::vector<FrameLabel> labels;
+  for (const int v : values) {
+    FrameLabel label;
+    if (v >= 0) label.obstacle = v == 1;
+    labels.push_back(label);
+  }
+  return labels;
+}
+
+std::vector<FrameOutcome> outcomes_of(const std::vector<bool>& values) {
+  std::vector<FrameOutcome> outcomes;
+  for (const bool v : values) outcomes.push_back(FrameOutcome{v, std::nullopt});
+  return outcomes;
+}
+
+TEST(EvalMetrics, CountsAndRatios) {
+  // truth 1 1 1 1 0 0 0 0 -, answers 1 1 1 0 1 0 0 0 1
+  const auto m = score_clip(labels_of({1, 1, 1, 1, 0, 0, 0, 0, -1}),
+                            outcomes_of({true, true, true, false, true, false, false, false, true}));
+  EXPECT_EQ(m.true_positives, 3U);
+  EXPECT_EQ(m.false_negatives, 1U);
+  EXPECT_EQ(m.false_positives, 1U);
+  EXPECT_EQ(m.true_negatives, 3U);
+  EXPECT_EQ(m.unlabelled, 1U);
+  EXPECT_DOUBLE_EQ(*m.precision, 0.75);
+  EXPECT_DOUBLE_EQ(*m.recall, 0.75);
+  EXPECT_DOUBLE_EQ(*m.f1, 0.75);
+  EXPECT_DOUBLE_EQ(*m.false_alarm_rate, 0.25);
+  EXPECT_FALSE(*m.detected);  // 0.25 false alarms > 0.2
+}
+
+TEST(EvalMetrics, DetectedNeedsHalfThePositivesAndFewFalseAlarms) {
+  EXPECT_TRUE(*score_clip(labels_of({1, 1, 0, 0, 0, 0, 0}), outcomes_of({true, false, false, false, false, false, true}))
+                   .detected);  // recall 0.5, false alarms 0.2
+  EXPECT_FALSE(*score_clip(labels_of({1, 1, 1, 0}), outcomes_of({true, false, false, false})).detected);
+}
+
+TEST(EvalMetrics, AllNegativeClipIsDetectedWhenQuiet) {
+  const auto quiet = score_clip(labels_of({0, 0, 0, 0, 0}), outcomes_of({false, false, false, false, true}));
+  EXPECT_TRUE(*quiet.detected);
+  EXPECT_FALSE(quiet.recall.has_value());
+  EXPECT_FALSE(quiet.f1.has_value());
+  const auto noisy = score_clip(labels_of({0, 0, 0, 0, 0}), outcomes_of({false, false, false, true, true}));
+  EXPECT_FALSE(*noisy.detected);
+  EXPECT_DOUBLE_EQ(*noisy.precision, 0.0);
+}
+
+TEST(EvalMetrics, UnlabelledClipHasNoVerdict) {
+  const auto m = score_clip(labels_of({-1, -1}), outcomes_of({true, false}));
+  EXPECT_FALSE(m.detected.has_value());
+  EXPECT_EQ(m.unlabelled, 2U);
+  // Frames past the end of the labels are unlabelled too.
+  EXPECT_EQ(score_clip({}, outcomes_of({true})).unlabelled, 1U);
+}
+
+TEST(EvalMetrics, NothingReportedOnPositivesIsF1Zero) {
+  const auto m = score_clip(labels_of({1, 1}), outcomes_of({false, false}));
+  EXPECT_FALSE(m.precision.has_value());
+  EXPECT_DOUBLE_EQ(*m.recall, 0.0);
+  EXPECT_DOUBLE_EQ(*m.f1, 0.0);
+}
+
+TEST(EvalMetrics, TtcErrorIsTheMedianRelativeErrorOnFiniteLabels) {
+  std::vector<FrameLabel> labels(4);
+  labels[0].ttc_s = 2.0;
+  labels[1].ttc_s = 4.0;
+  labels[2].ttc_s = std::numeric_limits<double>::infinity();  // not approaching: not scored
+  labels[3].ttc_s = 1.0;
+  const std::vector<FrameOutcome> outcomes{{true, 3.0}, {true, 4.4}, {true, 5.0}, {true, 1.2}};
+  const auto m = score_clip(labels, outcomes);
+  EXPECT_EQ(m.ttc_frames, 3U);
+  EXPECT_NEAR(*m.ttc_median_relative_error, 0.2, 1e-12);  // median of 0.5, 0.1, 0.2
+}
+
+TEST(EvalMetrics, ImprovementIsRelativeToTheBaseline) {
+  // The paper's 66.6 %: 5 scenarios against 3.
+  EXPECT_NEAR(*monocle::relative_improvement(5, 3), 2.0 / 3.0, 1e-12);
+  EXPECT_FALSE(monocle::relative_improvement(2, 0).has_value());
+  EXPECT_DOUBLE_EQ(monocle::median({3.0, 1.0, 2.0, 10.0}), 2.5);
+}
+
+}  // namespace
