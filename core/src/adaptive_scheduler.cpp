@@ -80,6 +80,24 @@ struct Lane {
   int in_flight = 0;                        // [State::mutex] frames handed over, not finished
 };
 
+// True when the host told `agent` that its result was the one taken.
+bool leads(const AgentInstance& agent, std::span<const Message* const> messages) noexcept {
+  return std::any_of(messages.begin(), messages.end(), [&](const Message* message) {
+    return message->sender == "host" && message->concept_name == kLeaderConcept &&
+           message->receiver == agent.id();
+  });
+}
+
+// True when the agent's scene judgement now beats the score of the last
+// decision: it may win this frame, so its answer must be fresh, not carried.
+bool challenges(const AgentInstance& agent, float confidence,
+                std::span<const Message* const> messages) noexcept {
+  return std::any_of(messages.begin(), messages.end(), [&](const Message* message) {
+    return message->sender == "host" && message->concept_name == kDecisionConcept &&
+           static_cast<double>(confidence) * agent.weight() >= message->value;
+  });
+}
+
 // One agent's part of one frame, on its strand.
 void run_step(Lane& lane, const monocle_frame& frame,
               std::span<const Message* const> messages) noexcept {
@@ -87,9 +105,17 @@ void run_step(Lane& lane, const monocle_frame& frame,
     AgentFrameReport& report = lane.work;
     if (begin_agent_frame(lane.agent, report)) {
       deliver_messages(lane.agent, messages);
-      if (check_confidence(lane.agent, frame, report) && lane.rate.observe(report.gate_confidence)) {
-        run_estimation(lane.agent, frame, report);
-        lane.rate.ran();
+      if (check_confidence(lane.agent, frame, report)) {
+        // The agent whose answer the host took last frame, and any agent
+        // whose judgement of the scene could now beat it, keep their answer
+        // fresh: a carried result is fine for an agent nobody listens to,
+        // not for one the decision may rest on.
+        const bool due = lane.rate.observe(report.gate_confidence);
+        if (due || leads(lane.agent, messages) ||
+            challenges(lane.agent, report.gate_confidence, messages)) {
+          run_estimation(lane.agent, frame, report);
+          lane.rate.ran();
+        }
       }
     }
     report.period = lane.rate.period();

@@ -65,7 +65,11 @@ void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
     }
   }
   const Decision& decision = record.decision;
-  space.post(Message{"host", "", MONOCLE_INFORM, "decision",
+  if (decision.agent.has_value()) {
+    space.post(Message{"host", *decision.agent, MONOCLE_INFORM, kLeaderConcept,
+                       "your result was taken", decision.score, record.frame});
+  }
+  space.post(Message{"host", "", MONOCLE_INFORM, kDecisionConcept,
                      fmt::format("obstacle={} agent={} runner_up={}{}", decision.obstacle,
                                  decision.agent.value_or("none"), decision.runner_up.value_or("none"),
                                  decision.held_by_hysteresis ? " (held)" : ""),

@@ -31,6 +31,14 @@ struct Message {
 
 const char* performative_name(monocle_performative performative) noexcept;
 
+// The host's message to the agent whose result a decision took ("you lead"),
+// posted after every frame; the adaptive scheduler keeps the leader's
+// estimation fresh on the next frame.
+inline constexpr const char* kLeaderConcept = "leader";
+// The host's broadcast of each frame's decision; its value is the winning
+// confidence x weight.
+inline constexpr const char* kDecisionConcept = "decision";
+
 // Something that watches every message: the live terminal view, a recorder.
 class MessageSink {
  public:

@@ -1,0 +1,76 @@
+// The decision must not rest on a stale answer: the agent the host chose last
+// frame, and any agent whose scene judgement could now beat that choice, run
+// their full estimation this frame whatever their execution rate says.
+#include <monocle/core/agent_instance.hpp>
+#include <monocle/core/plugin_library.hpp>
+#include <monocle/core/schedulers.hpp>
+
+#include "test_frame.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+namespace {
+
+std::unique_ptr<monocle::AgentInstance> make_agent(monocle::MessageSpace& space, const std::string& id,
+                                                   double confidence) {
+  const auto plugin = monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) /
+                                                   "good" / "monocle_agent_test_good.so");
+  monocle::AgentSettings settings;
+  settings.id = id;
+  settings.min_period = 1;
+  settings.max_period = 10;
+  for (const monocle::ParamSpec& spec : plugin->schema().params) {
+    monocle::ParamValue value{spec.key, spec.type, spec.default_number, spec.default_text, true};
+    if (spec.key == "confidence") value.number = confidence;
+    if (spec.key == "post_messages") value.number = 0.0;
+    settings.params.push_back(value);
+  }
+  return std::make_unique<monocle::AgentInstance>(plugin, settings, space, 3);
+}
+
+monocle::Message from_host(const std::string& receiver, const char* concept_name, double value) {
+  return monocle::Message{"host", receiver, MONOCLE_INFORM, concept_name, "", value, 0};
+}
+
+// Counts the low-confidence agent's estimations over 30 frames with `inbox`
+// delivered on every frame.
+int unsure_agent_runs(const std::vector<monocle::Message>& inbox) {
+  monocle::MessageSpace space;
+  std::vector<std::unique_ptr<monocle::AgentInstance>> agents;
+  agents.push_back(make_agent(space, "sure", 0.9));
+  agents.push_back(make_agent(space, "unsure", 0.2));
+  const auto scheduler = monocle::make_scheduler(monocle::ScheduleKind::adaptive, agents, {});
+  const cv::Mat image(48, 64, CV_8UC1, cv::Scalar(90));
+  std::vector<monocle::AgentFrameReport> reports;
+  int runs = 0;
+  for (int i = 0; i < 30; ++i) {
+    const monocle::test::TestFrame frame(image, static_cast<uint64_t>(i), i / 30.0);
+    scheduler->run_frame(frame.frame(), inbox, reports);
+    runs += reports[1].ran ? 1 : 0;
+  }
+  return runs;
+}
+
+TEST(SchedulerFreshness, AnUnsuitedAgentRunsRarelyWhenNobodyListensToIt) {
+  // The decision's score (0.9) is beyond what the unsure agent (0.2) can reach.
+  const int runs = unsure_agent_runs({from_host("", monocle::kDecisionConcept, 0.9),
+                                      from_host("sure", monocle::kLeaderConcept, 0.9)});
+  EXPECT_LE(runs, 5);
+}
+
+TEST(SchedulerFreshness, TheLeaderRunsEveryFrame) {
+  const int runs = unsure_agent_runs({from_host("", monocle::kDecisionConcept, 0.2),
+                                      from_host("unsure", monocle::kLeaderConcept, 0.2)});
+  EXPECT_EQ(runs, 30);
+}
+
+TEST(SchedulerFreshness, AChallengerThatCouldWinRunsEveryFrame) {
+  // The last decision scored 0.15: the unsure agent's 0.2 would beat it.
+  const int runs = unsure_agent_runs({from_host("", monocle::kDecisionConcept, 0.15),
+                                      from_host("sure", monocle::kLeaderConcept, 0.15)});
+  EXPECT_EQ(runs, 30);
+}
+
+}  // namespace
