@@ -8,6 +8,8 @@
 #include "monocle/core/scheduler.hpp"
 #include "monocle/core/schedulers.hpp"
 
+#include <monocle/sdk/opencv.hpp>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -19,23 +21,13 @@
 namespace monocle {
 namespace {
 
-monocle_image_view view_of(const cv::Mat& image) {
-  monocle_image_view view{};
-  view.data = image.data;
-  view.width = image.cols;
-  view.height = image.rows;
-  view.stride_bytes = static_cast<int32_t>(image.step[0]);
-  view.format = image.channels() == 3 ? MONOCLE_PIXEL_BGR8 : MONOCLE_PIXEL_GRAY8;
-  return view;
-}
-
 monocle_frame to_abi(const CapturedFrame& captured) {
   monocle_frame frame{};
   frame.struct_size = sizeof(frame);
   frame.sequence = captured.sequence;
   frame.timestamp_s = captured.timestamp_s;
-  frame.image = view_of(captured.image);
-  frame.gray = view_of(captured.gray);
+  frame.image = sdk::image_view_of(captured.image);
+  frame.gray = sdk::image_view_of(captured.gray);
   frame.orientation_known = captured.orientation.has_value() ? 1 : 0;
   if (captured.orientation.has_value()) {
     frame.pitch_deg = captured.orientation->pitch_deg;

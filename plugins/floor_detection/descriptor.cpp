@@ -43,17 +43,28 @@ constexpr std::array kParams{
               "Earlier frames whose reference cells (minus outliers) remain floor exemplars."),
     double_param(keys::kMinObstacleShare, 0.015, 0.0, 1.0, nullptr,
                  "Smallest non-floor blob, as a share of the cells, reported as an obstacle."),
+    double_param(keys::kCameraHeight, 0.8, 0.05, 10.0, "m",
+                 "Height of the camera above the floor, for the flat-floor distance of a blob's "
+                 "nearest (lowest) image row."),
+    double_param(keys::kVerticalFov, 46.83, 10.0, 170.0, "deg",
+                 "Vertical field of view of the (pinhole) camera; the default is that of the "
+                 "scene generator's 320x240, 60 deg horizontal camera."),
+    double_param(keys::kDangerDistance, 1.5, 0.0, 100.0, "m",
+                 "Distance along the floor below which a blob's nearest point makes it an obstacle; "
+                 "farther blobs are reported as region and distance only. 0 turns the gate off "
+                 "(every blob is an obstacle, whatever its distance); so does a very large value."),
 };
 
 constexpr monocle_agent_descriptor kDescriptor{
     sizeof(monocle_agent_descriptor),
     "floor_detection",
     "Floor detection",
-    "2.0.0",
+    "2.1.0",
     "Active when the camera looks down at the floor: learns the floor's appearance "
     "(per-cell gray-level and gradient-strength histograms) from a strip just ahead of the "
     "robot and reports the blob of cells unlike any floor exemplar that lies most in the "
-    "robot's path as an obstacle lying on the floor.",
+    "robot's path as an obstacle lying on the floor when its nearest point, by flat-floor "
+    "geometry from the pitch, camera height and field of view, is within the danger distance.",
     kParams.data(),
     static_cast<uint32_t>(kParams.size())};
 

@@ -19,6 +19,9 @@ inline constexpr const char* kNoveltyThreshold = "novelty_threshold";
 inline constexpr const char* kMinNoveltySpread = "min_novelty_spread";
 inline constexpr const char* kExemplarMemory = "exemplar_memory_frames";
 inline constexpr const char* kMinObstacleShare = "min_obstacle_share";
+inline constexpr const char* kCameraHeight = "camera_height_m";
+inline constexpr const char* kVerticalFov = "vertical_fov_deg";
+inline constexpr const char* kDangerDistance = "danger_distance_m";
 }  // namespace monocle::agents::floor_detection::keys
 
 const monocle_agent_descriptor& floor_detection_descriptor();

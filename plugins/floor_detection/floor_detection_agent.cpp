@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace monocle::agents::floor_detection {
 
@@ -34,7 +36,10 @@ Settings Settings::from(const sdk::Params& params) {
                                         params.number(keys::kMinNoveltySpread),
                                         params.number(keys::kNoveltyThreshold)},
                   params.number(keys::kNoveltyThreshold),
-                  params.number(keys::kMinObstacleShare)};
+                  params.number(keys::kMinObstacleShare),
+                  params.number(keys::kCameraHeight),
+                  params.number(keys::kVerticalFov),
+                  params.number(keys::kDangerDistance)};
 }
 
 double floor_view_confidence(const Settings& settings, std::optional<double> downward_pitch_deg) {
@@ -53,6 +58,19 @@ double path_weight(cv::Point2d centre, cv::Size grid) {
   return (1.0 - lateral * lateral) * (0.5 + 0.5 * nearness);
 }
 
+double floor_distance_m(double row, double image_height, double downward_pitch_deg,
+                        double camera_height_m, double vertical_fov_deg) {
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  const double focal = 0.5 * image_height / std::tan(0.5 * vertical_fov_deg * kDegree);
+  // Angle of the ray below the horizon: the pitch plus the row's offset
+  // below the optical axis.
+  const double below_horizon =
+      downward_pitch_deg * kDegree + std::atan((row - 0.5 * image_height) / focal);
+  if (below_horizon <= 0.0) return std::numeric_limits<double>::infinity();
+  if (below_horizon >= 0.5 * std::numbers::pi) return 0.0;
+  return camera_height_m / std::tan(below_horizon);
+}
+
 FloorDetectionAgent::FloorDetectionAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
       settings_(Settings::from(params)),
@@ -68,14 +86,16 @@ cv::Rect FloorDetectionAgent::reference_cells(const cv::Size& grid) const {
   return {(grid.width - width) / 2, grid.height - height, width, height};
 }
 
-int FloorDetectionAgent::blob_in_the_way(int blobs) const {
+int FloorDetectionAgent::blob_in_the_way(int blobs, int min_cells, bool near_only) const {
   int best = 0;
   double best_score = 0.0;
   for (int label = 1; label < blobs; ++label) {
+    const int area = stats_.at<int>(label, cv::CC_STAT_AREA);
+    if (area < min_cells) continue;
+    if (near_only && !is_near(distances_[static_cast<size_t>(label)])) continue;
     const cv::Point2d centre(centroids_.at<double>(label, 0) + 0.5,
                              centroids_.at<double>(label, 1) + 0.5);
-    const double score =
-        stats_.at<int>(label, cv::CC_STAT_AREA) * path_weight(centre, not_floor_.size());
+    const double score = area * path_weight(centre, not_floor_.size());
     if (score > best_score) {
       best_score = score;
       best = label;
@@ -84,14 +104,31 @@ int FloorDetectionAgent::blob_in_the_way(int blobs) const {
   return best;
 }
 
+double FloorDetectionAgent::blob_distance_m(int label,
+                                            std::optional<double> downward_pitch_deg) const {
+  if (!downward_pitch_deg.has_value()) return std::numeric_limits<double>::infinity();
+  const int cell = descriptors_.cell_size();
+  const int rows = working_.gray().rows;
+  // The blob's lowest row: the bottom edge of its lowest cells, the part of
+  // it nearest the robot (on a flat floor, lower in the image = nearer).
+  const int bottom = std::min(rows, (stats_.at<int>(label, cv::CC_STAT_TOP) +
+                                     stats_.at<int>(label, cv::CC_STAT_HEIGHT)) * cell);
+  return floor_distance_m(bottom, rows, *downward_pitch_deg, settings_.camera_height_m,
+                          settings_.vertical_fov_deg);
+}
+
+bool FloorDetectionAgent::is_near(double distance_m) const noexcept {
+  return settings_.danger_distance_m <= 0.0 || distance_m < settings_.danger_distance_m;
+}
+
 float FloorDetectionAgent::evaluate_confidence(const monocle_frame& frame) {
   return static_cast<float>(
       floor_view_confidence(settings_, plugins::common::downward_pitch_deg(frame)));
 }
 
 void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& result) {
-  const double view_confidence =
-      floor_view_confidence(settings_, plugins::common::downward_pitch_deg(frame));
+  const std::optional<double> down = plugins::common::downward_pitch_deg(frame);
+  const double view_confidence = floor_view_confidence(settings_, down);
   if (!working_.update(frame)) {
     result.set_confidence(0.0F);
     return;
@@ -111,24 +148,38 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
 
   const int blobs = cv::connectedComponentsWithStats(not_floor_, labels_, stats_, centroids_, 8,
                                                      CV_32S);
-  const int chosen = blob_in_the_way(blobs);
+  distances_.assign(static_cast<size_t>(std::max(blobs, 1)),
+                    std::numeric_limits<double>::infinity());
+  for (int label = 1; label < blobs; ++label) {
+    distances_[static_cast<size_t>(label)] = blob_distance_m(label, down);
+  }
   const int total_cells = grid.area();
+  // Blobs too small to count are never chosen.
+  const int min_cells = std::max(
+      1, static_cast<int>(std::ceil(settings_.min_obstacle_share * total_cells - 1e-9)));
+  // The blob most in the way among the near ones; if none is near, the one
+  // most in the way at all, reported (region, distance) but not an obstacle.
+  int chosen = blob_in_the_way(blobs, min_cells, true);
+  const bool obstacle = chosen > 0;
+  if (!obstacle) chosen = blob_in_the_way(blobs, min_cells, false);
+  const bool detected = chosen > 0;
   const int reference_count = cv::countNonZero(reference_mask_);
   const int not_floor_count = cv::countNonZero(not_floor_);
-  const int blob_cells = chosen > 0 ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;
-  const bool obstacle =
-      blob_cells > 0 && blob_cells >= settings_.min_obstacle_share * total_cells;
+  const int blob_cells = detected ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;
+  const double distance = detected ? distances_[static_cast<size_t>(chosen)]
+                                   : std::numeric_limits<double>::infinity();
   // How well the rest of the floor matches the model: a floor that looks
   // like its reference everywhere but in one blob is a trustworthy answer;
-  // mismatches scattered all over mean the model does not describe it.
-  const int other_cells = total_cells - reference_count - (obstacle ? blob_cells : 0);
-  const int other_mismatches = not_floor_count - (obstacle ? blob_cells : 0);
+  // mismatches scattered all over mean the model does not describe it. A
+  // far blob is explained as much as a near one.
+  const int other_cells = total_cells - reference_count - blob_cells;
+  const int other_mismatches = not_floor_count - blob_cells;
   const double consistency =
       other_cells > 0 ? 1.0 - static_cast<double>(other_mismatches) / other_cells : 1.0;
 
   result.set_obstacle(obstacle);
   result.set_confidence(static_cast<float>(view_confidence * (0.5 + 0.5 * consistency)));
-  if (obstacle) {
+  if (detected) {
     const int cell = descriptors_.cell_size();
     const cv::Rect blob(stats_.at<int>(chosen, cv::CC_STAT_LEFT) * cell,
                         stats_.at<int>(chosen, cv::CC_STAT_TOP) * cell,
@@ -142,6 +193,8 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
   result.add_value("reference_novelty_median", model_.reference_median());
   result.add_value("reference_novelty_spread", model_.reference_spread());
   result.add_value("obstacle_cells", blob_cells);
+  // Only with a blob; -1 when its nearest row is at or above the horizon.
+  if (detected) result.add_value("distance_m", std::isfinite(distance) ? distance : -1.0);
   result.add_value("not_floor_cells", not_floor_count);
   result.add_value("cells", total_cells);
 }

@@ -13,6 +13,7 @@
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace monocle::agents::floor_detection {
 
@@ -25,6 +26,9 @@ struct Settings {
   ExemplarModelSettings exemplars;
   double novelty_threshold;
   double min_obstacle_share;
+  double camera_height_m;
+  double vertical_fov_deg;
+  double danger_distance_m;  // 0 = no distance gate
 
   static Settings from(const sdk::Params& params);
 };
@@ -40,6 +44,15 @@ struct Settings {
 // half at the top edge).
 [[nodiscard]] double path_weight(cv::Point2d centre, cv::Size grid);
 
+// Flat-floor distance (same unit as `camera_height_m`) from the camera's foot
+// point to where the ray through image row `row` (continuous, 0 = top edge of
+// an image `image_height` rows tall) meets the floor, for a pinhole camera
+// pitched down by `downward_pitch_deg` with vertical field of view
+// `vertical_fov_deg`. Infinite when the ray points at or above the horizon;
+// 0 when it points straight down or behind the camera.
+[[nodiscard]] double floor_distance_m(double row, double image_height, double downward_pitch_deg,
+                                      double camera_height_m, double vertical_fov_deg);
+
 class FloorDetectionAgent final : public sdk::Agent {
  public:
   FloorDetectionAgent(const sdk::Host& host, const sdk::Params& params);
@@ -50,8 +63,13 @@ class FloorDetectionAgent final : public sdk::Agent {
  private:
   // The reference strip in cells: whole cells of the bottom-centre strip.
   [[nodiscard]] cv::Rect reference_cells(const cv::Size& grid) const;
-  // Label of the not-floor blob most in the robot's way, 0 if none.
-  [[nodiscard]] int blob_in_the_way(int blobs) const;
+  // Label of the not-floor blob most in the robot's way among those of at
+  // least `min_cells` cells, 0 if none; with `near_only`, only among blobs
+  // whose nearest point is within the danger distance.
+  [[nodiscard]] int blob_in_the_way(int blobs, int min_cells, bool near_only) const;
+  // Flat-floor distance to the blob's lowest row; infinite without a pitch.
+  [[nodiscard]] double blob_distance_m(int label, std::optional<double> downward_pitch_deg) const;
+  [[nodiscard]] bool is_near(double distance_m) const noexcept;
 
   sdk::Host host_;
   Settings settings_;
@@ -61,6 +79,7 @@ class FloorDetectionAgent final : public sdk::Agent {
   cv::Mat reference_mask_;  // per cell, 255 = inside the reference strip
   cv::Mat not_floor_;       // per cell, 255 = unlike every floor exemplar
   cv::Mat labels_, stats_, centroids_;
+  std::vector<double> distances_;  // per blob label, flat-floor distance
 };
 
 }  // namespace monocle::agents::floor_detection

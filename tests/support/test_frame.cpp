@@ -1,18 +1,12 @@
 #include "test_frame.hpp"
 
+#include <monocle/sdk/opencv.hpp>
+
 #include <opencv2/imgproc.hpp>
 
 namespace monocle::test {
 
-monocle_image_view view_of(const cv::Mat& image) {
-  monocle_image_view view{};
-  view.data = image.data;
-  view.width = image.cols;
-  view.height = image.rows;
-  view.stride_bytes = static_cast<int32_t>(image.step[0]);
-  view.format = image.channels() == 3 ? MONOCLE_PIXEL_BGR8 : MONOCLE_PIXEL_GRAY8;
-  return view;
-}
+monocle_image_view view_of(const cv::Mat& image) { return sdk::image_view_of(image); }
 
 TestFrame::TestFrame(const cv::Mat& image, uint64_t sequence, double timestamp_s,
                      std::optional<float> pitch_deg, float roll_deg)

@@ -3,6 +3,7 @@
 #include <monocle/core/agent_instance.hpp>
 #include <monocle/core/plugin_library.hpp>
 
+#include "agent_settings.hpp"
 #include "test_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -15,21 +16,6 @@ std::shared_ptr<const monocle::PluginLibrary> load(const std::string& file) {
   return monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / "good" / file);
 }
 
-// Settings with every declared parameter at its default, then `overrides`.
-monocle::AgentSettings settings_for(const monocle::AgentSchema& schema,
-                                    const std::map<std::string, std::string>& overrides = {}) {
-  monocle::AgentSettings settings;
-  settings.id = schema.id;
-  for (const monocle::ParamSpec& spec : schema.params) {
-    monocle::ParamValue value{spec.key, spec.type, spec.default_number, spec.default_text, true};
-    if (const auto it = overrides.find(spec.key); it != overrides.end()) {
-      if (spec.type == MONOCLE_PARAM_CHOICE) value.text = it->second; else value.number = std::stod(it->second);
-    }
-    settings.params.push_back(value);
-  }
-  return settings;
-}
-
 monocle::test::TestFrame gray_frame(uint8_t level, uint64_t sequence) {
   return {cv::Mat(48, 64, CV_8UC1, cv::Scalar(level)), sequence, static_cast<double>(sequence) / 10.0};
 }
@@ -37,7 +23,7 @@ monocle::test::TestFrame gray_frame(uint8_t level, uint64_t sequence) {
 TEST(AgentInstance, GoodAgentEvaluatesAndProcesses) {
   const auto plugin = load("monocle_agent_test_good.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, settings_for(plugin->schema(), {{"confidence", "0.7"}}), space, 3);
+  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"confidence", "0.7"}}), space, 3);
   const auto frame = gray_frame(40, 0);
   float confidence = 0.0F;
   EXPECT_TRUE(agent.evaluate_confidence(frame.frame(), confidence).ok);
@@ -62,7 +48,7 @@ TEST(AgentInstance, GoodAgentEvaluatesAndProcesses) {
 TEST(AgentInstance, ParametersReachTheAgent) {
   const auto plugin = load("monocle_agent_test_good.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, settings_for(plugin->schema(), {{"dark_below", "20"}}), space, 3);
+  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"dark_below", "20"}}), space, 3);
   monocle_result result{};
   ASSERT_TRUE(agent.process(gray_frame(40, 0).frame(), result).ok);
   EXPECT_EQ(result.obstacle, 0);  // 40 is not below 20
@@ -71,7 +57,7 @@ TEST(AgentInstance, ParametersReachTheAgent) {
 TEST(AgentInstance, ThrowingAgentIsContainedThenQuarantined) {
   const auto plugin = load("monocle_agent_test_failing.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, settings_for(plugin->schema(), {{"how", "throw"}}), space, 3);
+  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"how", "throw"}}), space, 3);
   for (uint64_t i = 0; i < 3; ++i) {
     EXPECT_FALSE(agent.quarantined());
     monocle_result result{};
@@ -92,7 +78,7 @@ TEST(AgentInstance, ThrowingAgentIsContainedThenQuarantined) {
 TEST(AgentInstance, IntermittentFailuresDoNotQuarantine) {
   const auto plugin = load("monocle_agent_test_failing.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, settings_for(plugin->schema(), {{"how", "every_third"}}), space, 2);
+  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"how", "every_third"}}), space, 2);
   int failures = 0;
   for (uint64_t i = 0; i < 12; ++i) {
     monocle_result result{};
@@ -105,7 +91,7 @@ TEST(AgentInstance, IntermittentFailuresDoNotQuarantine) {
 TEST(AgentInstance, FatalErrorQuarantinesAtOnce) {
   const auto plugin = load("monocle_agent_test_failing.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, settings_for(plugin->schema(), {{"how", "fatal"}}), space, 100);
+  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"how", "fatal"}}), space, 100);
   for (uint64_t i = 0; i < 3; ++i) {
     monocle_result result{};
     (void)agent.process(gray_frame(10, i).frame(), result);

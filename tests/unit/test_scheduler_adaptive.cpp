@@ -6,6 +6,7 @@
 #include <monocle/core/plugin_library.hpp>
 #include <monocle/core/schedulers.hpp>
 
+#include "agent_settings.hpp"
 #include "test_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -20,29 +21,10 @@ namespace {
 
 using monocle::AgentFrameReport;
 using monocle::AgentInstance;
+using monocle::test::make_test_agent;
 
 std::shared_ptr<const monocle::PluginLibrary> load(const std::string& folder, const std::string& file) {
-  return monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / folder / file);
-}
-
-// One agent called `id` from `plugin`, every declared parameter at its
-// default unless `overrides` sets it.
-std::unique_ptr<AgentInstance> make_agent(const std::shared_ptr<const monocle::PluginLibrary>& plugin,
-                                          monocle::MessageSpace& space, const std::string& id,
-                                          const std::map<std::string, std::string>& overrides,
-                                          int min_period = 1, int max_period = 10) {
-  monocle::AgentSettings settings;
-  settings.id = id;
-  settings.min_period = min_period;
-  settings.max_period = max_period;
-  for (const monocle::ParamSpec& spec : plugin->schema().params) {
-    monocle::ParamValue value{spec.key, spec.type, spec.default_number, spec.default_text, true};
-    if (const auto it = overrides.find(spec.key); it != overrides.end()) {
-      if (spec.type == MONOCLE_PARAM_CHOICE) value.text = it->second; else value.number = std::stod(it->second);
-    }
-    settings.params.push_back(value);
-  }
-  return std::make_unique<AgentInstance>(plugin, settings, space, 3);
+  return monocle::test::load_test_plugin(folder, file);
 }
 
 std::shared_ptr<const monocle::PluginLibrary> probe() {
@@ -90,8 +72,8 @@ monocle::SchedulerOptions realtime(std::chrono::microseconds budget) { return {t
 TEST(AdaptiveScheduler, LowConfidenceAgentEstimatesLessOftenThanConfidentOne) {
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_agent(probe(), space, "confident", {{"confidence", "0.95"}}));
-  agents.push_back(make_agent(probe(), space, "unsuited", {{"confidence", "0.05"}}));
+  agents.push_back(make_test_agent(probe(), space, "confident", {{"confidence", "0.95"}}));
+  agents.push_back(make_test_agent(probe(), space, "unsuited", {{"confidence", "0.05"}}));
   monocle::AdaptiveScheduler scheduler(agents, 2, replay());
   const auto frames = run_frames(scheduler, 60);
 
@@ -109,7 +91,7 @@ TEST(AdaptiveScheduler, LowConfidenceAgentEstimatesLessOftenThanConfidentOne) {
 TEST(AdaptiveScheduler, CarriedResultKeepsItsFrameAndAge) {
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_agent(probe(), space, "unsuited", {{"confidence", "0.0"}}, 1, 4));
+  agents.push_back(make_test_agent(probe(), space, "unsuited", {{"confidence", "0.0"}}, 1, 4));
   monocle::AdaptiveScheduler scheduler(agents, 1, replay());
   const auto frames = run_frames(scheduler, 8);
   for (uint64_t f = 0; f < frames.size(); ++f) {
@@ -126,9 +108,9 @@ TEST(AdaptiveScheduler, RatesFollowConfidenceChangesWithinAFewFrames) {
   constexpr size_t kSwitch = 25;
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_agent(probe(), space, "losing",
+  agents.push_back(make_test_agent(probe(), space, "losing",
                               {{"confidence", "1"}, {"confidence_after", "0"}, {"switch_frame", "25"}}));
-  agents.push_back(make_agent(probe(), space, "gaining",
+  agents.push_back(make_test_agent(probe(), space, "gaining",
                               {{"confidence", "0"}, {"confidence_after", "1"}, {"switch_frame", "25"}}));
   monocle::AdaptiveScheduler scheduler(agents, 2, replay());
   const auto frames = run_frames(scheduler, 60);
@@ -152,10 +134,10 @@ TEST(AdaptiveScheduler, ReplayGivesTheSameRunsEveryTime) {
   const auto record = [] {
     monocle::MessageSpace space;
     std::vector<std::unique_ptr<AgentInstance>> agents;
-    agents.push_back(make_agent(probe(), space, "a", {{"confidence", "0.3"}, {"check_sleep_ms", "1"}}));
-    agents.push_back(make_agent(probe(), space, "b",
+    agents.push_back(make_test_agent(probe(), space, "a", {{"confidence", "0.3"}, {"check_sleep_ms", "1"}}));
+    agents.push_back(make_test_agent(probe(), space, "b",
                                 {{"confidence", "0.9"}, {"confidence_after", "0.2"}, {"switch_frame", "12"}}));
-    agents.push_back(make_agent(probe(), space, "c", {{"confidence", "0.6"}}));
+    agents.push_back(make_test_agent(probe(), space, "c", {{"confidence", "0.6"}}));
     monocle::AdaptiveScheduler scheduler(agents, 3, replay());
     std::vector<std::tuple<bool, int, uint64_t>> trace;
     for (const auto& reports : run_frames(scheduler, 40)) {
@@ -174,7 +156,7 @@ void expect_no_reentry(const monocle::SchedulerOptions& options, int frames,
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
   for (const char* id : {"p1", "p2", "p3"}) {
-    agents.push_back(make_agent(probe(), space, id,
+    agents.push_back(make_test_agent(probe(), space, id,
                                 {{"confidence", "1"}, {"check_sleep_ms", "2"}, {"process_sleep_ms", "3"}}));
   }
   std::vector<std::vector<AgentFrameReport>> all;
@@ -210,8 +192,8 @@ TEST(AdaptiveScheduler, StrandsNeverEnterOneAgentFromTwoThreadsInRealtime) {
 TEST(AdaptiveScheduler, SlowAgentNeitherHoldsBackOthersNorQueuesFramesInRealtime) {
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_agent(probe(), space, "fast", {{"confidence", "1"}}));
-  agents.push_back(make_agent(probe(), space, "slow", {{"confidence", "1"}, {"process_sleep_ms", "40"}}));
+  agents.push_back(make_test_agent(probe(), space, "fast", {{"confidence", "1"}}));
+  agents.push_back(make_test_agent(probe(), space, "slow", {{"confidence", "1"}, {"process_sleep_ms", "40"}}));
   constexpr int kFrames = 60;
   monocle::AdaptiveScheduler scheduler(agents, 2, realtime(std::chrono::milliseconds(20)));
   // The test paces frames like a fast camera; what it checks is counts.
@@ -244,9 +226,9 @@ TEST(AdaptiveScheduler, QuarantinedAgentInThePoolDoesNotStopTheOthers) {
     SCOPED_TRACE(live ? "realtime" : "replay");
     monocle::MessageSpace space;
     std::vector<std::unique_ptr<AgentInstance>> agents;
-    agents.push_back(make_agent(load("good", "monocle_agent_test_failing.so"), space, "failing",
+    agents.push_back(make_test_agent(load("good", "monocle_agent_test_failing.so"), space, "failing",
                                 {{"how", "fatal"}}));
-    agents.push_back(make_agent(probe(), space, "healthy", {{"confidence", "1"}}));
+    agents.push_back(make_test_agent(probe(), space, "healthy", {{"confidence", "1"}}));
     monocle::AdaptiveScheduler scheduler(
         agents, 2, live ? realtime(std::chrono::milliseconds(50)) : replay());
     const auto frames = run_frames(scheduler, 20);
@@ -261,7 +243,7 @@ TEST(AdaptiveScheduler, QuarantinedAgentInThePoolDoesNotStopTheOthers) {
 TEST(AdaptiveScheduler, MakeSchedulerPicksAdaptiveByDefault) {
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_agent(probe(), space, "a", {}));
+  agents.push_back(make_test_agent(probe(), space, "a", {}));
   const monocle::HostSettings settings;
   EXPECT_STREQ(monocle::make_scheduler(settings.schedule, agents, settings)->name(), "adaptive");
   EXPECT_STREQ(monocle::make_scheduler(monocle::ScheduleKind::all_threads, agents, settings)->name(),

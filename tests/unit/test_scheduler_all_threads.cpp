@@ -5,6 +5,7 @@
 #include <monocle/core/plugin_library.hpp>
 #include <monocle/core/scheduler.hpp>
 
+#include "agent_settings.hpp"
 #include "test_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -17,24 +18,10 @@ namespace {
 
 using monocle::AgentFrameReport;
 using monocle::AgentInstance;
+using monocle::test::make_test_agent;
 
 std::shared_ptr<const monocle::PluginLibrary> load(const std::string& folder, const std::string& file) {
-  return monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / folder / file);
-}
-
-std::unique_ptr<AgentInstance> make_agent(const std::shared_ptr<const monocle::PluginLibrary>& plugin,
-                                          monocle::MessageSpace& space, const std::string& id,
-                                          const std::map<std::string, std::string>& overrides) {
-  monocle::AgentSettings settings;
-  settings.id = id;
-  for (const monocle::ParamSpec& spec : plugin->schema().params) {
-    monocle::ParamValue value{spec.key, spec.type, spec.default_number, spec.default_text, true};
-    if (const auto it = overrides.find(spec.key); it != overrides.end()) {
-      if (spec.type == MONOCLE_PARAM_CHOICE) value.text = it->second; else value.number = std::stod(it->second);
-    }
-    settings.params.push_back(value);
-  }
-  return std::make_unique<AgentInstance>(plugin, settings, space, 3);
+  return monocle::test::load_test_plugin(folder, file);
 }
 
 std::vector<std::vector<AgentFrameReport>> run_frames(monocle::Scheduler& scheduler, int frames) {
@@ -54,8 +41,8 @@ TEST(AllThreadsScheduler, EveryAgentEstimatesEveryFrameLikeTheSequentialSchedule
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
   const auto good = load("good", "monocle_agent_test_good.so");
-  agents.push_back(make_agent(good, space, "unsuited", {{"confidence", "0.05"}, {"post_messages", "0"}}));
-  agents.push_back(make_agent(good, space, "alternating", {{"mode", "alternating"}, {"post_messages", "0"}}));
+  agents.push_back(make_test_agent(good, space, "unsuited", {{"confidence", "0.05"}, {"post_messages", "0"}}));
+  agents.push_back(make_test_agent(good, space, "alternating", {{"mode", "alternating"}, {"post_messages", "0"}}));
   const auto threaded = run_frames(*monocle::make_all_threads_scheduler(agents), 12);
   const auto sequential = run_frames(*monocle::make_sequential_scheduler(agents), 12);
 
@@ -78,7 +65,7 @@ TEST(AllThreadsScheduler, OneThreadPerAgentNeverEntersAnAgentTwice) {
   std::vector<std::unique_ptr<AgentInstance>> agents;
   const auto probe = load("scheduling", "monocle_agent_scheduling_probe.so");
   for (const char* id : {"p1", "p2", "p3"}) {
-    agents.push_back(make_agent(probe, space, id, {{"check_sleep_ms", "1"}, {"process_sleep_ms", "1"}}));
+    agents.push_back(make_test_agent(probe, space, id, {{"check_sleep_ms", "1"}, {"process_sleep_ms", "1"}}));
   }
   const auto frames = run_frames(*monocle::make_all_threads_scheduler(agents), 15);
   for (const auto& agent : agents) EXPECT_FALSE(agent->quarantined()) << agent->quarantine_reason();
@@ -90,8 +77,8 @@ TEST(AllThreadsScheduler, OneThreadPerAgentNeverEntersAnAgentTwice) {
 TEST(AllThreadsScheduler, QuarantinedAgentDoesNotStopTheOthers) {
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_agent(load("good", "monocle_agent_test_failing.so"), space, "failing", {{"how", "fatal"}}));
-  agents.push_back(make_agent(load("good", "monocle_agent_test_good.so"), space, "good", {}));
+  agents.push_back(make_test_agent(load("good", "monocle_agent_test_failing.so"), space, "failing", {{"how", "fatal"}}));
+  agents.push_back(make_test_agent(load("good", "monocle_agent_test_good.so"), space, "good", {}));
   const auto frames = run_frames(*monocle::make_all_threads_scheduler(agents), 10);
   EXPECT_TRUE(agents[0]->quarantined());
   EXPECT_TRUE(frames.back()[0].quarantined);

@@ -5,6 +5,7 @@
 #include <monocle/core/plugin_library.hpp>
 #include <monocle/core/schedulers.hpp>
 
+#include "agent_settings.hpp"
 #include "test_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -15,19 +16,9 @@ namespace {
 
 std::unique_ptr<monocle::AgentInstance> make_agent(monocle::MessageSpace& space, const std::string& id,
                                                    double confidence) {
-  const auto plugin = monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) /
-                                                   "good" / "monocle_agent_test_good.so");
-  monocle::AgentSettings settings;
-  settings.id = id;
-  settings.min_period = 1;
-  settings.max_period = 10;
-  for (const monocle::ParamSpec& spec : plugin->schema().params) {
-    monocle::ParamValue value{spec.key, spec.type, spec.default_number, spec.default_text, true};
-    if (spec.key == "confidence") value.number = confidence;
-    if (spec.key == "post_messages") value.number = 0.0;
-    settings.params.push_back(value);
-  }
-  return std::make_unique<monocle::AgentInstance>(plugin, settings, space, 3);
+  return monocle::test::make_test_agent(
+      monocle::test::load_test_plugin("good", "monocle_agent_test_good.so"), space, id,
+      {{"confidence", std::to_string(confidence)}, {"post_messages", "0"}});
 }
 
 monocle::Message from_host(const std::string& receiver, const char* concept_name, double value) {

@@ -22,6 +22,18 @@ inline cv::Mat view_of(const monocle_image_view& image) {
 
 inline cv::Mat gray_of(const monocle_frame& frame) { return view_of(frame.gray); }
 
+// The other direction, for hosts and tests building frames: a borrowed view
+// of an 8-bit, 1- or 3-channel (BGR) cv::Mat, valid while the Mat's pixels are.
+inline monocle_image_view image_view_of(const cv::Mat& image) {
+  monocle_image_view view{};
+  view.data = image.data;
+  view.width = image.cols;
+  view.height = image.rows;
+  view.stride_bytes = static_cast<int32_t>(image.step[0]);
+  view.format = image.channels() == 3 ? MONOCLE_PIXEL_BGR8 : MONOCLE_PIXEL_GRAY8;
+  return view;
+}
+
 }  // namespace monocle::sdk
 
 #endif  // MONOCLE_SDK_OPENCV_HPP
