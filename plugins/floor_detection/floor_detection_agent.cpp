@@ -86,12 +86,11 @@ cv::Rect FloorDetectionAgent::reference_cells(const cv::Size& grid) const {
   return {(grid.width - width) / 2, grid.height - height, width, height};
 }
 
-int FloorDetectionAgent::blob_in_the_way(int blobs, int min_cells, bool near_only) const {
+int FloorDetectionAgent::blob_in_the_way(int blobs, bool near_only) const {
   int best = 0;
   double best_score = 0.0;
   for (int label = 1; label < blobs; ++label) {
     const int area = stats_.at<int>(label, cv::CC_STAT_AREA);
-    if (area < min_cells) continue;
     if (near_only && !is_near(distances_[static_cast<size_t>(label)])) continue;
     const cv::Point2d centre(centroids_.at<double>(label, 0) + 0.5,
                              centroids_.at<double>(label, 1) + 0.5);
@@ -154,15 +153,19 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
     distances_[static_cast<size_t>(label)] = blob_distance_m(label, down);
   }
   const int total_cells = grid.area();
-  // Blobs too small to count are never chosen.
-  const int min_cells = std::max(
-      1, static_cast<int>(std::ceil(settings_.min_obstacle_share * total_cells - 1e-9)));
-  // The blob most in the way among the near ones; if none is near, the one
-  // most in the way at all, reported (region, distance) but not an obstacle.
-  int chosen = blob_in_the_way(blobs, min_cells, true);
-  const bool obstacle = chosen > 0;
-  if (!obstacle) chosen = blob_in_the_way(blobs, min_cells, false);
-  const bool detected = chosen > 0;
+  const auto big_enough = [&](int label) {
+    return label > 0 && stats_.at<int>(label, cv::CC_STAT_AREA) >=
+                            settings_.min_obstacle_share * total_cells;
+  };
+  // The blob most in the way among the near ones is the obstacle if it is
+  // big enough; otherwise the blob most in the way at all, if big enough, is
+  // reported (region, distance) but not an obstacle. With the gate off this
+  // is exactly the choice without distances. Not facing the floor (no view
+  // confidence), the agent has no answer to give: never an obstacle.
+  int chosen = blob_in_the_way(blobs, true);
+  const bool obstacle = view_confidence > 0.0 && big_enough(chosen);
+  if (!obstacle) chosen = blob_in_the_way(blobs, false);
+  const bool detected = big_enough(chosen);
   const int reference_count = cv::countNonZero(reference_mask_);
   const int not_floor_count = cv::countNonZero(not_floor_);
   const int blob_cells = detected ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;

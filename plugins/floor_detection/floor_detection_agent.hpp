@@ -63,10 +63,10 @@ class FloorDetectionAgent final : public sdk::Agent {
  private:
   // The reference strip in cells: whole cells of the bottom-centre strip.
   [[nodiscard]] cv::Rect reference_cells(const cv::Size& grid) const;
-  // Label of the not-floor blob most in the robot's way among those of at
-  // least `min_cells` cells, 0 if none; with `near_only`, only among blobs
-  // whose nearest point is within the danger distance.
-  [[nodiscard]] int blob_in_the_way(int blobs, int min_cells, bool near_only) const;
+  // Label of the not-floor blob most in the robot's way (area x path
+  // weight), 0 if none; with `near_only`, only among blobs whose nearest
+  // point is within the danger distance. Size is checked by the caller.
+  [[nodiscard]] int blob_in_the_way(int blobs, bool near_only) const;
   // Flat-floor distance to the blob's lowest row; infinite without a pitch.
   [[nodiscard]] double blob_distance_m(int label, std::optional<double> downward_pitch_deg) const;
   [[nodiscard]] bool is_near(double distance_m) const noexcept;

@@ -137,7 +137,12 @@ TEST(FloorDistance, NearerDownTheImageInfiniteAboveTheHorizon) {
       EXPECT_GE(d, 0.0) << down << " " << row;
       if (std::isfinite(d)) {
         finite_seen = true;
-        EXPECT_LT(d, previous) << down << " " << row;
+        // Strictly nearer down the image, until the rays look behind the camera (0).
+        if (previous > 0.0) {
+          EXPECT_LT(d, previous) << down << " " << row;
+        } else {
+          EXPECT_EQ(d, 0.0) << down << " " << row;
+        }
       } else {
         EXPECT_FALSE(finite_seen) << "infinite below a finite row, " << down << " " << row;
       }
