@@ -11,9 +11,9 @@
 #include <monocle/core/session.hpp>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -40,7 +40,7 @@ struct Outcome {
   double fps = 0.0;
   uint64_t frames = 0;
   std::vector<std::pair<std::string, uint64_t>> runs;  // full estimations per agent
-  std::vector<bool> obstacle;                           // the decision, per frame
+  std::vector<bool> obstacle;                          // the decision, per frame
 };
 
 std::vector<Clip> clips_in(const fs::path& data) {
@@ -109,11 +109,14 @@ std::map<size_t, bool> read_labels(const fs::path& file) {
   return labels;
 }
 
-std::string label_agreement(const std::vector<bool>& obstacle, const std::map<size_t, bool>& labels) {
+std::string label_agreement(const std::vector<bool>& obstacle,
+                            const std::map<size_t, bool>& labels) {
   if (labels.empty()) return "-";
   size_t right = 0;
-  for (const auto& [frame, truth] : labels) right += frame < obstacle.size() && obstacle[frame] == truth;
-  return fmt::format("{:.0f}%", 100.0 * static_cast<double>(right) / static_cast<double>(labels.size()));
+  for (const auto& [frame, truth] : labels)
+    right += frame < obstacle.size() && obstacle[frame] == truth;
+  return fmt::format("{:.0f}%",
+                     100.0 * static_cast<double>(right) / static_cast<double>(labels.size()));
 }
 
 }  // namespace
@@ -135,8 +138,9 @@ int main(int argc, char** argv) {
   }
   const std::vector<monocle::ScheduleKind> schedules = {monocle::ScheduleKind::adaptive,
                                                         monocle::ScheduleKind::all_threads};
-  fmt::print("| clip | schedule | CPU ms/frame | agents' CPU ms/frame | fps | full estimations "
-             "per agent | obstacle frames | agreement with all-threads | agreement with labels |\n");
+  fmt::print(
+      "| clip | schedule | CPU ms/frame | agents' CPU ms/frame | fps | full estimations "
+      "per agent | obstacle frames | agreement with all-threads | agreement with labels |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|\n");
   for (const Clip& clip : clips) {
     std::map<monocle::ScheduleKind, std::vector<Outcome>> outcomes;
@@ -151,7 +155,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     const std::map<size_t, bool> labels = read_labels(clip.labels);
-    const std::vector<bool>& baseline = outcomes[monocle::ScheduleKind::all_threads].front().obstacle;
+    const std::vector<bool>& baseline =
+        outcomes[monocle::ScheduleKind::all_threads].front().obstacle;
     for (const monocle::ScheduleKind schedule : schedules) {
       const std::vector<Outcome>& reps = outcomes[schedule];
       std::vector<double> cpu;
@@ -178,8 +183,10 @@ int main(int argc, char** argv) {
       fmt::print("| {} | {} | {:.2f} | {:.2f} | {:.0f} | {} | {} | {:.0f}%{} | {} |\n", clip.name,
                  monocle::to_string(schedule), median(cpu), median(agent_cpu), median(fps), runs,
                  std::count(first.obstacle.begin(), first.obstacle.end(), true),
-                 100.0 * static_cast<double>(same) / static_cast<double>(std::max<size_t>(baseline.size(), 1)),
-                 repeatable ? "" : " (varies between repetitions!)", label_agreement(first.obstacle, labels));
+                 100.0 * static_cast<double>(same) /
+                     static_cast<double>(std::max<size_t>(baseline.size(), 1)),
+                 repeatable ? "" : " (varies between repetitions!)",
+                 label_agreement(first.obstacle, labels));
     }
   }
   fs::remove(out);

@@ -11,4 +11,5 @@ static monocle_status entry_shape(uint32_t lo, uint32_t hi, const monocle_agent_
 /* The typedef must match what plugins export. */
 monocle_agent_entry_fn monocle_abi_c_check_entry = entry_shape;
 
-_Static_assert(sizeof(monocle_named_value) >= MONOCLE_VALUE_NAME_SIZE, "named value holds its name");
+_Static_assert(sizeof(monocle_named_value) >= MONOCLE_VALUE_NAME_SIZE,
+               "named value holds its name");

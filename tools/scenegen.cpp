@@ -61,8 +61,10 @@ int main(int argc, char** argv) {
     for (const auto& scenario : suite) {
       const auto start = std::chrono::steady_clock::now();
       monocle::scene::write_scenario(scenario, out, seed);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "%-30s %3d frames  %.2f s\n", scenario.name.c_str(), scenario.frames, seconds);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "%-30s %3d frames  %.2f s\n", scenario.name.c_str(), scenario.frames,
+                   seconds);
     }
     monocle::scene::write_manifest(suite, out);
     std::fprintf(stderr, "manifest: %s/manifest.yaml\n", out.c_str());

@@ -24,7 +24,8 @@ int check_command(const std::vector<std::string>& args) {
 
   HostSetupOptions options;
   options.config = values["config"].as<std::string>();
-  if (values.count("plugin-path") > 0) options.plugin_path = values["plugin-path"].as<std::string>();
+  if (values.count("plugin-path") > 0)
+    options.plugin_path = values["plugin-path"].as<std::string>();
   options.log_level_from_command_line = values.count("log-level") > 0;
   const PreparedHost host = prepare_host(options);
 

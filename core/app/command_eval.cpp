@@ -6,9 +6,9 @@
 #include <monocle/core/eval_report.hpp>
 #include <monocle/core/eval_runner.hpp>
 
-#include <boost/algorithm/string/split.hpp>
-#include <boost/algorithm/string/classification.hpp>
 #include <fmt/format.h>
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/split.hpp>
 
 #include <cstdio>
 
@@ -39,17 +39,20 @@ int eval_command(const std::vector<std::string>& args) {
   options.manifest = values["manifest"].as<std::string>();
   options.out_dir = values["out"].as<std::string>();
   options.config = values["config"].as<std::string>();
-  if (values.count("plugin-path") > 0) options.plugin_path = values["plugin-path"].as<std::string>();
+  if (values.count("plugin-path") > 0)
+    options.plugin_path = values["plugin-path"].as<std::string>();
   options.modes.clear();
-  boost::split(options.modes, values["modes"].as<std::string>(), boost::is_any_of(","), boost::token_compress_on);
+  boost::split(options.modes, values["modes"].as<std::string>(), boost::is_any_of(","),
+               boost::token_compress_on);
   std::erase(options.modes, std::string());
   options.pictures = values.count("no-pictures") == 0;
 
   const EvalReport report = run_evaluation(options);
   const OverallSummary overall = summarize(report);
   for (const ModeTally& tally : overall.modes) {
-    std::fprintf(stderr, "%-28s scenarios detected %d / %d, %.2f CPU ms/frame\n", tally.mode.c_str(), tally.detected,
-                 tally.scored, tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0);
+    std::fprintf(stderr, "%-28s scenarios detected %d / %d, %.2f CPU ms/frame\n",
+                 tally.mode.c_str(), tally.detected, tally.scored,
+                 tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0);
   }
   std::fprintf(stderr, "report: %s\n", (options.out_dir / "report.md").string().c_str());
   return kExitOk;

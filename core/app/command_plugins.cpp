@@ -16,19 +16,23 @@ namespace {
 
 std::string describe_range(const ParamSpec& param) {
   switch (param.type) {
-    case MONOCLE_PARAM_BOOL: return param.default_number != 0.0 ? "true" : "false";
-    case MONOCLE_PARAM_CHOICE: return fmt::format("{} (one of {})", param.default_text,
-                                                  fmt::join(param.choices, ", "));
-    default: return fmt::format("{:g} in [{:g}, {:g}]{}", param.default_number, param.min,
-                                param.max, param.unit.empty() ? "" : " " + param.unit);
+    case MONOCLE_PARAM_BOOL:
+      return param.default_number != 0.0 ? "true" : "false";
+    case MONOCLE_PARAM_CHOICE:
+      return fmt::format("{} (one of {})", param.default_text, fmt::join(param.choices, ", "));
+    default:
+      return fmt::format("{:g} in [{:g}, {:g}]{}", param.default_number, param.min, param.max,
+                         param.unit.empty() ? "" : " " + param.unit);
   }
 }
 
 nlohmann::json to_json(const AgentSchema& schema) {
   nlohmann::json params = nlohmann::json::array();
   for (const ParamSpec& param : schema.params) {
-    nlohmann::json entry = {{"key", param.key}, {"type", param_type_name(param.type)},
-                            {"unit", param.unit}, {"help", param.help}};
+    nlohmann::json entry = {{"key", param.key},
+                            {"type", param_type_name(param.type)},
+                            {"unit", param.unit},
+                            {"help", param.help}};
     if (param.type == MONOCLE_PARAM_CHOICE) {
       entry["default"] = param.default_text;
       entry["choices"] = param.choices;
@@ -39,9 +43,13 @@ nlohmann::json to_json(const AgentSchema& schema) {
     }
     params.push_back(std::move(entry));
   }
-  return {{"id", schema.id}, {"name", schema.name}, {"version", schema.version},
-          {"abi", schema.abi_version}, {"file", schema.library.string()},
-          {"description", schema.description}, {"params", params}};
+  return {{"id", schema.id},
+          {"name", schema.name},
+          {"version", schema.version},
+          {"abi", schema.abi_version},
+          {"file", schema.library.string()},
+          {"description", schema.description},
+          {"params", params}};
 }
 
 }  // namespace
@@ -59,15 +67,17 @@ int plugins_command(const std::vector<std::string>& args) {
   po::variables_map values;
   if (!parse_options("plugins", args, description, values)) return kExitOk;
 
-  const std::filesystem::path folder = values.count("plugin-path") > 0
-                                           ? std::filesystem::path(values["plugin-path"].as<std::string>())
-                                           : default_plugin_folder();
+  const std::filesystem::path folder =
+      values.count("plugin-path") > 0
+          ? std::filesystem::path(values["plugin-path"].as<std::string>())
+          : default_plugin_folder();
   const PluginCatalog catalog = PluginCatalog::scan(folder);
   if (values.count("json") > 0) {
     nlohmann::json out = {{"folder", catalog.folder().string()},
                           {"plugins", nlohmann::json::array()},
                           {"problems", nlohmann::json::array()}};
-    for (const auto& plugin : catalog.plugins()) out["plugins"].push_back(to_json(plugin->schema()));
+    for (const auto& plugin : catalog.plugins())
+      out["plugins"].push_back(to_json(plugin->schema()));
     for (const PluginProblem& problem : catalog.problems()) {
       out["problems"].push_back({{"file", problem.file.string()}, {"reason", problem.reason}});
     }

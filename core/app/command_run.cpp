@@ -51,7 +51,8 @@ int run_command(const std::vector<std::string>& args) {
 
   RunOptions options;
   options.setup.config = values["config"].as<std::string>();
-  if (values.count("plugin-path") > 0) options.setup.plugin_path = values["plugin-path"].as<std::string>();
+  if (values.count("plugin-path") > 0)
+    options.setup.plugin_path = values["plugin-path"].as<std::string>();
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
   options.setup.log_level_from_command_line = values.count("log-level") > 0;
   options.source.source = values["source"].as<std::string>();
@@ -78,7 +79,8 @@ int run_command(const std::vector<std::string>& args) {
       options.show_messages != "all") {
     throw po::error("--show-messages '" + options.show_messages + "': use off, decisions or all");
   }
-  if (values.count("schedule") > 0) options.schedule = parse_schedule(values["schedule"].as<std::string>());
+  if (values.count("schedule") > 0)
+    options.schedule = parse_schedule(values["schedule"].as<std::string>());
   if (values.count("max-frames") > 0) options.max_frames = values["max-frames"].as<uint64_t>();
 
   const RunSummary summary = run_session(options);

@@ -4,9 +4,9 @@
 #include <monocle/core/diagnostics.hpp>
 #include <monocle/core/session.hpp>
 
-#include <boost/program_options/errors.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <boost/program_options/errors.hpp>
 
 #include <malloc.h>
 
@@ -28,7 +28,9 @@ constexpr const char* kUsage =
     "\n"
     "'monocle <command> --help' shows the command's options.\n";
 
-extern "C" void on_stop_signal(int /*signal*/) { monocle::stop_requested().store(true); }
+extern "C" void on_stop_signal(int /*signal*/) {
+  monocle::stop_requested().store(true);
+}
 
 void configure_process() {
   // Touching fresh pages is slow on the machines we run on; keep large

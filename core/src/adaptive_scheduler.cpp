@@ -3,11 +3,11 @@
 #include "monocle/core/agent_frame_steps.hpp"
 #include "monocle/core/execution_rate.hpp"
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <opencv2/core.hpp>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <condition_variable>
@@ -41,8 +41,11 @@ class FrameCopy {
     if (view.data == nullptr || view.width <= 0 || view.height <= 0) return view;
     const int type = view.format == MONOCLE_PIXEL_BGR8 ? CV_8UC3 : CV_8UC1;
     // cv::Mat has no read-only header; the borrowed pixels are only read.
-    const cv::Mat borrowed(view.height, view.width, type, const_cast<uint8_t*>(view.data),
-                           static_cast<size_t>(view.stride_bytes));
+    const cv::Mat borrowed(
+        view.height, view.width, type,
+        const_cast<uint8_t*>(view.data),  // NOLINT(cppcoreguidelines-pro-type-const-cast): cv::Mat
+                                          // cannot wrap a const C buffer; only read
+        static_cast<size_t>(view.stride_bytes));
     borrowed.copyTo(buffer);  // reuses `buffer` while the size stays the same
     monocle_image_view copy = view;
     copy.data = buffer.data;
@@ -66,18 +69,18 @@ struct Lane {
   }
 
   AgentInstance& agent;
-  Strand strand;                 // serialises every call into the agent
-  ExecutionRate rate;            // [agent strand]
-  AgentFrameReport work;         // [agent strand while busy, host-main otherwise]
+  Strand strand;          // serialises every call into the agent
+  ExecutionRate rate;     // [agent strand]
+  AgentFrameReport work;  // [agent strand while busy, host-main otherwise]
 
   // Realtime only: what the agent works on, owned so it outlives the frame.
-  FrameCopy frame;                          // [as work]
-  std::vector<Message> held;                // [as work] messages handed over
-  std::vector<const Message*> held_order;   // [as work] views of `held`
-  std::vector<Message> waiting;             // [host-main] arrived since the last hand-over
-  bool busy = false;                        // [State::mutex] a frame is in its hands
-  bool fresh = false;                       // [State::mutex] `work` is finished, not yet reported
-  int in_flight = 0;                        // [State::mutex] frames handed over, not finished
+  FrameCopy frame;                         // [as work]
+  std::vector<Message> held;               // [as work] messages handed over
+  std::vector<const Message*> held_order;  // [as work] views of `held`
+  std::vector<Message> waiting;            // [host-main] arrived since the last hand-over
+  bool busy = false;                       // [State::mutex] a frame is in its hands
+  bool fresh = false;                      // [State::mutex] `work` is finished, not yet reported
+  int in_flight = 0;                       // [State::mutex] frames handed over, not finished
 };
 
 // True when the host told `agent` that its result was the one taken.
@@ -295,7 +298,9 @@ void AdaptiveScheduler::run_frame(const monocle_frame& frame, const std::vector<
   }
 }
 
-const char* AdaptiveScheduler::name() const noexcept { return "adaptive"; }
+const char* AdaptiveScheduler::name() const noexcept {
+  return "adaptive";
+}
 
 AdaptiveSchedulerStats AdaptiveScheduler::stats() const {
   const std::lock_guard lock(state_->mutex);

@@ -16,11 +16,16 @@ AgentInstance& instance_of(const monocle_host* self) {
 
 spdlog::level::level_enum to_spdlog(int32_t level) {
   switch (level) {
-    case MONOCLE_LOG_TRACE: return spdlog::level::trace;
-    case MONOCLE_LOG_DEBUG: return spdlog::level::debug;
-    case MONOCLE_LOG_INFO: return spdlog::level::info;
-    case MONOCLE_LOG_WARN: return spdlog::level::warn;
-    default: return spdlog::level::err;
+    case MONOCLE_LOG_TRACE:
+      return spdlog::level::trace;
+    case MONOCLE_LOG_DEBUG:
+      return spdlog::level::debug;
+    case MONOCLE_LOG_INFO:
+      return spdlog::level::info;
+    case MONOCLE_LOG_WARN:
+      return spdlog::level::warn;
+    default:
+      return spdlog::level::err;
   }
 }
 
@@ -46,9 +51,9 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
   std::vector<monocle_param_value> values;
   values.reserve(settings.params.size());
   for (const ParamValue& param : settings.params) {
-    values.push_back(monocle_param_value{param.key.c_str(), param.type, param.number,
-                                         param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str()
-                                                                            : nullptr});
+    values.push_back(
+        monocle_param_value{param.key.c_str(), param.type, param.number,
+                            param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str() : nullptr});
   }
   monocle_status status = MONOCLE_ERROR;
   try {
@@ -101,12 +106,13 @@ CallOutcome AgentInstance::account(monocle_status status, double cpu_ms, const c
     const bool fatal = status == MONOCLE_ERROR_FATAL;
     if (!quarantined_ && (fatal || consecutive >= quarantine_after_)) {
       quarantined_ = true;
-      quarantine_reason_ = fatal ? "fatal error: " + outcome.error
-                                 : std::to_string(consecutive) +
-                                       " consecutive failures, last: " + outcome.error;
-      spdlog::error("agent '{}': quarantined for the rest of the run ({})", id_, quarantine_reason_);
-      messages_.post(Message{"host", "", MONOCLE_FAILURE, "quarantine", quarantine_reason_, 0.0,
-                             frame});
+      quarantine_reason_ =
+          fatal ? "fatal error: " + outcome.error
+                : std::to_string(consecutive) + " consecutive failures, last: " + outcome.error;
+      spdlog::error("agent '{}': quarantined for the rest of the run ({})", id_,
+                    quarantine_reason_);
+      messages_.post(
+          Message{"host", "", MONOCLE_FAILURE, "quarantine", quarantine_reason_, 0.0, frame});
     }
   } catch (...) {
     // Out of memory while describing a failure: the status already says enough.
@@ -114,7 +120,8 @@ CallOutcome AgentInstance::account(monocle_status status, double cpu_ms, const c
   return outcome;
 }
 
-CallOutcome AgentInstance::evaluate_confidence(const monocle_frame& frame, float& confidence) noexcept {
+CallOutcome AgentInstance::evaluate_confidence(const monocle_frame& frame,
+                                               float& confidence) noexcept {
   confidence = 0.0F;
   const ThreadCpuStopwatch watch;
   monocle_status status = MONOCLE_ERROR;
@@ -149,7 +156,8 @@ CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& r
       result.values[i].name[MONOCLE_VALUE_NAME_SIZE - 1] = '\0';
     }
   }
-  return account(status, watch.elapsed_ms(), "process", frame.sequence, consecutive_process_failures_);
+  return account(status, watch.elapsed_ms(), "process", frame.sequence,
+                 consecutive_process_failures_);
 }
 
 void AgentInstance::deliver(const Message& message) noexcept {
@@ -184,11 +192,10 @@ monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_
       return MONOCLE_ERROR_INVALID_ARGUMENT;
     }
     AgentInstance& agent = instance_of(self);
-    agent.messages_.post(Message{agent.id_, message->receiver != nullptr ? message->receiver : "",
-                                 static_cast<monocle_performative>(message->performative),
-                                 message->concept_name,
-                                 message->content != nullptr ? message->content : "",
-                                 message->value, message->frame});
+    agent.messages_.post(Message{
+        agent.id_, message->receiver != nullptr ? message->receiver : "",
+        static_cast<monocle_performative>(message->performative), message->concept_name,
+        message->content != nullptr ? message->content : "", message->value, message->frame});
     return MONOCLE_OK;
   } catch (...) {
     return MONOCLE_ERROR;

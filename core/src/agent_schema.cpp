@@ -2,11 +2,13 @@
 
 namespace monocle {
 namespace {
-std::string text_or_empty(const char* text) { return text != nullptr ? std::string(text) : std::string(); }
+std::string text_or_empty(const char* text) {
+  return text != nullptr ? std::string(text) : std::string();
+}
 }  // namespace
 
-AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor,
-                                   uint32_t abi_version, const std::filesystem::path& library) {
+AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor, uint32_t abi_version,
+                                   const std::filesystem::path& library) {
   AgentSchema schema;
   schema.id = text_or_empty(descriptor.id);
   schema.name = text_or_empty(descriptor.name);
@@ -23,7 +25,8 @@ AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor,
     spec.min = decl.min;
     spec.max = decl.max;
     spec.default_text = text_or_empty(decl.default_text);
-    for (const char* const* choice = decl.choices; choice != nullptr && *choice != nullptr; ++choice) {
+    for (const char* const* choice = decl.choices; choice != nullptr && *choice != nullptr;
+         ++choice) {
       spec.choices.emplace_back(*choice);
     }
     spec.unit = text_or_empty(decl.unit);
@@ -35,10 +38,14 @@ AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor,
 
 const char* param_type_name(monocle_param_type type) noexcept {
   switch (type) {
-    case MONOCLE_PARAM_BOOL: return "bool";
-    case MONOCLE_PARAM_INT: return "int";
-    case MONOCLE_PARAM_DOUBLE: return "double";
-    case MONOCLE_PARAM_CHOICE: return "choice";
+    case MONOCLE_PARAM_BOOL:
+      return "bool";
+    case MONOCLE_PARAM_INT:
+      return "int";
+    case MONOCLE_PARAM_DOUBLE:
+      return "double";
+    case MONOCLE_PARAM_CHOICE:
+      return "choice";
   }
   return "unknown";
 }

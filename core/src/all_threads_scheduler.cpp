@@ -57,9 +57,9 @@ class DedicatedWorker {
   }
 
   AgentInstance& agent_;
-  AgentFrameReport report_;                      // [worker while started, host-main after wait]
-  const monocle_frame* frame_ = nullptr;         // borrowed for one frame
-  std::span<const Message* const> messages_;     // borrowed for one frame
+  AgentFrameReport report_;                   // [worker while started, host-main after wait]
+  const monocle_frame* frame_ = nullptr;      // borrowed for one frame
+  std::span<const Message* const> messages_;  // borrowed for one frame
   std::binary_semaphore start_{0};
   std::binary_semaphore done_{0};
   std::jthread thread_;  // last: starts once everything it uses exists, joins first

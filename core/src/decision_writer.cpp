@@ -37,7 +37,8 @@ nlohmann::json agent_json(const AgentFrameReport& report, uint64_t frame) {
   if (report.has_result && report.result.value_count > 0) {
     nlohmann::json values = nlohmann::json::object();
     for (uint32_t i = 0; i < report.result.value_count; ++i) {
-      values[report.result.values[i].name] = finite_or_null(report.result.values[i].value);
+      values[static_cast<const char*>(report.result.values[i].name)] =
+          finite_or_null(report.result.values[i].value);
     }
     agent["values"] = std::move(values);
   }
@@ -83,7 +84,8 @@ JsonLinesWriter::JsonLinesWriter(const std::string& path) : path_(path) {
   }
   file_.reset(std::fopen(path.c_str(), "w"));
   if (!file_) {
-    throw InputError({Diagnostic{path, {},
+    throw InputError({Diagnostic{path,
+                                 {},
                                  std::string("cannot write the output file: ") +
                                      std::strerror(errno) + "; check that its folder exists"}});
   }

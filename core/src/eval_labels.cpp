@@ -28,8 +28,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos
-                                                                             : comma - start)));
+    fields.push_back(trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -40,7 +40,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 std::optional<double> parse_number(std::string_view text, bool& ok) {
   ok = true;
   if (text.empty()) return std::nullopt;
-  if (text == "inf" || text == "+inf" || text == "Inf") return std::numeric_limits<double>::infinity();
+  if (text == "inf" || text == "+inf" || text == "Inf")
+    return std::numeric_limits<double>::infinity();
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc{} || end != text.data() + text.size() || std::isnan(value)) ok = false;
@@ -52,7 +53,8 @@ std::optional<double> parse_number(std::string_view text, bool& ok) {
 std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) {
-    throw InputError({Diagnostic{file, {}, "cannot open the labels file; check the path in the manifest"}});
+    throw InputError(
+        {Diagnostic{file, {}, "cannot open the labels file; check the path in the manifest"}});
   }
   Diagnostics problems;
   const auto problem = [&](int line, std::string message) {
@@ -67,7 +69,8 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
     const std::string_view line = trim(text);
     if (line_number == 1) {
       if (line != kHeader) {
-        problem(1, "header must be '" + std::string(kHeader) + "', found '" + std::string(line) + "'");
+        problem(1,
+                "header must be '" + std::string(kHeader) + "', found '" + std::string(line) + "'");
         break;
       }
       continue;
@@ -75,12 +78,13 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
     if (line.empty()) continue;
     const auto fields = split_fields(line);
     if (fields.size() != 4) {
-      problem(line_number, "expected 4 comma-separated fields (" + std::string(kHeader) + "), found " +
-                               std::to_string(fields.size()));
+      problem(line_number, "expected 4 comma-separated fields (" + std::string(kHeader) +
+                               "), found " + std::to_string(fields.size()));
       continue;
     }
     uint64_t frame = 0;
-    const auto [end, error] = std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), frame);
+    const auto [end, error] =
+        std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), frame);
     if (error != std::errc{} || end != fields[0].data() + fields[0].size() || frame >= kMaxFrames) {
       problem(line_number, "frame must be a whole number 0.." + std::to_string(kMaxFrames - 1) +
                                ", found '" + std::string(fields[0]) + "'");
@@ -92,7 +96,8 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
     } else if (fields[1] == "0") {
       label.obstacle = false;
     } else if (!fields[1].empty()) {
-      problem(line_number, "obstacle must be 1, 0 or empty, found '" + std::string(fields[1]) + "'");
+      problem(line_number,
+              "obstacle must be 1, 0 or empty, found '" + std::string(fields[1]) + "'");
       continue;
     }
     bool distance_ok = true;
@@ -115,7 +120,8 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
     seen[frame] = true;
     labels[frame] = label;
   }
-  if (line_number == 0) problem(1, "the file is empty; expected the header " + std::string(kHeader));
+  if (line_number == 0)
+    problem(1, "the file is empty; expected the header " + std::string(kHeader));
   if (!problems.empty()) throw InputError(std::move(problems));
   return labels;
 }

@@ -48,7 +48,9 @@ class ManifestReader {
     } else {
       for (const auto& entry : root) {
         const auto key = entry.first.as<std::string>();
-        if (key != "clips") error(mark_of(entry.first), "unknown key '" + key + "'; the only top-level key is 'clips'");
+        if (key != "clips")
+          error(mark_of(entry.first),
+                "unknown key '" + key + "'; the only top-level key is 'clips'");
       }
       const YAML::Node clips = root["clips"];
       if (!clips.IsSequence() || clips.size() == 0) {
@@ -58,7 +60,8 @@ class ManifestReader {
         for (const YAML::Node& node : clips) {
           if (auto clip = read_clip(node)) {
             if (!names.insert(clip->name).second) {
-              error(mark_of(node), "clip name '" + clip->name + "' is used twice; names must be unique");
+              error(mark_of(node),
+                    "clip name '" + clip->name + "' is used twice; names must be unique");
             }
             manifest.clips.push_back(std::move(*clip));
           }
@@ -74,7 +77,7 @@ class ManifestReader {
     problems_.push_back(Diagnostic{file_, mark, std::move(message)});
   }
 
-  std::filesystem::path resolve(const std::string& text) const {
+  [[nodiscard]] std::filesystem::path resolve(const std::string& text) const {
     const std::filesystem::path path(text);
     return path.is_absolute() ? path : (base_ / path).lexically_normal();
   }
@@ -87,9 +90,11 @@ class ManifestReader {
     return value.as<std::string>();
   }
 
-  std::optional<double> number(const YAML::Node& value, const std::string& key, double low, double high) {
+  std::optional<double> number(const YAML::Node& value, const std::string& key, double low,
+                               double high) {
     double parsed = 0.0;
-    if (!value.IsScalar() || !YAML::convert<double>::decode(value, parsed) || !(parsed >= low && parsed <= high)) {
+    if (!value.IsScalar() || !YAML::convert<double>::decode(value, parsed) ||
+        !(parsed >= low && parsed <= high)) {
       error(mark_of(value), fmt::format("'{}' must be a number within {}..{}", key, low, high));
       return std::nullopt;
     }
@@ -113,7 +118,9 @@ class ManifestReader {
           if (is_clip_name(*name)) {
             clip.name = *name;
           } else {
-            error(mark_of(value), "clip name '" + *name + "' must use letters, digits, '_', '-' or '.' (it names files)");
+            error(mark_of(value),
+                  "clip name '" + *name +
+                      "' must use letters, digits, '_', '-' or '.' (it names files)");
           }
         }
       } else if (key == "source") {
@@ -128,16 +135,20 @@ class ManifestReader {
       } else if (key == "fps") {
         if (const auto fps = number(value, key, 0.01, 1000.0)) clip.fps = *fps;
       } else if (key == "pitch") {
-        if (const auto pitch = number(value, key, -90.0, 90.0)) clip.pitch_deg = static_cast<float>(*pitch);
+        if (const auto pitch = number(value, key, -90.0, 90.0))
+          clip.pitch_deg = static_cast<float>(*pitch);
       } else {
         error(mark_of(entry.first),
               "unknown clip key '" + key + "'; valid keys: name, source, fps, labels, imu, pitch");
       }
     }
-    if (clip.name.empty() && problems_.size() == errors_before) error(mark_of(node), "clip has no 'name'");
-    if (!has_source && problems_.size() == errors_before) error(mark_of(node), "clip '" + clip.name + "' has no 'source'");
+    if (clip.name.empty() && problems_.size() == errors_before)
+      error(mark_of(node), "clip has no 'name'");
+    if (!has_source && problems_.size() == errors_before)
+      error(mark_of(node), "clip '" + clip.name + "' has no 'source'");
     if (clip.imu && clip.pitch_deg) {
-      error(mark_of(node["pitch"]), "clip '" + clip.name + "' gives both 'imu' and 'pitch'; keep one");
+      error(mark_of(node["pitch"]),
+            "clip '" + clip.name + "' gives both 'imu' and 'pitch'; keep one");
     }
     if (problems_.size() != errors_before) return std::nullopt;
     return clip;
@@ -150,6 +161,8 @@ class ManifestReader {
 
 }  // namespace
 
-EvalManifest read_manifest(const std::filesystem::path& file) { return ManifestReader(file).read(); }
+EvalManifest read_manifest(const std::filesystem::path& file) {
+  return ManifestReader(file).read();
+}
 
 }  // namespace monocle

@@ -16,14 +16,17 @@ std::optional<double> ratio(uint64_t numerator, uint64_t denominator) {
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle), values.end());
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle),
+                   values.end());
   const double upper = values[middle];
   if (values.size() % 2 == 1) return upper;
-  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
+  const double lower =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
   return 0.5 * (lower + upper);
 }
 
-DetectionMetrics score_clip(const std::vector<FrameLabel>& labels, const std::vector<FrameOutcome>& outcomes) {
+DetectionMetrics score_clip(const std::vector<FrameLabel>& labels,
+                            const std::vector<FrameOutcome>& outcomes) {
   DetectionMetrics m;
   std::vector<double> ttc_errors;
   for (size_t i = 0; i < outcomes.size(); ++i) {
@@ -49,7 +52,8 @@ DetectionMetrics score_clip(const std::vector<FrameLabel>& labels, const std::ve
   } else if (m.positives() > 0) {
     m.f1 = 0.0;  // positives exist but nothing was reported: recall 0
   }
-  const bool few_false_alarms = !m.false_alarm_rate || *m.false_alarm_rate <= kDetectedMaxFalseAlarmRate;
+  const bool few_false_alarms =
+      !m.false_alarm_rate || *m.false_alarm_rate <= kDetectedMaxFalseAlarmRate;
   if (m.positives() > 0) {
     m.detected = *m.recall >= kDetectedMinRecall && few_false_alarms;
   } else if (m.negatives() > 0) {

@@ -13,7 +13,7 @@ namespace {
 
 const cv::Scalar kBlack(0, 0, 0);
 const cv::Scalar kGrid(220, 220, 220);
-const cv::Scalar kTruthShade(200, 200, 255);      // light red (BGR)
+const cv::Scalar kTruthShade(200, 200, 255);  // light red (BGR)
 const cv::Scalar kUnlabelledShade(235, 235, 235);
 const cv::Scalar kObstacle(40, 40, 220);
 const cv::Scalar kClear(60, 170, 60);
@@ -38,14 +38,15 @@ std::optional<bool> truth_at(const std::vector<FrameLabel>& labels, uint64_t fra
 }  // namespace
 
 cv::Scalar agent_colour(size_t index) {
-  static const std::array<cv::Scalar, 6> palette{cv::Scalar(200, 110, 20), cv::Scalar(30, 140, 240),
-                                                 cv::Scalar(60, 160, 40), cv::Scalar(160, 60, 170),
-                                                 cv::Scalar(40, 40, 200), cv::Scalar(120, 120, 120)};
+  static const std::array<cv::Scalar, 6> palette{
+      cv::Scalar(200, 110, 20), cv::Scalar(30, 140, 240), cv::Scalar(60, 160, 40),
+      cv::Scalar(160, 60, 170), cv::Scalar(40, 40, 200),  cv::Scalar(120, 120, 120)};
   return palette[index % palette.size()];
 }
 
 cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTrace>& trace,
-                             const std::vector<FrameLabel>& labels, const std::vector<std::string>& agent_ids) {
+                             const std::vector<FrameLabel>& labels,
+                             const std::vector<std::string>& agent_ids) {
   cv::Mat canvas(kHeight, kWidth, CV_8UC3, cv::Scalar::all(255));
   const int plot_right = kWidth - kRight;
   const int plot_width = plot_right - kLeft;
@@ -74,7 +75,8 @@ cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTr
   for (size_t frame = 0; frame < frames; frame += step) {
     const int x = x_of(static_cast<double>(frame));
     cv::line(canvas, {x, kPlotBottom}, {x, kPlotBottom + 4}, kBlack);
-    text(canvas, std::to_string(trace.empty() ? frame : trace[frame].frame), {x - 8, kPlotBottom + 16}, 0.36);
+    text(canvas, std::to_string(trace.empty() ? frame : trace[frame].frame),
+         {x - 8, kPlotBottom + 16}, 0.36);
   }
   cv::rectangle(canvas, {kLeft, kTop}, {plot_right, kPlotBottom}, kBlack);
   for (size_t a = 0; a < agent_ids.size(); ++a) {
@@ -98,8 +100,8 @@ cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTr
       cv::rectangle(canvas, {x0, chosen_y}, {x1, chosen_y + kStripHeight},
                     agent_colour(static_cast<size_t>(found - agent_ids.begin())), cv::FILLED);
     }
-    cv::rectangle(canvas, {x0, answer_y}, {x1, answer_y + kStripHeight}, trace[i].obstacle ? kObstacle : kClear,
-                  cv::FILLED);
+    cv::rectangle(canvas, {x0, answer_y}, {x1, answer_y + kStripHeight},
+                  trace[i].obstacle ? kObstacle : kClear, cv::FILLED);
     const auto truth = truth_at(labels, trace[i].frame);
     cv::rectangle(canvas, {x0, truth_y}, {x1, truth_y + kStripHeight},
                   !truth ? kUnlabelledShade : (*truth ? kObstacle : kClear), cv::FILLED);
@@ -116,7 +118,8 @@ cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTr
     cv::line(canvas, {plot_right + 10, y}, {plot_right + 34, y}, agent_colour(a), 3);
     text(canvas, agent_ids[a], {plot_right + 40, y + 4}, 0.4);
   }
-  cv::rectangle(canvas, {plot_right + 10, y - 6}, {plot_right + 34, y + 6}, kTruthShade, cv::FILLED);
+  cv::rectangle(canvas, {plot_right + 10, y - 6}, {plot_right + 34, y + 6}, kTruthShade,
+                cv::FILLED);
   text(canvas, "truth: obstacle", {plot_right + 40, y + 4}, 0.4);
   y += 20;
   cv::rectangle(canvas, {plot_right + 10, y - 6}, {plot_right + 34, y + 6}, kObstacle, cv::FILLED);
@@ -125,7 +128,8 @@ cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTr
   cv::rectangle(canvas, {plot_right + 10, y - 6}, {plot_right + 34, y + 6}, kClear, cv::FILLED);
   text(canvas, "clear", {plot_right + 40, y + 4}, 0.4);
   y += 20;
-  cv::rectangle(canvas, {plot_right + 10, y - 6}, {plot_right + 34, y + 6}, kUnlabelledShade, cv::FILLED);
+  cv::rectangle(canvas, {plot_right + 10, y - 6}, {plot_right + 34, y + 6}, kUnlabelledShade,
+                cv::FILLED);
   text(canvas, "unlabelled", {plot_right + 40, y + 4}, 0.4);
   return canvas;
 }
@@ -134,7 +138,8 @@ cv::Mat draw_contact_sheet(const SourceOptions& source, const std::vector<FrameT
                            const std::vector<FrameLabel>& labels, int count) {
   constexpr int kColumns = 4;
   constexpr int kTileWidth = 240;
-  const size_t wanted = std::min<size_t>(static_cast<size_t>(std::max(count, 1)), std::max<size_t>(trace.size(), 1));
+  const size_t wanted =
+      std::min<size_t>(static_cast<size_t>(std::max(count, 1)), std::max<size_t>(trace.size(), 1));
   std::vector<size_t> picks;  // indices into trace, evenly spread
   for (size_t k = 0; k < wanted; ++k) {
     picks.push_back(wanted == 1 ? 0 : k * (trace.size() - 1) / (wanted - 1));
@@ -159,30 +164,35 @@ cv::Mat draw_contact_sheet(const SourceOptions& source, const std::vector<FrameT
       const auto agent = decision.agents.find(*decision.agent);
       if (agent != decision.agents.end() && agent->second.region) {
         const auto& r = *agent->second.region;
-        cv::rectangle(tile, cv::Rect(static_cast<int>(r[0] * scale), static_cast<int>(r[1] * scale),
-                                     static_cast<int>(r[2] * scale), static_cast<int>(r[3] * scale)),
+        cv::rectangle(tile,
+                      cv::Rect(static_cast<int>(r[0] * scale), static_cast<int>(r[1] * scale),
+                               static_cast<int>(r[2] * scale), static_cast<int>(r[3] * scale)),
                       cv::Scalar(0, 255, 255), 2);
       }
     }
     const auto truth = truth_at(labels, decision.frame);
     cv::rectangle(tile, cv::Rect(0, 0, tile.cols, 34), cv::Scalar::all(0), cv::FILLED);
-    text(tile, fmt::format("#{} {} {:.2f}", decision.frame, decision.agent.value_or("none"), decision.confidence),
+    text(tile,
+         fmt::format("#{} {} {:.2f}", decision.frame, decision.agent.value_or("none"),
+                     decision.confidence),
          {4, 14}, 0.4, cv::Scalar::all(255));
-    text(tile, decision.obstacle ? "OBSTACLE" : "clear", {4, 29}, 0.45, decision.obstacle ? kObstacle : kClear, 1);
+    text(tile, decision.obstacle ? "OBSTACLE" : "clear", {4, 29}, 0.45,
+         decision.obstacle ? kObstacle : kClear, 1);
     text(tile, !truth ? "truth: -" : (*truth ? "truth: obstacle" : "truth: clear"), {110, 29}, 0.4,
          cv::Scalar::all(255));
     tiles.push_back(tile);
     ++next_pick;
   }
-  if (tiles.empty()) return cv::Mat(60, kTileWidth, CV_8UC3, cv::Scalar::all(255));
+  if (tiles.empty()) return {60, kTileWidth, CV_8UC3, cv::Scalar::all(255)};
   const int tile_height = tiles.front().rows;
   const int rows = (static_cast<int>(tiles.size()) + kColumns - 1) / kColumns;
-  cv::Mat sheet(rows * (tile_height + 4), kColumns * (kTileWidth + 4), CV_8UC3, cv::Scalar::all(255));
+  cv::Mat sheet(rows * (tile_height + 4), kColumns * (kTileWidth + 4), CV_8UC3,
+                cv::Scalar::all(255));
   for (size_t i = 0; i < tiles.size(); ++i) {
     const int column = static_cast<int>(i) % kColumns;
     const int row = static_cast<int>(i) / kColumns;
-    cv::Mat target = sheet(cv::Rect(column * (kTileWidth + 4), row * (tile_height + 4), tiles[i].cols,
-                                    std::min(tiles[i].rows, tile_height)));
+    cv::Mat target = sheet(cv::Rect(column * (kTileWidth + 4), row * (tile_height + 4),
+                                    tiles[i].cols, std::min(tiles[i].rows, tile_height)));
     tiles[i](cv::Rect(0, 0, target.cols, target.rows)).copyTo(target);
   }
   return sheet;

@@ -64,7 +64,8 @@ OverallSummary summarize(const EvalReport& report) {
   for (size_t i = 0; i < report.modes.size(); ++i) {
     const ModeTally& tally = overall.modes[i];
     if (report.modes[i].single_agent()) singles.push_back(&tally);
-    const double cpu_per_frame = tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0;
+    const double cpu_per_frame =
+        tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0;
     if (tally.mode == "adaptive") {
       overall.system_detected = tally.detected;
       overall.adaptive_cpu_ms_per_frame = cpu_per_frame;
@@ -72,12 +73,14 @@ OverallSummary summarize(const EvalReport& report) {
     if (tally.mode == "all-threads") overall.all_threads_cpu_ms_per_frame = cpu_per_frame;
   }
   if (!singles.empty()) {
-    const auto best = std::max_element(singles.begin(), singles.end(),
-                                       [](const ModeTally* a, const ModeTally* b) { return a->detected < b->detected; });
+    const auto best = std::max_element(
+        singles.begin(), singles.end(),
+        [](const ModeTally* a, const ModeTally* b) { return a->detected < b->detected; });
     overall.best_single_detected = (*best)->detected;
     overall.best_single_mode = (*best)->mode;
-    const int sum = std::accumulate(singles.begin(), singles.end(), 0,
-                                    [](int total, const ModeTally* t) { return total + t->detected; });
+    const int sum =
+        std::accumulate(singles.begin(), singles.end(), 0,
+                        [](int total, const ModeTally* t) { return total + t->detected; });
     overall.mean_single_detected = static_cast<double>(sum) / static_cast<double>(singles.size());
   }
   if (overall.system_detected && overall.best_single_detected) {
@@ -88,7 +91,8 @@ OverallSummary summarize(const EvalReport& report) {
   }
   if (overall.adaptive_cpu_ms_per_frame && overall.all_threads_cpu_ms_per_frame &&
       *overall.all_threads_cpu_ms_per_frame > 0.0) {
-    overall.cpu_saving = 1.0 - *overall.adaptive_cpu_ms_per_frame / *overall.all_threads_cpu_ms_per_frame;
+    overall.cpu_saving =
+        1.0 - *overall.adaptive_cpu_ms_per_frame / *overall.all_threads_cpu_ms_per_frame;
   }
   return overall;
 }
@@ -101,8 +105,8 @@ nlohmann::json to_json(const EvalReport& report) {
   json["modes"] = nlohmann::json::array();
   for (const EvalMode& mode : report.modes) json["modes"].push_back(mode.name);
   json["definitions"] = {
-      {"detected_with_positives", fmt::format("recall >= {} and false_alarm_rate <= {}", kDetectedMinRecall,
-                                              kDetectedMaxFalseAlarmRate)},
+      {"detected_with_positives", fmt::format("recall >= {} and false_alarm_rate <= {}",
+                                              kDetectedMinRecall, kDetectedMaxFalseAlarmRate)},
       {"detected_all_negative", fmt::format("false_alarm_rate <= {}", kDetectedMaxFalseAlarmRate)},
       {"improvement", "(system_detected - single_detected) / single_detected"},
       {"cpu_saving", "1 - adaptive_cpu_ms_per_frame / all_threads_cpu_ms_per_frame"}};
@@ -132,15 +136,21 @@ nlohmann::json to_json(const EvalReport& report) {
   const OverallSummary overall = summarize(report);
   nlohmann::json detected = nlohmann::json::object();
   for (const ModeTally& tally : overall.modes) {
-    detected[tally.mode] = {{"detected", tally.detected}, {"scored", tally.scored},
-                            {"cpu_ms_per_frame", tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0}};
+    detected[tally.mode] = {
+        {"detected", tally.detected},
+        {"scored", tally.scored},
+        {"cpu_ms_per_frame",
+         tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0}};
   }
   json["overall"] = {
       {"modes", detected},
-      {"system_detected", overall.system_detected ? nlohmann::json(*overall.system_detected) : nlohmann::json(nullptr)},
-      {"best_single_mode", overall.best_single_mode ? nlohmann::json(*overall.best_single_mode) : nlohmann::json(nullptr)},
-      {"best_single_detected",
-       overall.best_single_detected ? nlohmann::json(*overall.best_single_detected) : nlohmann::json(nullptr)},
+      {"system_detected", overall.system_detected ? nlohmann::json(*overall.system_detected)
+                                                  : nlohmann::json(nullptr)},
+      {"best_single_mode", overall.best_single_mode ? nlohmann::json(*overall.best_single_mode)
+                                                    : nlohmann::json(nullptr)},
+      {"best_single_detected", overall.best_single_detected
+                                   ? nlohmann::json(*overall.best_single_detected)
+                                   : nlohmann::json(nullptr)},
       {"mean_single_detected", optional_json(overall.mean_single_detected)},
       {"improvement_over_best_single", optional_json(overall.improvement_over_best_single)},
       {"improvement_over_mean_single", optional_json(overall.improvement_over_mean_single)},
@@ -152,13 +162,14 @@ nlohmann::json to_json(const EvalReport& report) {
 
 std::string to_markdown(const EvalReport& report) {
   std::string md = "# Evaluation report\n\n";
-  md += fmt::format("Manifest `{}`, ontology `{}`. Definitions: docs/evaluation.md.\n\n", report.manifest.string(),
-                    report.config.string());
+  md += fmt::format("Manifest `{}`, ontology `{}`. Definitions: docs/evaluation.md.\n\n",
+                    report.manifest.string(), report.config.string());
 
   md += "## Scenarios detected\n\n";
-  md += fmt::format("A clip is detected when recall >= {} and false-alarm rate <= {} (all-negative clip: "
-                    "false-alarm rate <= {}); cells give detected (recall / false-alarm rate).\n\n",
-                    kDetectedMinRecall, kDetectedMaxFalseAlarmRate, kDetectedMaxFalseAlarmRate);
+  md += fmt::format(
+      "A clip is detected when recall >= {} and false-alarm rate <= {} (all-negative clip: "
+      "false-alarm rate <= {}); cells give detected (recall / false-alarm rate).\n\n",
+      kDetectedMinRecall, kDetectedMaxFalseAlarmRate, kDetectedMaxFalseAlarmRate);
   md += "| clip |";
   for (const EvalMode& mode : report.modes) md += " " + mode.name + " |";
   md += "\n|---|";
@@ -167,28 +178,32 @@ std::string to_markdown(const EvalReport& report) {
   for (const ClipResult& clip : report.clips) {
     md += "| " + clip.clip.name + " |";
     for (const EvalMode& mode : report.modes) {
-      const auto result = std::find_if(clip.modes.begin(), clip.modes.end(),
-                                       [&](const ModeResult& r) { return r.mode.name == mode.name; });
+      const auto result =
+          std::find_if(clip.modes.begin(), clip.modes.end(),
+                       [&](const ModeResult& r) { return r.mode.name == mode.name; });
       if (result == clip.modes.end()) {
         md += " skipped |";
       } else if (!result->metrics.detected) {
         md += " unlabelled |";
       } else {
-        md += fmt::format(" {} ({} / {}) |", verdict(result->metrics.detected), cell(result->metrics.recall),
-                          cell(result->metrics.false_alarm_rate));
+        md += fmt::format(" {} ({} / {}) |", verdict(result->metrics.detected),
+                          cell(result->metrics.recall), cell(result->metrics.false_alarm_rate));
       }
     }
     md += "\n";
   }
   const OverallSummary overall = summarize(report);
   md += "| **detected** |";
-  for (const ModeTally& tally : overall.modes) md += fmt::format(" **{} / {}** |", tally.detected, tally.scored);
+  for (const ModeTally& tally : overall.modes)
+    md += fmt::format(" **{} / {}** |", tally.detected, tally.scored);
   md += "\n\n";
 
   md += "## Overall\n\n| quantity | value |\n|---|---|\n";
-  if (overall.system_detected) md += fmt::format("| system (adaptive) scenarios detected | {} |\n", *overall.system_detected);
+  if (overall.system_detected)
+    md += fmt::format("| system (adaptive) scenarios detected | {} |\n", *overall.system_detected);
   if (overall.best_single_detected) {
-    md += fmt::format("| best single agent ({}) | {} |\n", *overall.best_single_mode, *overall.best_single_detected);
+    md += fmt::format("| best single agent ({}) | {} |\n", *overall.best_single_mode,
+                      *overall.best_single_detected);
     md += fmt::format("| mean single agent | {:.2f} |\n", *overall.mean_single_detected);
     md += fmt::format("| improvement over best single = (system − best) / best | {} |\n",
                       percent(overall.improvement_over_best_single));
@@ -199,10 +214,12 @@ std::string to_markdown(const EvalReport& report) {
     md += fmt::format("| CPU adaptive, ms/frame | {:.2f} |\n", *overall.adaptive_cpu_ms_per_frame);
   }
   if (overall.all_threads_cpu_ms_per_frame) {
-    md += fmt::format("| CPU all-threads, ms/frame | {:.2f} |\n", *overall.all_threads_cpu_ms_per_frame);
+    md += fmt::format("| CPU all-threads, ms/frame | {:.2f} |\n",
+                      *overall.all_threads_cpu_ms_per_frame);
   }
   if (overall.cpu_saving) {
-    md += fmt::format("| CPU saving = 1 − adaptive / all-threads | {} |\n", percent(overall.cpu_saving));
+    md += fmt::format("| CPU saving = 1 − adaptive / all-threads | {} |\n",
+                      percent(overall.cpu_saving));
   }
   md += "\n## Per clip\n\n";
   for (const ClipResult& clip : report.clips) {
@@ -211,18 +228,26 @@ std::string to_markdown(const EvalReport& report) {
       md += "Skipped: " + *clip.skipped + "\n\n";
       continue;
     }
-    if (!clip.labelled) md += "No obstacle labels: detection is not scored (TTC is, where labelled).\n\n";
-    md += "| mode | frames | TP | FP | TN | FN | precision | recall | F1 | false alarms | detected | TTC err (n) "
-          "| CPU ms/frame | agents ms/frame | chosen |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    if (!clip.labelled)
+      md += "No obstacle labels: detection is not scored (TTC is, where labelled).\n\n";
+    md +=
+        "| mode | frames | TP | FP | TN | FN | precision | recall | F1 | false alarms | detected | "
+        "TTC err (n) "
+        "| CPU ms/frame | agents ms/frame | chosen "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ModeResult& r : clip.modes) {
       const DetectionMetrics& m = r.metrics;
       std::string chosen;
-      for (const auto& [id, frames] : r.chosen) chosen += (chosen.empty() ? "" : ", ") + fmt::format("{} {}", id, frames);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} ({}) | {:.2f} | {:.2f} | {} |\n",
-                        r.mode.name, r.frames, m.true_positives, m.false_positives, m.true_negatives,
-                        m.false_negatives, cell(m.precision), cell(m.recall), cell(m.f1), cell(m.false_alarm_rate),
-                        verdict(m.detected), cell(m.ttc_median_relative_error), m.ttc_frames, r.cpu_ms_per_frame,
-                        r.agent_cpu_ms_per_frame, chosen.empty() ? "—" : chosen);
+      for (const auto& [id, frames] : r.chosen)
+        chosen += (chosen.empty() ? "" : ", ") + fmt::format("{} {}", id, frames);
+      md += fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} ({}) | {:.2f} | {:.2f} | {} "
+          "|\n",
+          r.mode.name, r.frames, m.true_positives, m.false_positives, m.true_negatives,
+          m.false_negatives, cell(m.precision), cell(m.recall), cell(m.f1),
+          cell(m.false_alarm_rate), verdict(m.detected), cell(m.ttc_median_relative_error),
+          m.ttc_frames, r.cpu_ms_per_frame, r.agent_cpu_ms_per_frame,
+          chosen.empty() ? "—" : chosen);
     }
     md += "\n";
     for (const auto& picture : clip.pictures) md += "- " + picture.string() + "\n";

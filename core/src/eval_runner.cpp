@@ -8,8 +8,8 @@
 #include "monocle/core/host_setup.hpp"
 #include "monocle/core/session.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <fstream>
@@ -26,7 +26,9 @@ void write_file(const std::filesystem::path& file, const std::string& text) {
   const std::filesystem::path partial = file.string() + ".partial";
   {
     std::ofstream out(partial);
-    if (!out) throw InputError({Diagnostic{file, {}, "cannot write here; check that the folder is writable"}});
+    if (!out)
+      throw InputError(
+          {Diagnostic{file, {}, "cannot write here; check that the folder is writable"}});
     out << text;
   }
   // Renamed into place so a reader never sees half a report.
@@ -60,7 +62,8 @@ ModeResult run_mode(const EvalOptions& options, const EvalClip& clip, const Eval
     const auto frames = static_cast<double>(summary.frames);
     result.cpu_ms_per_frame = summary.cpu_s * 1000.0 / frames;
     double agent_ms = 0.0;
-    for (const AgentRunStats& agent : summary.agents) agent_ms += agent.confidence_cpu_ms + agent.process_cpu_ms;
+    for (const AgentRunStats& agent : summary.agents)
+      agent_ms += agent.confidence_cpu_ms + agent.process_cpu_ms;
     result.agent_cpu_ms_per_frame = agent_ms / frames;
   }
   const std::vector<FrameTrace> trace = read_decision_trace(options.out_dir / result.decisions);
@@ -71,8 +74,8 @@ ModeResult run_mode(const EvalOptions& options, const EvalClip& clip, const Eval
   return result;
 }
 
-void draw_pictures(const EvalOptions& options, const std::vector<std::string>& agent_ids, ClipResult& clip,
-                   const std::vector<FrameLabel>& labels) {
+void draw_pictures(const EvalOptions& options, const std::vector<std::string>& agent_ids,
+                   ClipResult& clip, const std::vector<FrameLabel>& labels) {
   if (clip.modes.empty()) return;
   // The system's run when there is one: its confidences are what the arbiter saw.
   const auto system = std::find_if(clip.modes.begin(), clip.modes.end(),
@@ -81,8 +84,10 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
   const std::vector<FrameTrace> trace = read_decision_trace(options.out_dir / shown.decisions);
   const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, 9};
   const std::filesystem::path plot = clip.clip.name + ".confidence.png";
-  cv::imwrite((options.out_dir / plot).string(),
-              draw_confidence_plot(clip.clip.name + " (" + shown.mode.name + ")", trace, labels, agent_ids), png);
+  cv::imwrite(
+      (options.out_dir / plot).string(),
+      draw_confidence_plot(clip.clip.name + " (" + shown.mode.name + ")", trace, labels, agent_ids),
+      png);
   clip.pictures.push_back(plot);
   SourceOptions source;
   source.source = clip.clip.source.string();
@@ -96,10 +101,12 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
 
 }  // namespace
 
-std::vector<EvalMode> expand_modes(const std::vector<std::string>& words, const std::vector<std::string>& agent_ids) {
+std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
+                                   const std::vector<std::string>& agent_ids) {
   std::vector<EvalMode> modes;
   const auto add = [&](EvalMode mode) {
-    const bool known = std::any_of(modes.begin(), modes.end(), [&](const EvalMode& m) { return m.name == mode.name; });
+    const bool known = std::any_of(modes.begin(), modes.end(),
+                                   [&](const EvalMode& m) { return m.name == mode.name; });
     if (!known) modes.push_back(std::move(mode));
   };
   for (const std::string& word : words) {
@@ -108,16 +115,24 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words, const 
     } else if (word == "all-threads") {
       add(EvalMode{"all-threads", ScheduleKind::all_threads, std::nullopt});
     } else if (word == "single") {
-      for (const std::string& id : agent_ids) add(EvalMode{"only:" + id, ScheduleKind::adaptive, id});
+      for (const std::string& id : agent_ids)
+        add(EvalMode{"only:" + id, ScheduleKind::adaptive, id});
     } else if (word.rfind("only:", 0) == 0) {
       const std::string id = word.substr(5);
       if (std::find(agent_ids.begin(), agent_ids.end(), id) == agent_ids.end()) {
-        throw InputError({Diagnostic{"--modes", {}, "'" + word + "': no active agent '" + id + "' in the ontology"}});
+        std::string message = "'";
+        message += word;
+        message += "': no active agent '";
+        message += id;
+        message += "' in the ontology";
+        throw InputError({Diagnostic{"--modes", {}, message}});
       }
       add(EvalMode{word, ScheduleKind::adaptive, id});
     } else {
-      throw InputError({Diagnostic{"--modes", {}, "unknown mode '" + word +
-                                                      "'; use adaptive, all-threads, single or only:<agent id>"}});
+      throw InputError({Diagnostic{
+          "--modes",
+          {},
+          "unknown mode '" + word + "'; use adaptive, all-threads, single or only:<agent id>"}});
     }
   }
   if (modes.empty()) throw InputError({Diagnostic{"--modes", {}, "no mode to run"}});
@@ -130,7 +145,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
   report.config = options.config;
   const EvalManifest manifest = read_manifest(options.manifest);
   // Validates the ontology and plugins once, before any clip runs.
-  const PreparedHost host = prepare_host(HostSetupOptions{options.config, options.plugin_path, std::nullopt});
+  const PreparedHost host =
+      prepare_host(HostSetupOptions{options.config, options.plugin_path, std::nullopt});
   report.agent_ids = host.active_ids;
   report.modes = expand_modes(options.modes, report.agent_ids);
   // Labels are read up front too: a malformed labels file is bad input, not
@@ -143,12 +159,14 @@ EvalReport run_evaluation(const EvalOptions& options) {
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) {
-    throw InputError({Diagnostic{options.out_dir, {}, "cannot create the output folder: " + error.message()}});
+    throw InputError(
+        {Diagnostic{options.out_dir, {}, "cannot create the output folder: " + error.message()}});
   }
   for (size_t i = 0; i < manifest.clips.size(); ++i) {
     ClipResult clip;
     clip.clip = manifest.clips[i];
-    for (const FrameLabel& label : labels[i]) clip.labelled_frames += label.obstacle.has_value() ? 1 : 0;
+    for (const FrameLabel& label : labels[i])
+      clip.labelled_frames += label.obstacle.has_value() ? 1 : 0;
     clip.labelled = clip.labelled_frames > 0;
     if (!std::filesystem::exists(clip.clip.source)) {
       clip.skipped = "source " + clip.clip.source.string() + " does not exist";

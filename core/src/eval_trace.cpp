@@ -19,7 +19,8 @@ AgentTrace agent_of(const nlohmann::json& json) {
   AgentTrace agent;
   agent.confidence = json.value("confidence", 0.0);
   agent.ran = json.value("ran", false);
-  if (const auto it = json.find("obstacle"); it != json.end() && it->is_boolean()) agent.obstacle = it->get<bool>();
+  if (const auto it = json.find("obstacle"); it != json.end() && it->is_boolean())
+    agent.obstacle = it->get<bool>();
   if (const auto it = json.find("region"); it != json.end() && it->is_array() && it->size() == 4) {
     agent.region = std::array<int, 4>{(*it)[0].get<int>(), (*it)[1].get<int>(), (*it)[2].get<int>(),
                                       (*it)[3].get<int>()};

@@ -48,7 +48,8 @@ std::unique_ptr<FrameSource> open_video_file(const std::filesystem::path& file,
                                              const SourceOptions& options);
 std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& folder,
                                                const SourceOptions& options);
-std::unique_ptr<FrameSource> open_live_source(const std::string& source, const SourceOptions& options);
+std::unique_ptr<FrameSource> open_live_source(const std::string& source,
+                                              const SourceOptions& options);
 
 }  // namespace monocle::detail
 

@@ -100,7 +100,8 @@ class ConfiguredSource final : public FrameSource {
 
 void check_fps(const SourceOptions& options) {
   if (options.fps && !(*options.fps > 0.0 && std::isfinite(*options.fps))) {
-    throw InputError({Diagnostic{options.source, {},
+    throw InputError({Diagnostic{options.source,
+                                 {},
                                  "--fps must be a positive number of frames per second, got " +
                                      std::to_string(*options.fps)}});
   }
@@ -125,7 +126,8 @@ SourceKind classify_source(std::string_view source) {
 
 std::unique_ptr<FrameSource> open_frame_source(const SourceOptions& options) {
   if (options.source.empty()) {
-    throw InputError({Diagnostic{"--source", {},
+    throw InputError({Diagnostic{"--source",
+                                 {},
                                  "no source given; pass a video file, a folder of images, a "
                                  "camera index or /dev/videoN, a GStreamer pipeline or a URL"}});
   }

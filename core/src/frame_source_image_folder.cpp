@@ -8,8 +8,8 @@
 
 #include "monocle/core/diagnostics.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -141,12 +141,16 @@ std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& fold
   Diagnostics problems;
   std::vector<std::filesystem::path> images = list_images(folder);
   if (images.empty()) {
-    problems.push_back({folder, {}, "folder holds no images (png, jpg, bmp, tif, webp, pgm, ...); "
-                                    "point --source at the folder with the frames"});
+    problems.push_back({folder,
+                        {},
+                        "folder holds no images (png, jpg, bmp, tif, webp, pgm, ...); "
+                        "point --source at the folder with the frames"});
   }
   if (!options.fps) {
-    problems.push_back({folder, {}, "a folder of images has no timing of its own; pass --fps "
-                                    "with the rate the images were taken at (e.g. --fps 10)"});
+    problems.push_back({folder,
+                        {},
+                        "a folder of images has no timing of its own; pass --fps "
+                        "with the rate the images were taken at (e.g. --fps 10)"});
   }
   if (!problems.empty()) throw InputError(std::move(problems));
 

@@ -12,9 +12,11 @@ namespace {
 // Extensions OpenCV 4.6's imgcodecs reads on Debian (lower case, with dot).
 constexpr std::array<std::string_view, 17> image_extensions = {
     ".png", ".jpg", ".jpeg", ".jpe", ".bmp", ".dib", ".tif", ".tiff", ".webp",
-    ".pgm", ".ppm", ".pbm", ".pnm", ".pxm", ".jp2", ".exr", ".hdr"};
+    ".pgm", ".ppm", ".pbm",  ".pnm", ".pxm", ".jp2", ".exr", ".hdr"};
 
-bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool is_digit(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 bool has_image_extension(const std::filesystem::path& file) {
   std::string extension = file.extension().string();

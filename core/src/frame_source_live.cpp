@@ -32,9 +32,12 @@ LiveKind live_kind_of(const std::string& source) {
 std::string label_of(LiveKind kind, const std::string& source) {
   switch (kind) {
     case LiveKind::camera_index:
-    case LiveKind::camera_device: return "camera " + source;
-    case LiveKind::pipeline: return "GStreamer pipeline '" + source + "'";
-    case LiveKind::stream_url: return "network stream " + source;
+    case LiveKind::camera_device:
+      return "camera " + source;
+    case LiveKind::pipeline:
+      return "GStreamer pipeline '" + source + "'";
+    case LiveKind::stream_url:
+      return "network stream " + source;
   }
   return source;
 }
@@ -47,13 +50,15 @@ void open_or_throw(cv::VideoCapture& capture, LiveKind kind, const std::string& 
   switch (kind) {
     case LiveKind::camera_index: {
       int index = 0;
-      const auto [end, error] = std::from_chars(source.data(), source.data() + source.size(), index);
+      const auto [end, error] =
+          std::from_chars(source.data(), source.data() + source.size(), index);
       if (error != std::errc{} || end != source.data() + source.size()) {
         fail(source, "camera index out of range; cameras are numbered 0, 1, 2, ...");
       }
       if (!capture.open(index, cv::CAP_ANY)) {
-        fail(source, "cannot open camera " + source + ": no such camera, or another program is "
-                     "using it; list cameras with `ls /dev/video*`");
+        fail(source, "cannot open camera " + source +
+                         ": no such camera, or another program is "
+                         "using it; list cameras with `ls /dev/video*`");
       }
       return;
     }
@@ -63,22 +68,26 @@ void open_or_throw(cv::VideoCapture& capture, LiveKind kind, const std::string& 
         fail(source, "camera device not found; list cameras with `ls /dev/video*`");
       }
       if (!capture.open(source, cv::CAP_V4L2)) {
-        fail(source, "cannot open camera device: it is busy, not a capture device, or not "
-                     "readable by this user (check the `video` group)");
+        fail(source,
+             "cannot open camera device: it is busy, not a capture device, or not "
+             "readable by this user (check the `video` group)");
       }
       return;
     }
     case LiveKind::pipeline:
       if (!capture.open(source, cv::CAP_GSTREAMER)) {
-        fail(source, "cannot start GStreamer pipeline: check it with `gst-launch-1.0` (ending in "
-                     "fakesink instead of appsink) and that OpenCV's GStreamer backend and the "
-                     "plugins it names are installed");
+        fail(source,
+             "cannot start GStreamer pipeline: check it with `gst-launch-1.0` (ending in "
+             "fakesink instead of appsink) and that OpenCV's GStreamer backend and the "
+             "plugins it names are installed");
       }
       return;
     case LiveKind::stream_url:
       if (!capture.open(source, cv::CAP_FFMPEG) && !capture.open(source, cv::CAP_ANY)) {
-        fail(source, "cannot open network stream: check the address and that the sender is "
-                     "running, e.g. with `ffprobe " + source + "`");
+        fail(source,
+             "cannot open network stream: check the address and that the sender is "
+             "running, e.g. with `ffprobe " +
+                 source + "`");
       }
       return;
   }
@@ -175,7 +184,8 @@ class LiveSource final : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> open_live_source(const std::string& source, const SourceOptions& options) {
+std::unique_ptr<FrameSource> open_live_source(const std::string& source,
+                                              const SourceOptions& options) {
   return std::make_unique<LiveSource>(source, options);
 }
 

@@ -13,10 +13,13 @@ namespace {
 // the whole 0..65535 range, floating-point images are taken as 0..1.
 double scale_to_8bit(int depth) {
   switch (depth) {
-    case CV_16U: return 255.0 / 65535.0;
+    case CV_16U:
+      return 255.0 / 65535.0;
     case CV_32F:
-    case CV_64F: return 255.0;
-    default: return 0.0;  // no agreed meaning: refuse rather than guess
+    case CV_64F:
+      return 255.0;
+    default:
+      return 0.0;  // no agreed meaning: refuse rather than guess
   }
 }
 

@@ -35,8 +35,10 @@ class VideoFileSource final : public FrameSource {
       fail(file_, "video file not found; check the path given to --source");
     }
     if (!open_capture(capture_, file_)) {
-      fail(file_, "cannot be opened as a video: no backend decodes it (FFmpeg); check that the "
-                  "container and codec are supported, e.g. with `ffprobe " + file_.string() + "`");
+      fail(file_,
+           "cannot be opened as a video: no backend decodes it (FFmpeg); check that the "
+           "container and codec are supported, e.g. with `ffprobe " +
+               file_.string() + "`");
     }
     backend_ = capture_.getBackendName();
     container_fps_ = capture_.get(cv::CAP_PROP_FPS);
@@ -44,13 +46,17 @@ class VideoFileSource final : public FrameSource {
     // Reading the first frame now turns "opens but holds no picture" (a file
     // cut short, an unsupported codec) into an error the user sees at once.
     if (!capture_.read(decoded_) || decoded_.empty()) {
-      fail(file_, "opened but no frame could be decoded; the file may be truncated, or its codec "
-                  "unsupported: check it with `ffprobe " + file_.string() + "`");
+      fail(file_,
+           "opened but no frame could be decoded; the file may be truncated, or its codec "
+           "unsupported: check it with `ffprobe " +
+               file_.string() + "`");
     }
     primed_ = true;
     if (!fps_override_ && !has_container_fps()) {
-      spdlog::warn("{}: the container gives no frame rate; assuming {} fps where timestamps are "
-                   "missing (pass --fps to set it)", file_.string(), assumed_fps);
+      spdlog::warn(
+          "{}: the container gives no frame rate; assuming {} fps where timestamps are "
+          "missing (pass --fps to set it)",
+          file_.string(), assumed_fps);
     }
   }
 
@@ -107,9 +113,10 @@ class VideoFileSource final : public FrameSource {
         last_timestamp_s_ = t;
         return t;
       }
-      spdlog::warn("{}: container timestamps stop increasing at frame {}; timing frames at {} "
-                   "from here (pass --fps to choose the rate)", file_.string(), index,
-                   fps_text(counting_fps()));
+      spdlog::warn(
+          "{}: container timestamps stop increasing at frame {}; timing frames at {} "
+          "from here (pass --fps to choose the rate)",
+          file_.string(), index, fps_text(counting_fps()));
       counting_frames_ = true;
       counting_base_index_ = index - 1;
       counting_base_s_ = last_timestamp_s_;
@@ -123,7 +130,7 @@ class VideoFileSource final : public FrameSource {
     ended_ = true;
     // The container's frame count is an estimate for some formats; only a
     // clear shortfall means the file was cut short or a frame would not decode.
-    const double delivered = static_cast<double>(delivered_);
+    const auto delivered = static_cast<double>(delivered_);
     if (expected_frames_ > 0.0 && delivered + 1.0 < expected_frames_) {
       return fail_stream("stopped after " + std::to_string(delivered_) + " of " +
                          std::to_string(static_cast<uint64_t>(expected_frames_)) +

@@ -7,7 +7,8 @@
 namespace monocle {
 namespace {
 
-std::filesystem::path choose_plugin_folder(const HostSetupOptions& options, const Ontology& ontology) {
+std::filesystem::path choose_plugin_folder(const HostSetupOptions& options,
+                                           const Ontology& ontology) {
   if (options.plugin_path.has_value()) return *options.plugin_path;
   if (ontology.host.plugin_path.has_value()) return *ontology.host.plugin_path;
   return default_plugin_folder();
@@ -27,10 +28,14 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
                                  [&](const AgentSettings& a) { return a.id == *options.only; });
     if (it == ontology.agents.end()) {
       std::string known;
-      for (const AgentSettings& agent : ontology.agents) known += (known.empty() ? "" : ", ") + agent.id;
-      throw InputError({Diagnostic{options.config, {},
-                                   "--only " + *options.only + ": no such agent in the ontology; "
-                                   "agents listed there: " + known}});
+      for (const AgentSettings& agent : ontology.agents)
+        known += (known.empty() ? "" : ", ") + agent.id;
+      throw InputError({Diagnostic{options.config,
+                                   {},
+                                   "--only " + *options.only +
+                                       ": no such agent in the ontology; "
+                                       "agents listed there: " +
+                                       known}});
     }
     // --only runs the agent alone even if the ontology disables it.
     for (AgentSettings& agent : ontology.agents) agent.enabled = agent.id == *options.only;
@@ -42,8 +47,9 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
   const std::filesystem::path folder = choose_plugin_folder(options, ontology);
   spdlog::info("plugins: using folder {}", folder.string());
   PluginCatalog catalog = PluginCatalog::scan(folder, active);
-  const bool all_found = std::all_of(active.begin(), active.end(),
-                                     [&](const std::string& id) { return catalog.find(id) != nullptr; });
+  const bool all_found = std::all_of(active.begin(), active.end(), [&](const std::string& id) {
+    return catalog.find(id) != nullptr;
+  });
   if (!all_found) {
     // Only on the error path: open every plugin so the error can list all the
     // agents that are really there, not just the ones the filter let through.
@@ -61,8 +67,8 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
     throw InputError(std::move(all));
   }
   if (active.empty()) {
-    throw InputError({Diagnostic{options.config, {},
-                                 "no agent is enabled; set enabled: true on at least one agent"}});
+    throw InputError({Diagnostic{
+        options.config, {}, "no agent is enabled; set enabled: true on at least one agent"}});
   }
   return PreparedHost{std::move(ontology), std::move(catalog), std::move(active)};
 }

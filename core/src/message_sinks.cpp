@@ -9,7 +9,8 @@ namespace monocle {
 nlohmann::json to_json(const Message& message) {
   return {{"frame", message.frame},
           {"sender", message.sender},
-          {"receiver", message.is_broadcast() ? nlohmann::json(nullptr) : nlohmann::json(message.receiver)},
+          {"receiver",
+           message.is_broadcast() ? nlohmann::json(nullptr) : nlohmann::json(message.receiver)},
           {"performative", performative_name(message.performative)},
           {"concept", message.concept_name},
           {"value", message.value},
@@ -24,11 +25,11 @@ class TerminalSink final : public MessageSink {
   void on_message(const Message& message) noexcept override {
     if (!everything_ && message.sender != "host") return;
     try {
-      const std::string line = fmt::format(
-          "[msg {:>5}] {:<20} -> {:<20} {:<8} {:<10} {:6.3f} {}\n", message.frame, message.sender,
-          message.is_broadcast() ? std::string("*") : message.receiver,
-          performative_name(message.performative), message.concept_name, message.value,
-          message.content);
+      const std::string line =
+          fmt::format("[msg {:>5}] {:<20} -> {:<20} {:<8} {:<10} {:6.3f} {}\n", message.frame,
+                      message.sender, message.is_broadcast() ? std::string("*") : message.receiver,
+                      performative_name(message.performative), message.concept_name, message.value,
+                      message.content);
       std::fputs(line.c_str(), stderr);
     } catch (...) {
     }

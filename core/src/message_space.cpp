@@ -4,12 +4,18 @@ namespace monocle {
 
 const char* performative_name(monocle_performative performative) noexcept {
   switch (performative) {
-    case MONOCLE_INFORM: return "inform";
-    case MONOCLE_REQUEST: return "request";
-    case MONOCLE_PROPOSE: return "propose";
-    case MONOCLE_ACCEPT: return "accept";
-    case MONOCLE_REJECT: return "reject";
-    case MONOCLE_FAILURE: return "failure";
+    case MONOCLE_INFORM:
+      return "inform";
+    case MONOCLE_REQUEST:
+      return "request";
+    case MONOCLE_PROPOSE:
+      return "propose";
+    case MONOCLE_ACCEPT:
+      return "accept";
+    case MONOCLE_REJECT:
+      return "reject";
+    case MONOCLE_FAILURE:
+      return "failure";
   }
   return "unknown";
 }
@@ -32,7 +38,9 @@ std::vector<Message> MessageSpace::drain() {
   return taken;
 }
 
-void MessageSpace::add_sink(std::shared_ptr<MessageSink> sink) { sinks_.push_back(std::move(sink)); }
+void MessageSpace::add_sink(std::shared_ptr<MessageSink> sink) {
+  sinks_.push_back(std::move(sink));
+}
 
 void MessageSpace::flush_sinks() noexcept {
   for (const auto& sink : sinks_) sink->flush();

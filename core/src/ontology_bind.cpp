@@ -34,10 +34,14 @@ std::string range_phrase(const ParamSpec& spec) {
 
 std::string expectation(const ParamSpec& spec) {
   switch (spec.type) {
-    case MONOCLE_PARAM_BOOL: return "true or false";
-    case MONOCLE_PARAM_INT: return "an integer in " + range_phrase(spec);
-    case MONOCLE_PARAM_DOUBLE: return "a number in " + range_phrase(spec);
-    case MONOCLE_PARAM_CHOICE: return "one of: " + ontology_text::join(spec.choices);
+    case MONOCLE_PARAM_BOOL:
+      return "true or false";
+    case MONOCLE_PARAM_INT:
+      return "an integer in " + range_phrase(spec);
+    case MONOCLE_PARAM_DOUBLE:
+      return "a number in " + range_phrase(spec);
+    case MONOCLE_PARAM_CHOICE:
+      return "one of: " + ontology_text::join(spec.choices);
   }
   return "a valid value";
 }
@@ -85,10 +89,13 @@ ParamValue default_value(const ParamSpec& spec) {
 
 std::string default_text(const ParamSpec& spec) {
   switch (spec.type) {
-    case MONOCLE_PARAM_BOOL: return spec.default_number != 0.0 ? "true" : "false";
-    case MONOCLE_PARAM_CHOICE: return spec.default_text;
+    case MONOCLE_PARAM_BOOL:
+      return spec.default_number != 0.0 ? "true" : "false";
+    case MONOCLE_PARAM_CHOICE:
+      return spec.default_text;
     case MONOCLE_PARAM_INT:
-    case MONOCLE_PARAM_DOUBLE: break;
+    case MONOCLE_PARAM_DOUBLE:
+      break;
   }
   return ontology_text::format_number(spec.default_number);
 }
@@ -122,9 +129,9 @@ std::vector<ParamValue> bind_params(const AgentSettings& agent, const AgentSchem
     const std::string valid = declared.empty()
                                   ? "it declares no parameters"
                                   : "declared parameters: " + ontology_text::join(declared);
-    binding.error(mark_of(agent.param_marks, key),
-                  "agent " + in_quotes(agent.id) + " does not declare parameter " + in_quotes(key) +
-                      "; " + valid);
+    binding.error(mark_of(agent.param_marks, key), "agent " + in_quotes(agent.id) +
+                                                       " does not declare parameter " +
+                                                       in_quotes(key) + "; " + valid);
   }
 
   std::vector<ParamValue> bound;
@@ -167,6 +174,7 @@ void bind_agents(Ontology& ontology, const std::vector<AgentSchema>& schemas) {
       bound[i] = bind_params(agent, *schema->second, binding);
     } else if (agent.enabled) {
       std::vector<std::string> found;
+      found.reserve(by_id.size());
       for (const auto& [id, unused] : by_id) found.push_back(id);
       const std::string available = found.empty() ? "no agent plugins were found"
                                                   : "agents found: " + ontology_text::join(found);

@@ -251,8 +251,9 @@ Ontology read_document(const YAML::Node& root, const std::filesystem::path& file
     if (const auto agents = find("agents"); agents != entries.end()) {
       ontology.agents = read_agents(*agents, reader);
     } else {
-      reader.error(start, "missing required key 'agents'; list the agents to run, "
-                          "e.g. 'agents: {optical_flow: {}}'");
+      reader.error(start,
+                   "missing required key 'agents'; list the agents to run, "
+                   "e.g. 'agents: {optical_flow: {}}'");
     }
   }
   if (reader.has_errors()) throw InputError(reader.take_diagnostics());

@@ -1,5 +1,6 @@
 #include "ontology_text.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -57,7 +58,7 @@ std::string format_number(double value) {
   std::array<char, 64> buffer{};
   const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   if (error != std::errc()) return "?";
-  return std::string(buffer.data(), end);
+  return {buffer.data(), end};
 }
 
 std::string in_quotes(std::string_view text) {
@@ -70,16 +71,18 @@ std::string in_quotes(std::string_view text) {
   return quoted;
 }
 
-std::string join(std::span<const std::string> items) { return join_items(items); }
-std::string join(std::span<const std::string_view> items) { return join_items(items); }
+std::string join(std::span<const std::string> items) {
+  return join_items(items);
+}
+std::string join(std::span<const std::string_view> items) {
+  return join_items(items);
+}
 
 bool is_identifier(std::string_view text) noexcept {
   if (text.empty()) return false;
-  for (const char c : text) {
-    const bool allowed = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-    if (!allowed) return false;
-  }
-  return true;
+  return std::ranges::all_of(text, [](const char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
 }
 
 }  // namespace monocle::ontology_text

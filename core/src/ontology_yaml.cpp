@@ -34,7 +34,9 @@ std::string Scope::key_phrase(std::string_view key) const {
   return name.empty() ? in_quotes(key) : in_quotes(key) + " in " + name;
 }
 
-std::string Scope::location() const { return name.empty() ? "at the top level" : "in " + name; }
+std::string Scope::location() const {
+  return name.empty() ? "at the top level" : "in " + name;
+}
 
 bool may_be_typed_scalar(const YAML::Node& node) {
   if (!node.IsScalar()) return false;
@@ -48,8 +50,8 @@ std::string describe(const YAML::Node& node) {
   if (node.IsMap()) return "a mapping";
   if (node.IsSequence()) return "a list";
   const std::string& text = node.Scalar();
-  const bool looks_typed = ontology_text::parse_number(text).has_value() ||
-                           ontology_text::parse_bool(text).has_value();
+  const bool looks_typed =
+      ontology_text::parse_number(text).has_value() || ontology_text::parse_bool(text).has_value();
   if (!looks_typed) return in_quotes(text);
   // A quoted "5" is text in YAML; say so, or "must be a number, got 5" would puzzle.
   return may_be_typed_scalar(node) ? text : "the quoted string " + in_quotes(text);
@@ -88,15 +90,17 @@ std::vector<Entry> Reader::entries(const YAML::Node& mapping, const Scope& scope
 
 std::vector<Entry> Reader::entries(const YAML::Node& mapping, const Scope& scope,
                                    std::span<const std::string_view> valid_keys) {
-  std::vector<Entry> found = entries(mapping, scope);
-  std::erase_if(found, [&](const Entry& entry) {
+  std::vector<Entry> all = entries(mapping, scope);
+  std::vector<Entry> found;
+  found.reserve(all.size());
+  for (Entry& entry : all) {
     if (std::find(valid_keys.begin(), valid_keys.end(), entry.key) != valid_keys.end()) {
-      return false;
+      found.push_back(std::move(entry));
+      continue;
     }
     error(entry.key_mark, "unknown key " + in_quotes(entry.key) + " " + scope.location() +
                               "; valid keys: " + ontology_text::join(valid_keys));
-    return true;
-  });
+  }
   return found;
 }
 
@@ -164,11 +168,10 @@ std::optional<std::string> Reader::read_text(const Entry& entry, const Scope& sc
 }
 
 Diagnostics Reader::take_diagnostics() {
-  std::stable_sort(diagnostics_.begin(), diagnostics_.end(),
-                   [](const Diagnostic& a, const Diagnostic& b) {
-                     return std::pair(a.mark.line, a.mark.column) <
-                            std::pair(b.mark.line, b.mark.column);
-                   });
+  std::stable_sort(
+      diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::pair(a.mark.line, a.mark.column) < std::pair(b.mark.line, b.mark.column);
+      });
   return std::exchange(diagnostics_, {});
 }
 

@@ -72,8 +72,7 @@ class Reader {
 
   std::optional<bool> read_bool(const Entry& entry, const Scope& scope);
   std::optional<int> read_int(const Entry& entry, const Scope& scope, int min, int max);
-  std::optional<double> read_number(const Entry& entry, const Scope& scope, double min,
-                                    double max);
+  std::optional<double> read_number(const Entry& entry, const Scope& scope, double min, double max);
   std::optional<std::string> read_choice(const Entry& entry, const Scope& scope,
                                          std::span<const std::string_view> choices);
   // Any non-empty scalar, as written.

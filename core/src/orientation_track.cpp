@@ -37,9 +37,8 @@ std::vector<Field> split_fields(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    const std::string_view raw = line.substr(start, comma == std::string_view::npos
-                                                        ? std::string_view::npos
-                                                        : comma - start);
+    const std::string_view raw = line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     const size_t leading = raw.find_first_not_of(" \t");
     const size_t offset = start + (leading == std::string_view::npos ? 0 : leading);
     fields.push_back({trim(raw), static_cast<int>(offset) + 1});
@@ -68,7 +67,8 @@ class CsvParser {
     if (normalized != expected_header) {
       problem(line_number, 1,
               "expected the header '" + std::string(expected_header) + "', found '" +
-                  std::string(trim(line)) + "'; the first line must name the columns t (seconds "
+                  std::string(trim(line)) +
+                  "'; the first line must name the columns t (seconds "
                   "from the first frame), pitch_deg and roll_deg");
     }
   }
@@ -108,8 +108,9 @@ class CsvParser {
       in_range = false;
     }
     if (std::abs(*roll) > 180.0) {
-      problem(line_number, fields[2].column,
-              "roll_deg " + std::string(fields[2].text) + " is outside -180..180; is it in degrees?");
+      problem(
+          line_number, fields[2].column,
+          "roll_deg " + std::string(fields[2].text) + " is outside -180..180; is it in degrees?");
       in_range = false;
     }
     if (!samples_.empty() && *t < samples_.back().t) {
@@ -126,10 +127,12 @@ class CsvParser {
 
   OrientationTrack finish(int lines_read) {
     if (lines_read == 0) {
-      problem(0, 0, "the file is empty; expected the header '" + std::string(expected_header) +
-                        "' and one row per IMU sample");
+      problem(0, 0,
+              "the file is empty; expected the header '" + std::string(expected_header) +
+                  "' and one row per IMU sample");
     } else if (samples_.empty() && problems_.empty()) {
-      problem(lines_read, 0, "no samples after the header; add at least one row t,pitch_deg,roll_deg");
+      problem(lines_read, 0,
+              "no samples after the header; add at least one row t,pitch_deg,roll_deg");
     }
     if (!problems_.empty()) throw InputError(std::move(problems_));
     return OrientationTrack(std::move(samples_));
@@ -148,8 +151,8 @@ OrientationTrack OrientationTrack::load(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);  // binary: CRLF is trimmed by hand
   if (!in) {
     const std::string reason = std::filesystem::exists(file) ? std::strerror(errno) : "not found";
-    throw InputError({Diagnostic{file, {}, "cannot open IMU file (" + reason +
-                                               "); check the path given to --imu"}});
+    throw InputError({Diagnostic{
+        file, {}, "cannot open IMU file (" + reason + "); check the path given to --imu"}});
   }
   CsvParser parser(file);
   std::string line;

@@ -43,7 +43,8 @@ PluginCatalog PluginCatalog::scan(const std::filesystem::path& folder,
                                   const std::optional<std::vector<std::string>>& wanted) {
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) {
-    throw InputError({Diagnostic{folder, {},
+    throw InputError({Diagnostic{folder,
+                                 {},
                                  "plugin folder does not exist; build the project, or pass "
                                  "--plugin-path DIR (or host.plugin_path in the ontology)"}});
   }
@@ -64,9 +65,9 @@ PluginCatalog PluginCatalog::scan(const std::filesystem::path& folder,
       std::shared_ptr<const PluginLibrary> plugin = PluginLibrary::load(file);
       const std::string& id = plugin->schema().id;
       if (const auto [it, inserted] = owner_of_id.emplace(id, file); !inserted) {
-        catalog.problems_.push_back(
-            {file, "declares agent id '" + id + "', already declared by " + it->second.string() +
-                       "; remove one of the two files"});
+        catalog.problems_.push_back({file, "declares agent id '" + id + "', already declared by " +
+                                               it->second.string() +
+                                               "; remove one of the two files"});
         spdlog::warn("plugin {}: duplicate agent id '{}' (first in {})", file.string(), id,
                      it->second.string());
         continue;
@@ -74,8 +75,8 @@ PluginCatalog PluginCatalog::scan(const std::filesystem::path& folder,
       catalog.plugins_.push_back(std::move(plugin));
     } catch (const PluginLoadError& error) {
       spdlog::warn("plugin {}", error.what());
-      catalog.problems_.push_back({file, std::string(to_string(error.failure())) + ": " +
-                                             error.detail()});
+      catalog.problems_.push_back(
+          {file, std::string(to_string(error.failure())) + ": " + error.detail()});
     }
   }
   spdlog::debug("plugins: {} usable, {} with problems in {}", catalog.plugins_.size(),

@@ -35,7 +35,8 @@ std::string check_param(const monocle_param_decl& decl) {
       if (decl.default_number < decl.min || decl.default_number > decl.max) {
         return "parameter '" + key + "': default outside [min, max]";
       }
-      if (decl.type == MONOCLE_PARAM_INT && std::floor(decl.default_number) != decl.default_number) {
+      if (decl.type == MONOCLE_PARAM_INT &&
+          std::floor(decl.default_number) != decl.default_number) {
         return "parameter '" + key + "': int default is not an integer";
       }
       return {};
@@ -57,8 +58,8 @@ std::string check_param(const monocle_param_decl& decl) {
 std::string check_descriptor(const monocle_agent_descriptor* descriptor) {
   if (descriptor == nullptr) return "the function table has no descriptor";
   if (descriptor->struct_size < sizeof(monocle_agent_descriptor)) {
-    return "descriptor struct_size " + std::to_string(descriptor->struct_size) + " is smaller than " +
-           std::to_string(sizeof(monocle_agent_descriptor));
+    return "descriptor struct_size " + std::to_string(descriptor->struct_size) +
+           " is smaller than " + std::to_string(sizeof(monocle_agent_descriptor));
   }
   if (!is_valid_id(descriptor->id)) return "agent id is empty or not made of [a-z0-9_]";
   if (descriptor->param_count > 0 && descriptor->params == nullptr) {
@@ -100,10 +101,9 @@ boost::dll::shared_library open_library(const std::filesystem::path& file) {
     // The throwing overload keeps dlerror()'s text, which names the symbol.
     const std::string detail = error.what();
     const bool undefined = detail.find("undefined symbol") != std::string::npos;
-    throw PluginLoadError(file,
-                          undefined ? PluginLoadFailure::undefined_symbols
-                                    : PluginLoadFailure::not_loadable,
-                          detail);
+    throw PluginLoadError(
+        file, undefined ? PluginLoadFailure::undefined_symbols : PluginLoadFailure::not_loadable,
+        detail);
   }
 }
 
@@ -111,12 +111,18 @@ boost::dll::shared_library open_library(const std::filesystem::path& file) {
 
 const char* to_string(PluginLoadFailure failure) noexcept {
   switch (failure) {
-    case PluginLoadFailure::not_loadable: return "cannot be loaded";
-    case PluginLoadFailure::undefined_symbols: return "has undefined symbols";
-    case PluginLoadFailure::not_a_plugin: return "is not a monocle agent plugin";
-    case PluginLoadFailure::abi_mismatch: return "speaks another ABI version";
-    case PluginLoadFailure::missing_functions: return "lacks required functions";
-    case PluginLoadFailure::bad_descriptor: return "has a malformed descriptor";
+    case PluginLoadFailure::not_loadable:
+      return "cannot be loaded";
+    case PluginLoadFailure::undefined_symbols:
+      return "has undefined symbols";
+    case PluginLoadFailure::not_a_plugin:
+      return "is not a monocle agent plugin";
+    case PluginLoadFailure::abi_mismatch:
+      return "speaks another ABI version";
+    case PluginLoadFailure::missing_functions:
+      return "lacks required functions";
+    case PluginLoadFailure::bad_descriptor:
+      return "has a malformed descriptor";
   }
   return "failed";
 }
@@ -134,7 +140,8 @@ PluginLibrary::PluginLibrary(boost::dll::shared_library library, const monocle_a
 
 std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::path& file) {
   std::error_code ec;
-  const std::filesystem::path absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
+  const std::filesystem::path absolute =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
   const std::filesystem::path path = ec ? std::filesystem::absolute(file) : absolute;
   spdlog::debug("plugin {}: loading (rtld_now | rtld_local)", path.string());
 
@@ -144,7 +151,8 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
                           std::string("it does not export ") + MONOCLE_AGENT_ENTRY_SYMBOL +
                               "; build it with monocle_add_agent() and MONOCLE_AGENT_PLUGIN()");
   }
-  auto& entry = library.get<std::remove_pointer_t<monocle_agent_entry_fn>>(MONOCLE_AGENT_ENTRY_SYMBOL);
+  auto& entry =
+      library.get<std::remove_pointer_t<monocle_agent_entry_fn>>(MONOCLE_AGENT_ENTRY_SYMBOL);
   spdlog::debug("plugin {}: found {}, offering ABI [{}, {}]", path.string(),
                 MONOCLE_AGENT_ENTRY_SYMBOL, kHostAbiMin, kHostAbiMax);
 
@@ -153,7 +161,8 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
   try {
     status = entry(kHostAbiMin, kHostAbiMax, &api);
   } catch (...) {
-    throw PluginLoadError(path, PluginLoadFailure::not_a_plugin, "the entry point threw an exception");
+    throw PluginLoadError(path, PluginLoadFailure::not_a_plugin,
+                          "the entry point threw an exception");
   }
   if (status == MONOCLE_ERROR_ABI_MISMATCH) {
     throw PluginLoadError(path, PluginLoadFailure::abi_mismatch,

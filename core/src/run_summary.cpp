@@ -46,12 +46,12 @@ std::string to_text(const RunSummary& summary) {
       summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0,
       summary.peak_rss_kib / 1024, summary.schedule, summary.output);
   for (const AgentRunStats& agent : summary.agents) {
-    text += fmt::format("  {:<22} runs {:>6}  skipped {:>6}  failures {:>3}  cpu {:8.1f} ms "
-                        "(check {:.1f}, estimate {:.1f}){}\n",
-                        agent.id, agent.runs, agent.skipped, agent.failures,
-                        agent.confidence_cpu_ms + agent.process_cpu_ms, agent.confidence_cpu_ms,
-                        agent.process_cpu_ms,
-                        agent.quarantined ? "  QUARANTINED: " + agent.quarantine_reason : "");
+    text += fmt::format(
+        "  {:<22} runs {:>6}  skipped {:>6}  failures {:>3}  cpu {:8.1f} ms "
+        "(check {:.1f}, estimate {:.1f}){}\n",
+        agent.id, agent.runs, agent.skipped, agent.failures,
+        agent.confidence_cpu_ms + agent.process_cpu_ms, agent.confidence_cpu_ms,
+        agent.process_cpu_ms, agent.quarantined ? "  QUARANTINED: " + agent.quarantine_reason : "");
   }
   return text;
 }

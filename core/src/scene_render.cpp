@@ -10,11 +10,14 @@ namespace {
 
 constexpr double kNear = 0.01;
 
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+double radians(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
 
 // Integer hash -> [0, 1): the lattice values of the value noise.
 double hash01(int64_t x, int64_t y, uint32_t seed) {
-  uint64_t h = static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ULL ^ static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4FULL ^
+  uint64_t h = static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ULL ^
+               static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4FULL ^
                (static_cast<uint64_t>(seed) + 0x165667B19E3779F9ULL) * 0x27D4EB2F165667C5ULL;
   h ^= h >> 31;
   h *= 0xD6E8FEB86659FD93ULL;
@@ -58,8 +61,25 @@ Vec3 hue_to_bgr(double hue, double saturation, double value) {
   double r = 0;
   double g = 0;
   double b = 0;
-  if (h < 1) { r = c; g = x; } else if (h < 2) { r = x; g = c; } else if (h < 3) { g = c; b = x; }
-  else if (h < 4) { g = x; b = c; } else if (h < 5) { r = x; b = c; } else { r = c; b = x; }
+  if (h < 1) {
+    r = c;
+    g = x;
+  } else if (h < 2) {
+    r = x;
+    g = c;
+  } else if (h < 3) {
+    g = c;
+    b = x;
+  } else if (h < 4) {
+    g = x;
+    b = c;
+  } else if (h < 5) {
+    r = x;
+    b = c;
+  } else {
+    r = c;
+    b = x;
+  }
   return Vec3(b + m, g + m, r + m) * 255.0;
 }
 
@@ -73,10 +93,12 @@ Vec3 sample(const Texture& t, double s, double q) {
     }
     case Pattern::colour_blobs: {
       const double hue = fractal_noise(s / t.scale, q / t.scale, t.seed);
-      const double value = 0.45 + 0.55 * value_noise(s / (0.3 * t.scale), q / (0.3 * t.scale), t.seed + 7U);
+      const double value =
+          0.45 + 0.55 * value_noise(s / (0.3 * t.scale), q / (0.3 * t.scale), t.seed + 7U);
       // A fine dark grid gives corners to track even where hues are smooth.
       const double fine = 0.25 * t.scale;
-      const bool line = std::fmod(std::abs(s), fine) < 0.12 * fine || std::fmod(std::abs(q), fine) < 0.12 * fine;
+      const bool line =
+          std::fmod(std::abs(s), fine) < 0.12 * fine || std::fmod(std::abs(q), fine) < 0.12 * fine;
       return hue_to_bgr(hue * 2.0, 0.85, line ? 0.25 * value : value);
     }
     case Pattern::speckle: {
@@ -90,7 +112,9 @@ Vec3 sample(const Texture& t, double s, double q) {
       const double in_row = q - row * t.scale;
       const double in_column = s + offset - column * 2.0 * t.scale;
       if (in_row < 0.1 * t.scale || in_column < 0.1 * t.scale) return t.b;
-      const double tone = 1.0 + t.contrast * (hash01(static_cast<int64_t>(column), static_cast<int64_t>(row), t.seed) - 0.5);
+      const double tone =
+          1.0 + t.contrast *
+                    (hash01(static_cast<int64_t>(column), static_cast<int64_t>(row), t.seed) - 0.5);
       return t.a * tone;
     }
   }
@@ -104,15 +128,17 @@ void add_box(Scene& scene, const Vec3& low, const Vec3& high, const Texture& tex
   const Vec3 dx(size[0], 0, 0);
   const Vec3 dy(0, size[1], 0);
   const Vec3 dz(0, 0, size[2]);
-  scene.quads.push_back({low, dx, dy, texture, false});                 // front (z = low)
-  scene.quads.push_back({low + dz, dx, dy, texture, false});            // back
-  scene.quads.push_back({low, dz, dy, texture, false});                 // left
-  scene.quads.push_back({low + dx, dz, dy, texture, false});            // right
-  scene.quads.push_back({low + dy, dx, dz, texture, false});            // top
-  scene.quads.push_back({low, dx, dz, texture, false});                 // bottom
+  scene.quads.push_back({low, dx, dy, texture, false});       // front (z = low)
+  scene.quads.push_back({low + dz, dx, dy, texture, false});  // back
+  scene.quads.push_back({low, dz, dy, texture, false});       // left
+  scene.quads.push_back({low + dx, dz, dy, texture, false});  // right
+  scene.quads.push_back({low + dy, dx, dz, texture, false});  // top
+  scene.quads.push_back({low, dx, dz, texture, false});       // bottom
 }
 
-double Camera::focal_px() const { return 0.5 * width / std::tan(radians(horizontal_fov_deg) / 2.0); }
+double Camera::focal_px() const {
+  return 0.5 * width / std::tan(radians(horizontal_fov_deg) / 2.0);
+}
 
 Vec3 forward_of(const Pose& pose) {
   const double yaw = radians(pose.yaw_deg);
@@ -149,7 +175,8 @@ RenderedView render(const Scene& scene, const Camera& camera, const Pose& pose) 
     const Vec3 normal = cv::normalize(quad.u.cross(quad.v));
     const double u2 = quad.u.dot(quad.u);
     const double v2 = quad.v.dot(quad.v);
-    prepared.push_back({normal, u2, v2, std::sqrt(u2), std::sqrt(v2), 0.6 + 0.4 * std::abs(normal.dot(light))});
+    prepared.push_back(
+        {normal, u2, v2, std::sqrt(u2), std::sqrt(v2), 0.6 + 0.4 * std::abs(normal.dot(light))});
   }
   for (int py = 0; py < camera.height; ++py) {
     auto* colour = view.image.ptr<cv::Vec3b>(py);
@@ -191,13 +218,15 @@ RenderedView render(const Scene& scene, const Camera& camera, const Pose& pose) 
       const double dx = px + 0.5 - cx;
       const double dy = py + 0.5 - cy;
       const double vignette = 1.0 - 0.18 * (dx * dx + dy * dy) / corner2;
-      const Vec3 c = sample(quad.texture, hit_s, hit_q) * (prepared[static_cast<size_t>(hit)].shade * vignette);
+      const Vec3 c = sample(quad.texture, hit_s, hit_q) *
+                     (prepared[static_cast<size_t>(hit)].shade * vignette);
       colour[px] = cv::Vec3b(cv::saturate_cast<uint8_t>(c[0]), cv::saturate_cast<uint8_t>(c[1]),
                              cv::saturate_cast<uint8_t>(c[2]));
       depth[px] = static_cast<float>(best);
       floor[px] = quad.floor ? 1 : 0;
       const Vec3 point = pose.position + best * ray;
-      points[px] = cv::Vec3f(static_cast<float>(point[0]), static_cast<float>(point[1]), static_cast<float>(point[2]));
+      points[px] = cv::Vec3f(static_cast<float>(point[0]), static_cast<float>(point[1]),
+                             static_cast<float>(point[2]));
     }
   }
   return view;

@@ -19,7 +19,8 @@ constexpr double kStepS = 1e-3;
 
 std::ofstream open_for_writing(const std::filesystem::path& file) {
   std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write; check that the folder is writable");
+  if (!out)
+    throw std::runtime_error(file.string() + ": cannot write; check that the folder is writable");
   return out;
 }
 
@@ -59,14 +60,17 @@ FrameTruth truth_of(const Scenario& scenario, const RenderedView& view, double t
     const double depth_now = (point - pose.position).dot(forward_of(pose));
     const double depth_later = (point - later.position).dot(forward_of(later));
     const double closing_speed = (depth_now - depth_later) / kStepS;
-    truth.ttc_s = closing_speed > 1e-6 ? depth_now / closing_speed : std::numeric_limits<double>::infinity();
+    truth.ttc_s =
+        closing_speed > 1e-6 ? depth_now / closing_speed : std::numeric_limits<double>::infinity();
   }
   return truth;
 }
 
-cv::Mat apply_nuisances(const cv::Mat& clean, const Nuisances& nuisances, double t, uint32_t seed, int frame) {
+cv::Mat apply_nuisances(const cv::Mat& clean, const Nuisances& nuisances, double t, uint32_t seed,
+                        int frame) {
   cv::Mat image;
-  const double gain = 1.0 + nuisances.exposure_amplitude * std::sin(2.0 * std::numbers::pi * t / nuisances.exposure_period_s);
+  const double gain = 1.0 + nuisances.exposure_amplitude *
+                                std::sin(2.0 * std::numbers::pi * t / nuisances.exposure_period_s);
   clean.convertTo(image, CV_32FC3, gain);
   if (nuisances.blur_sigma > 0.0) cv::GaussianBlur(image, image, cv::Size(), nuisances.blur_sigma);
   cv::Mat noise(image.size(), CV_32FC3);
@@ -81,7 +85,8 @@ cv::Mat apply_nuisances(const cv::Mat& clean, const Nuisances& nuisances, double
 RenderedFrame render_frame(const Scenario& scenario, int frame, uint32_t seed) {
   const double t = frame / scenario.fps;
   const RenderedView view = render(scenario.scene, scenario.camera, pose_at(scenario.path, t));
-  return RenderedFrame{apply_nuisances(view.image, scenario.nuisances, t, seed, frame), truth_of(scenario, view, t)};
+  return RenderedFrame{apply_nuisances(view.image, scenario.nuisances, t, seed, frame),
+                       truth_of(scenario, view, t)};
 }
 
 std::string format_label_row(int frame, const FrameTruth& truth) {
@@ -95,9 +100,10 @@ void write_scenario(const Scenario& scenario, const std::filesystem::path& out_d
   const std::filesystem::path dir = out_dir / scenario.name;
   std::filesystem::create_directories(dir);
   const std::filesystem::path video_file = dir / "video.avi";
-  cv::VideoWriter video(video_file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), scenario.fps,
-                        cv::Size(scenario.camera.width, scenario.camera.height));
-  if (!video.isOpened()) throw std::runtime_error(video_file.string() + ": cannot open an MJPG writer");
+  cv::VideoWriter video(video_file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                        scenario.fps, cv::Size(scenario.camera.width, scenario.camera.height));
+  if (!video.isOpened())
+    throw std::runtime_error(video_file.string() + ": cannot open an MJPG writer");
   std::ofstream labels = open_for_writing(dir / "labels.csv");
   std::ofstream imu = open_for_writing(dir / "imu.csv");
   labels << "frame,obstacle,distance_m,ttc_s\n";

@@ -6,7 +6,8 @@
 
 namespace monocle {
 
-void order_for_delivery(const std::vector<Message>& messages, std::vector<const Message*>& ordered) {
+void order_for_delivery(const std::vector<Message>& messages,
+                        std::vector<const Message*>& ordered) {
   ordered.clear();
   for (const Message& message : messages) ordered.push_back(&message);
   std::stable_sort(ordered.begin(), ordered.end(),

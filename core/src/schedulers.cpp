@@ -9,8 +9,10 @@ namespace monocle {
 
 const char* to_string(ScheduleKind kind) noexcept {
   switch (kind) {
-    case ScheduleKind::adaptive: return "adaptive";
-    case ScheduleKind::all_threads: return "all-threads";
+    case ScheduleKind::adaptive:
+      return "adaptive";
+    case ScheduleKind::all_threads:
+      return "all-threads";
   }
   return "unknown";
 }
@@ -25,8 +27,10 @@ std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,
                                           const HostSettings& settings,
                                           const SchedulerOptions& options) {
   switch (kind) {
-    case ScheduleKind::all_threads: return make_all_threads_scheduler(agents);
-    case ScheduleKind::adaptive: break;
+    case ScheduleKind::all_threads:
+      return make_all_threads_scheduler(agents);
+    case ScheduleKind::adaptive:
+      break;
   }
   return std::make_unique<AdaptiveScheduler>(agents, settings.threads, options);
 }

@@ -39,7 +39,8 @@ monocle_frame to_abi(const CapturedFrame& captured) {
 long peak_rss_kib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
+  return usage.ru_maxrss;  // NOLINT(cppcoreguidelines-pro-type-union-access): glibc declares
+                           // ru_maxrss inside a union in struct rusage
 }
 
 // The agents' results and the host's decision, as messages on the space:
@@ -61,11 +62,12 @@ void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
     space.post(Message{"host", *decision.agent, MONOCLE_INFORM, kLeaderConcept,
                        "your result was taken", decision.score, record.frame});
   }
-  space.post(Message{"host", "", MONOCLE_INFORM, kDecisionConcept,
-                     fmt::format("obstacle={} agent={} runner_up={}{}", decision.obstacle,
-                                 decision.agent.value_or("none"), decision.runner_up.value_or("none"),
-                                 decision.held_by_hysteresis ? " (held)" : ""),
-                     decision.score, record.frame});
+  space.post(
+      Message{"host", "", MONOCLE_INFORM, kDecisionConcept,
+              fmt::format("obstacle={} agent={} runner_up={}{}", decision.obstacle,
+                          decision.agent.value_or("none"), decision.runner_up.value_or("none"),
+                          decision.held_by_hysteresis ? " (held)" : ""),
+              decision.score, record.frame});
 }
 
 void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameReport>& reports) {
@@ -73,7 +75,10 @@ void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameR
     const AgentFrameReport& report = reports[i];
     AgentRunStats& agent = stats[i];
     if (report.evaluated) ++agent.evaluations;
-    if (report.ran) ++agent.runs; else ++agent.skipped;
+    if (report.ran)
+      ++agent.runs;
+    else
+      ++agent.skipped;
     agent.confidence_cpu_ms += report.confidence_cpu_ms;
     agent.process_cpu_ms += report.process_cpu_ms;
   }
@@ -155,7 +160,8 @@ RunSummary run_session(const RunOptions& options) {
   space.drain();  // show and record the last frame's messages
   space.flush_sinks();
 
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.cpu_s = process_cpu_s() - cpu_start;
   summary.fps = summary.wall_s > 0 ? static_cast<double>(summary.frames) / summary.wall_s : 0.0;
   summary.peak_rss_kib = peak_rss_kib();

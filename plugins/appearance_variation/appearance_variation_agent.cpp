@@ -30,18 +30,17 @@ constexpr double kShareSoftness = 0.08;
 
 Settings Settings::from(const sdk::Params& params) {
   return Settings{params.number(keys::kThreshold),       params.integer(keys::kBins),
-                  params.number(keys::kCentralFraction),  params.integer(keys::kWorkingWidth),
-                  params.number(keys::kBlurSigma),        params.number(keys::kPlainShare),
-                  params.integer(keys::kGridColumns),     params.integer(keys::kGridRows),
-                  params.number(keys::kSurfaceStep),
-                  params.number(keys::kSoftness),         params.number(keys::kFloorPitchStart),
-                  params.number(keys::kFloorPitchFull)};
+                  params.number(keys::kCentralFraction), params.integer(keys::kWorkingWidth),
+                  params.number(keys::kBlurSigma),       params.number(keys::kPlainShare),
+                  params.integer(keys::kGridColumns),    params.integer(keys::kGridRows),
+                  params.number(keys::kSurfaceStep),     params.number(keys::kSoftness),
+                  params.number(keys::kFloorPitchStart), params.number(keys::kFloorPitchFull)};
 }
 
-double plain_surface_support(const Settings& settings, double central_bits,
-                             double central_share) {
+double plain_surface_support(const Settings& settings, double central_bits, double central_share) {
   using plugins::common::logistic;
-  const double entropy_cue = logistic((settings.threshold_bits - central_bits) / settings.softness_bits);
+  const double entropy_cue =
+      logistic((settings.threshold_bits - central_bits) / settings.softness_bits);
   const double area_cue = logistic((central_share - settings.plain_share) / kShareSoftness);
   return std::max(entropy_cue, area_cue);
 }
@@ -59,8 +58,7 @@ float appearance_confidence(const Settings& settings, double support,
                             (scene_confidence - kFloorViewConfidence) * suitability);
 }
 
-AppearanceVariationAgent::AppearanceVariationAgent(const sdk::Host& host,
-                                                   const sdk::Params& params)
+AppearanceVariationAgent::AppearanceVariationAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
       settings_(Settings::from(params)),
       working_(settings_.working_width, settings_.blur_sigma),
@@ -90,12 +88,13 @@ bool AppearanceVariationAgent::analyse(const monocle_frame& frame) {
   const cv::Rect central = central_region();
   analysis_.whole_bits = entropy_.bits(working_.gray());
   analysis_.central_bits = entropy_.bits(working_.gray()(central));
-  analysis_.area = region_finder_.find(working_.gray(), entropy_, settings_.threshold_bits, central);
+  analysis_.area =
+      region_finder_.find(working_.gray(), entropy_, settings_.threshold_bits, central);
   analysis_.low_cells = region_finder_.low_cell_count();
   const double share = analysis_.area.has_value() ? analysis_.area->central_share : 0.0;
   analysis_.support = plain_surface_support(settings_, analysis_.central_bits, share);
-  analysis_.obstacle = analysis_.central_bits < settings_.threshold_bits ||
-                       share >= settings_.plain_share;
+  analysis_.obstacle =
+      analysis_.central_bits < settings_.threshold_bits || share >= settings_.plain_share;
   analysed_sequence_ = frame.sequence;
   return true;
 }

@@ -36,8 +36,8 @@ struct Settings {
 
 // What one frame looks like to the agent.
 struct Analysis {
-  double whole_bits = 0.0;    // entropy of the whole working image
-  double central_bits = 0.0;  // entropy of the central region
+  double whole_bits = 0.0;               // entropy of the whole working image
+  double central_bits = 0.0;             // entropy of the central region
   std::optional<LowVariationArea> area;  // low-entropy cells covering the centre
   int low_cells = 0;
   // Evidence that a plain surface fills the way ahead, 0..1 (see docs).

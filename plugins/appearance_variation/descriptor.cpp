@@ -15,14 +15,17 @@ constexpr std::array kParams{
                  "Central-region gray entropy below which the view is taken for a close obstacle."),
     int_param(keys::kBins, 32, 8, 256, "bins",
               "Gray-level histogram bins; fewer bins keep a noisy plain wall's entropy low."),
-    double_param(keys::kCentralFraction, 0.5, 0.1, 1.0, nullptr,
-                 "Width and height of the central region the robot heads into, as a share of the frame's."),
-    int_param(keys::kWorkingWidth, 160, 32, 1920, "px",
-              "Width the gray image is area-averaged down to before analysis (denoises and saves time)."),
+    double_param(
+        keys::kCentralFraction, 0.5, 0.1, 1.0, nullptr,
+        "Width and height of the central region the robot heads into, as a share of the frame's."),
+    int_param(
+        keys::kWorkingWidth, 160, 32, 1920, "px",
+        "Width the gray image is area-averaged down to before analysis (denoises and saves time)."),
     double_param(keys::kBlurSigma, 0.8, 0.0, 5.0, "px",
                  "Gaussian blur sigma on the working image, in working pixels (0 = none)."),
-    double_param(keys::kPlainShare, 0.45, 0.1, 1.0, nullptr,
-                 "Share of the central region one connected low-entropy area must cover to be an obstacle."),
+    double_param(
+        keys::kPlainShare, 0.45, 0.1, 1.0, nullptr,
+        "Share of the central region one connected low-entropy area must cover to be an obstacle."),
     int_param(keys::kGridColumns, 16, 2, 64, "cells",
               "Columns of the cell grid searched for the low-variation region."),
     int_param(keys::kGridRows, 12, 2, 64, "cells",
@@ -33,8 +36,9 @@ constexpr std::array kParams{
                  "Entropy margin over which confidence moves from even to nearly sure."),
     double_param(keys::kFloorPitchStart, 20.0, 0.0, 90.0, "deg",
                  "Downward pitch from which a known floor view starts lowering confidence."),
-    double_param(keys::kFloorPitchFull, 45.0, 0.0, 90.0, "deg",
-                 "Downward pitch at which the view is a floor and confidence is at its floor value."),
+    double_param(
+        keys::kFloorPitchFull, 45.0, 0.0, 90.0, "deg",
+        "Downward pitch at which the view is a floor and confidence is at its floor value."),
 };
 
 constexpr monocle_agent_descriptor kDescriptor{
@@ -50,4 +54,6 @@ constexpr monocle_agent_descriptor kDescriptor{
 
 }  // namespace
 
-const monocle_agent_descriptor& appearance_variation_descriptor() { return kDescriptor; }
+const monocle_agent_descriptor& appearance_variation_descriptor() {
+  return kDescriptor;
+}

@@ -4,10 +4,8 @@
 
 #include <monocle/agent_abi.h>
 
-namespace monocle::agents::appearance_variation {
-
 // Parameter keys, shared by the descriptor and the agent's constructor.
-namespace keys {
+namespace monocle::agents::appearance_variation::keys {
 inline constexpr const char* kThreshold = "entropy_threshold_bits";
 inline constexpr const char* kBins = "histogram_bins";
 inline constexpr const char* kCentralFraction = "central_fraction";
@@ -20,9 +18,7 @@ inline constexpr const char* kPlainShare = "plain_share";
 inline constexpr const char* kSoftness = "confidence_softness_bits";
 inline constexpr const char* kFloorPitchStart = "floor_pitch_start_deg";
 inline constexpr const char* kFloorPitchFull = "floor_pitch_full_deg";
-}  // namespace keys
-
-}  // namespace monocle::agents::appearance_variation
+}  // namespace monocle::agents::appearance_variation::keys
 
 const monocle_agent_descriptor& appearance_variation_descriptor();
 

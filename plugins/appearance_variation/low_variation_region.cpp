@@ -72,8 +72,7 @@ std::optional<LowVariationArea> LowVariationRegionFinder::find(
                                      cv::Scalar(), &cells, step, step, flags);
       // Central cells of this surface: its labels over the central mask.
       const cv::Mat labels = surface_labels_(cv::Rect(1, 1, columns_, rows_));
-      const int central_cells =
-          cv::countNonZero((labels == next_label) & (central_mask_ != 0));
+      const int central_cells = cv::countNonZero((labels == next_label) & (central_mask_ != 0));
       if (!best.has_value() || central_cells > best->central_cells) {
         const cv::Rect first = cell_rect(gray.size(), cells.x, cells.y);
         const cv::Rect last =

@@ -38,7 +38,8 @@ class LowVariationRegionFinder {
   // or nullopt when no low cell lies in the central region.
   [[nodiscard]] std::optional<LowVariationArea> find(const cv::Mat& gray,
                                                      plugins::common::GrayEntropy& entropy,
-                                                     double threshold_bits, const cv::Rect& central);
+                                                     double threshold_bits,
+                                                     const cv::Rect& central);
 
   // Low cells in the whole grid at the last find() (diagnostic).
   [[nodiscard]] int low_cell_count() const noexcept { return low_cells_; }

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,11 +30,12 @@ GrayEntropy::GrayEntropy(int bins) : bins_(bins) {
 double GrayEntropy::bits(const cv::Mat& gray) {
   CV_Assert(gray.type() == CV_8UC1);
   if (gray.empty()) return 0.0;
-  const int channels[] = {0};
-  const int sizes[] = {bins_};
-  const float range[] = {0.0F, 256.0F};
-  const float* ranges[] = {range};
-  cv::calcHist(&gray, 1, channels, cv::noArray(), histogram_, 1, sizes, ranges);
+  const std::array<int, 1> channels = {0};
+  const std::array<int, 1> sizes = {bins_};
+  const std::array<float, 2> range = {0.0F, 256.0F};
+  std::array<const float*, 1> ranges = {range.data()};
+  cv::calcHist(&gray, 1, channels.data(), cv::noArray(), histogram_, 1, sizes.data(),
+               ranges.data());
   return shannon_entropy_bits(histogram_);
 }
 

@@ -24,8 +24,8 @@ bool WorkingImage::update(const monocle_frame& frame) {
   if (has_frame_ && sequence_ == frame.sequence && source_data_ == frame.gray.data) return true;
 
   const int width = std::min(width_, source.cols);
-  const int height =
-      std::max(1, static_cast<int>(std::lround(source.rows * static_cast<double>(width) / source.cols)));
+  const int height = std::max(
+      1, static_cast<int>(std::lround(source.rows * static_cast<double>(width) / source.cols)));
   if (width == source.cols) {
     source.copyTo(reduced_);
   } else {

@@ -62,7 +62,7 @@ void CellDescriptors::compute(const cv::Mat& gray) {
     const auto* strength = magnitude_.ptr<float>(y);
     const int cell_row = y / cell;
     for (int x = 0; x < cols; ++x) {
-      float* descriptor = descriptors_.ptr<float>(cell_row * grid_.width + x / cell);
+      auto* descriptor = descriptors_.ptr<float>(cell_row * grid_.width + x / cell);
       // Gray level soft-binned between the two nearest bin centres: a slight
       // shading change moves weight between bins gradually instead of
       // flipping a whole cell into the next bin.
@@ -88,7 +88,7 @@ void CellDescriptors::pool_neighbours() {
   descriptors_.copyTo(pooled_);
   for (int cy = 0; cy < grid_.height; ++cy) {
     for (int cx = 0; cx < grid_.width; ++cx) {
-      float* out = pooled_.ptr<float>(cy * grid_.width + cx);
+      auto* out = pooled_.ptr<float>(cy * grid_.width + cx);
       std::fill(out, out + descriptors_.cols, 0.0F);
       int count = 0;
       for (int ny = std::max(0, cy - 1); ny <= std::min(grid_.height - 1, cy + 1); ++ny) {

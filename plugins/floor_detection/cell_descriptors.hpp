@@ -11,12 +11,12 @@
 namespace monocle::agents::floor_detection {
 
 struct DescriptorSettings {
-  int cell_size;              // working pixels
-  int gray_bins;              // bins of the gray-level histogram
-  int gradient_bins;          // octaves of the gradient-strength histogram
-  double flat_gradient;       // gray levels per pixel below which a pixel is flat
-  double shading_sigma;       // share of the width; 0 = no shading removal
-  bool pooling;               // average each cell with its 3x3 neighbourhood
+  int cell_size;         // working pixels
+  int gray_bins;         // bins of the gray-level histogram
+  int gradient_bins;     // octaves of the gradient-strength histogram
+  double flat_gradient;  // gray levels per pixel below which a pixel is flat
+  double shading_sigma;  // share of the width; 0 = no shading removal
+  bool pooling;          // average each cell with its 3x3 neighbourhood
 };
 
 class CellDescriptors {

@@ -15,24 +15,30 @@ constexpr std::array kParams{
                  "Downward pitch below which the camera does not face the floor (confidence 0)."),
     int_param(keys::kWorkingWidth, 192, 32, 1920, "px",
               "Width the gray image is area-averaged down to before analysis."),
-    double_param(keys::kReferenceWidth, 0.4, 0.05, 1.0, nullptr,
-                 "Width of the bottom-centre reference strip assumed to be floor, share of the frame."),
-    double_param(keys::kReferenceHeight, 0.2, 0.05, 0.6, nullptr,
-                 "Height of the bottom-centre reference strip assumed to be floor, share of the frame."),
+    double_param(
+        keys::kReferenceWidth, 0.4, 0.05, 1.0, nullptr,
+        "Width of the bottom-centre reference strip assumed to be floor, share of the frame."),
+    double_param(
+        keys::kReferenceHeight, 0.2, 0.05, 0.6, nullptr,
+        "Height of the bottom-centre reference strip assumed to be floor, share of the frame."),
     int_param(keys::kCellSize, 8, 2, 64, "px",
               "Side of the square cells (working pixels) the floor is described and judged in."),
     int_param(keys::kGrayBins, 8, 4, 64, "bins",
               "Bins of each cell's gray-level histogram (soft-binned)."),
-    int_param(keys::kGradientBins, 5, 2, 12, "bins",
-              "Octaves of each cell's gradient-strength histogram; the first bin holds flat pixels."),
+    int_param(
+        keys::kGradientBins, 5, 2, 12, "bins",
+        "Octaves of each cell's gradient-strength histogram; the first bin holds flat pixels."),
     double_param(keys::kFlatGradient, 1.0, 0.1, 16.0, "gray levels/px",
-                 "Gradient below which a working pixel counts as flat (above sensor noise after averaging)."),
-    double_param(keys::kShadingScale, 0.2, 0.0, 1.0, nullptr,
-                 "Sigma of the Gaussian that estimates shading (light falloff), share of the width; "
-                 "gray levels are divided by it before binning. 0 = off."),
-    monocle::sdk::bool_param(keys::kPooling, true,
-                 "Average each cell's histograms with its 3x3 neighbours, so patterns coarser than a cell "
-                 "(tile grout) describe every cell alike."),
+                 "Gradient below which a working pixel counts as flat (above sensor noise after "
+                 "averaging)."),
+    double_param(
+        keys::kShadingScale, 0.2, 0.0, 1.0, nullptr,
+        "Sigma of the Gaussian that estimates shading (light falloff), share of the width; "
+        "gray levels are divided by it before binning. 0 = off."),
+    monocle::sdk::bool_param(
+        keys::kPooling, true,
+        "Average each cell's histograms with its 3x3 neighbours, so patterns coarser than a cell "
+        "(tile grout) describe every cell alike."),
     double_param(keys::kNoveltyThreshold, 4.0, 0.5, 20.0, "robust z",
                  "Cell novelty (distance to the nearest floor exemplar, in MADs of the reference "
                  "cells' own novelty above their median) above which a cell is not floor."),
@@ -49,10 +55,11 @@ constexpr std::array kParams{
     double_param(keys::kVerticalFov, 46.83, 10.0, 170.0, "deg",
                  "Vertical field of view of the (pinhole) camera; the default is that of the "
                  "scene generator's 320x240, 60 deg horizontal camera."),
-    double_param(keys::kDangerDistance, 1.5, 0.0, 100.0, "m",
-                 "Distance along the floor below which a blob's nearest point makes it an obstacle; "
-                 "farther blobs are reported as region and distance only. 0 turns the gate off "
-                 "(every blob is an obstacle, whatever its distance); so does a very large value."),
+    double_param(
+        keys::kDangerDistance, 1.5, 0.0, 100.0, "m",
+        "Distance along the floor below which a blob's nearest point makes it an obstacle; "
+        "farther blobs are reported as region and distance only. 0 turns the gate off "
+        "(every blob is an obstacle, whatever its distance); so does a very large value."),
 };
 
 constexpr monocle_agent_descriptor kDescriptor{
@@ -70,4 +77,6 @@ constexpr monocle_agent_descriptor kDescriptor{
 
 }  // namespace
 
-const monocle_agent_descriptor& floor_detection_descriptor() { return kDescriptor; }
+const monocle_agent_descriptor& floor_detection_descriptor() {
+  return kDescriptor;
+}

@@ -22,24 +22,22 @@ constexpr double kMostSure = 0.95;
 }  // namespace
 
 Settings Settings::from(const sdk::Params& params) {
-  return Settings{params.number(keys::kActivePitch),
-                  params.integer(keys::kWorkingWidth),
-                  params.number(keys::kReferenceWidth),
-                  params.number(keys::kReferenceHeight),
-                  DescriptorSettings{params.integer(keys::kCellSize),
-                                     params.integer(keys::kGrayBins),
-                                     params.integer(keys::kGradientBins),
-                                     params.number(keys::kFlatGradient),
-                                     params.number(keys::kShadingScale),
-                                     params.flag(keys::kPooling)},
-                  ExemplarModelSettings{params.integer(keys::kExemplarMemory),
-                                        params.number(keys::kMinNoveltySpread),
-                                        params.number(keys::kNoveltyThreshold)},
-                  params.number(keys::kNoveltyThreshold),
-                  params.number(keys::kMinObstacleShare),
-                  params.number(keys::kCameraHeight),
-                  params.number(keys::kVerticalFov),
-                  params.number(keys::kDangerDistance)};
+  return Settings{
+      params.number(keys::kActivePitch),
+      params.integer(keys::kWorkingWidth),
+      params.number(keys::kReferenceWidth),
+      params.number(keys::kReferenceHeight),
+      DescriptorSettings{params.integer(keys::kCellSize), params.integer(keys::kGrayBins),
+                         params.integer(keys::kGradientBins), params.number(keys::kFlatGradient),
+                         params.number(keys::kShadingScale), params.flag(keys::kPooling)},
+      ExemplarModelSettings{params.integer(keys::kExemplarMemory),
+                            params.number(keys::kMinNoveltySpread),
+                            params.number(keys::kNoveltyThreshold)},
+      params.number(keys::kNoveltyThreshold),
+      params.number(keys::kMinObstacleShare),
+      params.number(keys::kCameraHeight),
+      params.number(keys::kVerticalFov),
+      params.number(keys::kDangerDistance)};
 }
 
 double floor_view_confidence(const Settings& settings, std::optional<double> downward_pitch_deg) {
@@ -81,8 +79,9 @@ FloorDetectionAgent::FloorDetectionAgent(const sdk::Host& host, const sdk::Param
 cv::Rect FloorDetectionAgent::reference_cells(const cv::Size& grid) const {
   const int width = std::clamp(
       static_cast<int>(std::lround(grid.width * settings_.reference_width_share)), 1, grid.width);
-  const int height = std::clamp(
-      static_cast<int>(std::lround(grid.height * settings_.reference_height_share)), 1, grid.height);
+  const int height =
+      std::clamp(static_cast<int>(std::lround(grid.height * settings_.reference_height_share)), 1,
+                 grid.height);
   return {(grid.width - width) / 2, grid.height - height, width, height};
 }
 
@@ -107,12 +106,13 @@ double FloorDetectionAgent::blob_distance_m(int label,
                                             std::optional<double> downward_pitch_deg) const {
   if (!downward_pitch_deg.has_value()) return std::numeric_limits<double>::infinity();
   const int cell = descriptors_.cell_size();
-  const int rows = working_.gray().rows;
+  const int image_height = working_.gray().rows;
   // The blob's lowest row: the bottom edge of its lowest cells, the part of
   // it nearest the robot (on a flat floor, lower in the image = nearer).
-  const int bottom = std::min(rows, (stats_.at<int>(label, cv::CC_STAT_TOP) +
-                                     stats_.at<int>(label, cv::CC_STAT_HEIGHT)) * cell);
-  return floor_distance_m(bottom, rows, *downward_pitch_deg, settings_.camera_height_m,
+  const int bottom = std::min(
+      image_height,
+      (stats_.at<int>(label, cv::CC_STAT_TOP) + stats_.at<int>(label, cv::CC_STAT_HEIGHT)) * cell);
+  return floor_distance_m(bottom, image_height, *downward_pitch_deg, settings_.camera_height_m,
                           settings_.vertical_fov_deg);
 }
 
@@ -145,8 +145,8 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
   cv::compare(model_.novelty_z(), settings_.novelty_threshold, not_floor_, cv::CMP_GT);
   not_floor_.setTo(0, reference_mask_);
 
-  const int blobs = cv::connectedComponentsWithStats(not_floor_, labels_, stats_, centroids_, 8,
-                                                     CV_32S);
+  const int blobs =
+      cv::connectedComponentsWithStats(not_floor_, labels_, stats_, centroids_, 8, CV_32S);
   distances_.assign(static_cast<size_t>(std::max(blobs, 1)),
                     std::numeric_limits<double>::infinity());
   for (int label = 1; label < blobs; ++label) {
@@ -154,8 +154,8 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
   }
   const int total_cells = grid.area();
   const auto big_enough = [&](int label) {
-    return label > 0 && stats_.at<int>(label, cv::CC_STAT_AREA) >=
-                            settings_.min_obstacle_share * total_cells;
+    return label > 0 &&
+           stats_.at<int>(label, cv::CC_STAT_AREA) >= settings_.min_obstacle_share * total_cells;
   };
   // The blob most in the way among the near ones is the obstacle if it is
   // big enough; otherwise the blob most in the way at all, if big enough, is
@@ -169,8 +169,8 @@ void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& resul
   const int reference_count = cv::countNonZero(reference_mask_);
   const int not_floor_count = cv::countNonZero(not_floor_);
   const int blob_cells = detected ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;
-  const double distance = detected ? distances_[static_cast<size_t>(chosen)]
-                                   : std::numeric_limits<double>::infinity();
+  const double distance =
+      detected ? distances_[static_cast<size_t>(chosen)] : std::numeric_limits<double>::infinity();
   // How well the rest of the floor matches the model: a floor that looks
   // like its reference everywhere but in one blob is a trustworthy answer;
   // mismatches scattered all over mean the model does not describe it. A

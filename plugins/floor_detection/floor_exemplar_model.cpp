@@ -22,7 +22,8 @@ float nearest_distance(const float* descriptor, const cv::Mat& exemplars, int sk
   float best = std::numeric_limits<float>::max();
   for (int row = 0; row < exemplars.rows; ++row) {
     if (row == skip_row) continue;
-    best = std::min(best, chi_square_distance(descriptor, exemplars.ptr<float>(row), exemplars.cols));
+    best =
+        std::min(best, chi_square_distance(descriptor, exemplars.ptr<float>(row), exemplars.cols));
   }
   return best;
 }
@@ -51,9 +52,10 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
 
   novelty_.create(cells.grid(), CV_32F);
   for (int index = 0; index < descriptors.rows; ++index) {
-    const float* descriptor = descriptors.ptr<float>(index);
+    const auto* descriptor = descriptors.ptr<float>(index);
     float best = nearest_distance(descriptor, current_, own_row[static_cast<size_t>(index)]);
-    for (const cv::Mat& kept : history_) best = std::min(best, nearest_distance(descriptor, kept, -1));
+    for (const cv::Mat& kept : history_)
+      best = std::min(best, nearest_distance(descriptor, kept, -1));
     // A lone reference cell with no history has nothing to compare with.
     if (best == std::numeric_limits<float>::max()) best = 0.0F;
     novelty_.at<float>(index / novelty_.cols, index % novelty_.cols) = best;

@@ -22,9 +22,9 @@
 namespace monocle::agents::floor_detection {
 
 struct ExemplarModelSettings {
-  int memory_frames;       // earlier frames whose reference cells stay exemplars
-  double min_spread;       // chi-square units: least novelty scale (uniform floors)
-  double outlier_z;        // reference cells above this are not kept for later frames
+  int memory_frames;  // earlier frames whose reference cells stay exemplars
+  double min_spread;  // chi-square units: least novelty scale (uniform floors)
+  double outlier_z;   // reference cells above this are not kept for later frames
 };
 
 class FloorExemplarModel {
@@ -47,10 +47,10 @@ class FloorExemplarModel {
 
  private:
   ExemplarModelSettings settings_;
-  std::deque<cv::Mat> history_;   // kept exemplars, one matrix per earlier frame
-  cv::Mat current_;               // this frame's reference descriptors
-  cv::Mat current_index_;         // their cell indices (CV_32S)
-  cv::Mat novelty_;               // per cell, distance to the nearest exemplar
+  std::deque<cv::Mat> history_;  // kept exemplars, one matrix per earlier frame
+  cv::Mat current_;              // this frame's reference descriptors
+  cv::Mat current_index_;        // their cell indices (CV_32S)
+  cv::Mat novelty_;              // per cell, distance to the nearest exemplar
   cv::Mat novelty_z_;
   std::vector<float> reference_novelty_;
   std::vector<float> sorted_;

@@ -12,8 +12,8 @@
 namespace monocle::optical_flow {
 
 struct CentreVotes {
-  int counted = 0;          // vectors far enough from the centre to vote
-  double share_below = 0.0; // share of counted vectors with TTC < threshold
+  int counted = 0;            // vectors far enough from the centre to vote
+  double share_below = 0.0;   // share of counted vectors with TTC < threshold
   double median_ttc_s = 0.0;  // median over counted vectors (infinite if receding)
 };
 

@@ -26,8 +26,7 @@ constexpr std::array kParams{
     double_param("min_centre_radius_px", 10.0, 0.0, 1000.0, "px",
                  "per_vector_centre only: vectors this close to the image centre carry no "
                  "usable radial expansion and are ignored"),
-    int_param("max_corners", 150, 16, 2000, "points",
-              "cap on the number of tracked FAST corners"),
+    int_param("max_corners", 150, 16, 2000, "points", "cap on the number of tracked FAST corners"),
     double_param("redetect_below", 0.6, 0.0, 1.0, "share of max_corners",
                  "FAST runs again to top up the points when fewer than this share survive"),
     int_param("fast_threshold", 20, 5, 120, "gray levels",
@@ -81,6 +80,8 @@ const monocle_agent_descriptor kDescriptor{
 
 }  // namespace
 
-const monocle_agent_descriptor& optical_flow_descriptor() noexcept { return kDescriptor; }
+const monocle_agent_descriptor& optical_flow_descriptor() noexcept {
+  return kDescriptor;
+}
 
 }  // namespace monocle::optical_flow

@@ -20,8 +20,7 @@ constexpr double kMinFixedPointDeterminant = 1e-8;
 ExpansionFit ExpansionFitter::fit(const std::vector<cv::Point2f>& from,
                                   const std::vector<cv::Point2f>& to) {
   ExpansionFit result;
-  if (from.size() < 2 || from.size() != to.size() ||
-      static_cast<int>(from.size()) < min_inliers_) {
+  if (from.size() < 2 || from.size() != to.size() || static_cast<int>(from.size()) < min_inliers_) {
     return result;
   }
   const cv::Mat model =
@@ -44,8 +43,8 @@ ExpansionFit ExpansionFitter::fit(const std::vector<cv::Point2f>& from,
   // Fixed point: (I - A) p = t with I - A = [1-a b; -b 1-a].
   const double determinant = (1.0 - a) * (1.0 - a) + b * b;
   if (determinant > kMinFixedPointDeterminant) {
-    result.focus_of_expansion =
-        cv::Point2d(((1.0 - a) * tx - b * ty) / determinant, (b * tx + (1.0 - a) * ty) / determinant);
+    result.focus_of_expansion = cv::Point2d(((1.0 - a) * tx - b * ty) / determinant,
+                                            (b * tx + (1.0 - a) * ty) / determinant);
   }
   return result;
 }
@@ -54,7 +53,8 @@ double ttc_from_scale(double scale, double dt_s, double max_ttc_s) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (!(dt_s > 0.0) || !(scale > 1.0)) return kInfinity;
   const double ttc = dt_s / (scale - 1.0);
-  return ttc > max_ttc_s ? kInfinity : ttc;
+  if (ttc > max_ttc_s) return kInfinity;
+  return ttc;
 }
 
 }  // namespace monocle::optical_flow

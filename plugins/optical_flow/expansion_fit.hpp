@@ -15,8 +15,8 @@
 namespace monocle::optical_flow {
 
 struct ExpansionFit {
-  bool valid = false;      // enough inliers for a trustworthy fit
-  double scale = 1.0;      // s: > 1 expanding (approaching), < 1 receding
+  bool valid = false;  // enough inliers for a trustworthy fit
+  double scale = 1.0;  // s: > 1 expanding (approaching), < 1 receding
   double rotation_rad = 0.0;
   cv::Point2d translation{0.0, 0.0};
   // The fit's fixed point (I - sR) p = t; absent when the field is (nearly)

@@ -78,9 +78,8 @@ void FeatureTracker::track_pairs(const cv::Size& image_size) {
   attempted_ = static_cast<int>(reference_points_.size());
   if (reference_points_.empty()) return;
 
-  cv::calcOpticalFlowPyrLK(reference_pyramid_, current_pyramid_, reference_points_,
-                           tracked_points_, status_, errors_, window_, settings_.lk_levels,
-                           criteria_);
+  cv::calcOpticalFlowPyrLK(reference_pyramid_, current_pyramid_, reference_points_, tracked_points_,
+                           status_, errors_, window_, settings_.lk_levels, criteria_);
   const bool check_back = settings_.fb_max_error_px > 0.0;
   if (check_back) {
     // Tracking back from where each point landed must return to its start;
@@ -94,9 +93,8 @@ void FeatureTracker::track_pairs(const cv::Size& image_size) {
   const auto max_back_error = static_cast<float>(settings_.fb_max_error_px);
   for (std::size_t i = 0; i < reference_points_.size(); ++i) {
     if (status_[i] == 0 || !inside(tracked_points_[i], image_size)) continue;
-    if (check_back &&
-        (back_status_[i] == 0 ||
-         cv::norm(back_points_[i] - reference_points_[i]) > max_back_error)) {
+    if (check_back && (back_status_[i] == 0 ||
+                       cv::norm(back_points_[i] - reference_points_[i]) > max_back_error)) {
       continue;
     }
     from_.push_back(reference_points_[i]);
@@ -115,15 +113,16 @@ void FeatureTracker::top_up(const cv::Mat& gray) {
 
   // One corner per grid cell spreads the points, which the expansion fit
   // needs: scale is measured from distances between points.
-  const double cell = std::max(
-      4.0, std::sqrt(static_cast<double>(gray.total()) / (kCellsPerCorner * settings_.max_corners)));
+  const double cell = std::max(4.0, std::sqrt(static_cast<double>(gray.total()) /
+                                              (kCellsPerCorner * settings_.max_corners)));
   const int columns = static_cast<int>(std::ceil(gray.cols / cell));
   const int rows = static_cast<int>(std::ceil(gray.rows / cell));
-  occupied_cells_.assign(static_cast<std::size_t>(columns * rows), 0);
+  occupied_cells_.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
   const auto cell_of = [&](const cv::Point2f& point) {
     const int column = std::clamp(static_cast<int>(point.x / cell), 0, columns - 1);
     const int row = std::clamp(static_cast<int>(point.y / cell), 0, rows - 1);
-    return static_cast<std::size_t>(row * columns + column);
+    return (static_cast<std::size_t>(row) * static_cast<std::size_t>(columns)) +
+           static_cast<std::size_t>(column);
   };
   for (const cv::Point2f& point : reference_points_) occupied_cells_[cell_of(point)] = 1;
   for (const cv::KeyPoint& keypoint : keypoints_) {

@@ -6,7 +6,9 @@
 namespace monocle::optical_flow {
 namespace {
 
-double unit_clamp(double value) { return std::clamp(value, 0.0, 1.0); }
+double unit_clamp(double value) {
+  return std::clamp(value, 0.0, 1.0);
+}
 
 }  // namespace
 

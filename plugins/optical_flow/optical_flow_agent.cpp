@@ -126,7 +126,7 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::decide(const ExpansionFit& fit, dou
 }
 
 void OpticalFlowAgent::report_region(const ExpansionFit& fit, const cv::Size& image_size,
-                                     sdk::Result& result) const {
+                                     sdk::Result& result) {
   if (!fit.focus_of_expansion.has_value()) return;
   // The surface we are heading for is the one around the focus of expansion;
   // half the image in each direction is a deliberately coarse extent.

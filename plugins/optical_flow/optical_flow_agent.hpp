@@ -38,8 +38,8 @@ class OpticalFlowAgent final : public sdk::Agent {
   double textured_share_of(const monocle_frame& frame, const cv::Mat& gray);
   Estimate decide(const ExpansionFit& fit, double dt_s, const cv::Size& image_size,
                   sdk::Result& result);
-  void report_region(const ExpansionFit& fit, const cv::Size& image_size,
-                     sdk::Result& result) const;
+  static void report_region(const ExpansionFit& fit, const cv::Size& image_size,
+                            sdk::Result& result);
 
   sdk::Host host_;
   FlowConfig config_;

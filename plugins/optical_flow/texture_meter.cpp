@@ -22,8 +22,7 @@ double TextureMeter::textured_share(const cv::Mat& gray) {
   cv::convertScaleAbs(dy_, abs_dy_, kSobelGain);
   cv::add(abs_dx_, abs_dy_, magnitude_);
   cv::threshold(magnitude_, textured_, settings_.gradient_threshold, 255.0, cv::THRESH_BINARY);
-  return static_cast<double>(cv::countNonZero(textured_)) /
-         static_cast<double>(textured_.total());
+  return static_cast<double>(cv::countNonZero(textured_)) / static_cast<double>(textured_.total());
 }
 
 }  // namespace monocle::optical_flow

@@ -2,9 +2,13 @@
 #include <monocle/agent_abi.h>
 
 namespace {
-const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor), "missing_functions",
-                                              "Missing functions", "0.0.1", "Incomplete table.",
-                                              nullptr, 0};
+const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
+                                              "missing_functions",
+                                              "Missing functions",
+                                              "0.0.1",
+                                              "Incomplete table.",
+                                              nullptr,
+                                              0};
 monocle_status create(const monocle_host*, const monocle_param_value*, uint32_t,
                       monocle_agent** out) noexcept {
   *out = nullptr;
@@ -15,12 +19,20 @@ monocle_status evaluate(monocle_agent*, const monocle_frame*, float* confidence)
   *confidence = 0.0F;
   return MONOCLE_OK;
 }
-const monocle_agent_api kApi = {sizeof(monocle_agent_api), MONOCLE_ABI_VERSION, &kDescriptor,
-                                &create, &destroy, &evaluate, nullptr, nullptr, nullptr};
+const monocle_agent_api kApi = {sizeof(monocle_agent_api),
+                                MONOCLE_ABI_VERSION,
+                                &kDescriptor,
+                                &create,
+                                &destroy,
+                                &evaluate,
+                                nullptr,
+                                nullptr,
+                                nullptr};
 }  // namespace
 
-MONOCLE_EXTERN_C MONOCLE_EXPORT monocle_status monocle_agent_entry_v1(
-    uint32_t /*host_min_abi*/, uint32_t /*host_max_abi*/, const monocle_agent_api** out_api) MONOCLE_NOEXCEPT {
+MONOCLE_EXTERN_C MONOCLE_EXPORT monocle_status
+monocle_agent_entry_v1(uint32_t /*host_min_abi*/, uint32_t /*host_max_abi*/,
+                       const monocle_agent_api** out_api) MONOCLE_NOEXCEPT {
   *out_api = &kApi;
   return MONOCLE_OK;
 }

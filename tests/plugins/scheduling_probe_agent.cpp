@@ -23,9 +23,13 @@ const monocle_param_decl kParams[] = {
 };
 
 const monocle_agent_descriptor kDescriptor = {
-    sizeof(monocle_agent_descriptor), "scheduling_probe", "Scheduling probe", "1.0.0",
+    sizeof(monocle_agent_descriptor),
+    "scheduling_probe",
+    "Scheduling probe",
+    "1.0.0",
     "Steerable confidence, optional slowness, re-entry detection. For scheduler tests.",
-    kParams, sizeof(kParams) / sizeof(kParams[0])};
+    kParams,
+    sizeof(kParams) / sizeof(kParams[0])};
 
 class SchedulingProbe final : public monocle::sdk::Agent {
  public:
@@ -60,7 +64,8 @@ class SchedulingProbe final : public monocle::sdk::Agent {
    public:
     explicit EntryGuard(std::atomic<bool>& inside) : inside_(inside) {
       // Throwing here skips the destructor: the first caller stays inside.
-      if (inside_.exchange(true)) throw monocle::sdk::FatalError("entered concurrently from two threads");
+      if (inside_.exchange(true))
+        throw monocle::sdk::FatalError("entered concurrently from two threads");
     }
     EntryGuard(const EntryGuard&) = delete;
     EntryGuard& operator=(const EntryGuard&) = delete;

@@ -14,9 +14,13 @@ const monocle_param_decl kParams[] = {
                                "frame 2; every_third: fails on every third frame only"),
 };
 
-const monocle_agent_descriptor kDescriptor = {
-    sizeof(monocle_agent_descriptor), "test_failing", "Test agent (failing)", "1.0.0",
-    "Fails in process() on purpose. For tests.", kParams, 1};
+const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
+                                              "test_failing",
+                                              "Test agent (failing)",
+                                              "1.0.0",
+                                              "Fails in process() on purpose. For tests.",
+                                              kParams,
+                                              1};
 
 class TestFailingAgent final : public monocle::sdk::Agent {
  public:
@@ -26,9 +30,12 @@ class TestFailingAgent final : public monocle::sdk::Agent {
   float evaluate_confidence(const monocle_frame& /*frame*/) override { return 0.99F; }
 
   void process(const monocle_frame& frame, monocle::sdk::Result& result) override {
-    if (how_ == "throw") throw std::runtime_error("deliberate failure in frame " + std::to_string(frame.sequence));
-    if (how_ == "fatal" && frame.sequence >= 2) throw monocle::sdk::FatalError("deliberate fatal failure");
-    if (how_ == "every_third" && frame.sequence % 3 == 2) throw std::runtime_error("every third frame");
+    if (how_ == "throw")
+      throw std::runtime_error("deliberate failure in frame " + std::to_string(frame.sequence));
+    if (how_ == "fatal" && frame.sequence >= 2)
+      throw monocle::sdk::FatalError("deliberate fatal failure");
+    if (how_ == "every_third" && frame.sequence % 3 == 2)
+      throw std::runtime_error("every third frame");
     result.set_obstacle(true);
     result.set_confidence(0.99F);
   }

@@ -22,8 +22,12 @@ const monocle_param_decl kParams[] = {
 };
 
 const monocle_agent_descriptor kDescriptor = {
-    sizeof(monocle_agent_descriptor), "test_good", "Test agent (good)", "1.0.0",
-    "Dark frame = obstacle; confidence steered by parameters. For tests.", kParams,
+    sizeof(monocle_agent_descriptor),
+    "test_good",
+    "Test agent (good)",
+    "1.0.0",
+    "Dark frame = obstacle; confidence steered by parameters. For tests.",
+    kParams,
     sizeof(kParams) / sizeof(kParams[0])};
 
 class TestGoodAgent final : public monocle::sdk::Agent {

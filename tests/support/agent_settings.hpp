@@ -50,8 +50,8 @@ inline std::unique_ptr<AgentInstance> make_test_agent(
     const ParamOverrides& overrides = {}, int min_period = 1, int max_period = 10,
     int quarantine_after = 3) {
   return std::make_unique<AgentInstance>(
-      plugin, settings_with_defaults(plugin->schema(), id, overrides, min_period, max_period), space,
-      quarantine_after);
+      plugin, settings_with_defaults(plugin->schema(), id, overrides, min_period, max_period),
+      space, quarantine_after);
 }
 
 }  // namespace monocle::test

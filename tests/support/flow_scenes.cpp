@@ -12,8 +12,8 @@ cv::Mat render_similarity(const cv::Mat& texture, cv::Size frame_size, double ma
                           double rotation_deg, cv::Point2d texture_anchor,
                           cv::Point2d image_anchor) {
   // Maps texture_anchor to image_anchor, scaling and rotating about it.
-  cv::Mat transform = cv::getRotationMatrix2D(cv::Point2f(texture_anchor), rotation_deg,
-                                              magnification);
+  cv::Mat transform =
+      cv::getRotationMatrix2D(cv::Point2f(texture_anchor), rotation_deg, magnification);
   transform.at<double>(0, 2) += image_anchor.x - texture_anchor.x;
   transform.at<double>(1, 2) += image_anchor.y - texture_anchor.y;
   cv::Mat frame;
@@ -21,7 +21,9 @@ cv::Mat render_similarity(const cv::Mat& texture, cv::Size frame_size, double ma
   return frame;
 }
 
-cv::Point2d centre_of(cv::Size size) { return {size.width * 0.5, size.height * 0.5}; }
+cv::Point2d centre_of(cv::Size size) {
+  return {size.width * 0.5, size.height * 0.5};
+}
 
 }  // namespace
 
@@ -67,9 +69,9 @@ std::vector<SceneFrame> approach_sequence(const ApproachSpec& spec) {
     const double t = k / spec.fps;
     const double distance = spec.start_distance_m - spec.speed_m_s * t;
     const double magnification = spec.start_distance_m / distance;
-    frames.push_back({render_similarity(texture, spec.frame_size, magnification, 0.0, texture_foe,
-                                        image_foe),
-                      t, distance / spec.speed_m_s});
+    frames.push_back(
+        {render_similarity(texture, spec.frame_size, magnification, 0.0, texture_foe, image_foe), t,
+         distance / spec.speed_m_s});
   }
   return frames;
 }
@@ -100,16 +102,17 @@ std::vector<SceneFrame> pan_sequence(cv::Size frame_size, int frames, double fps
   const cv::Point2d start = centre_of(frame_size) + cv::Point2d(32.0, 32.0);
   for (int k = 0; k < frames; ++k) {
     const cv::Point2d anchor = start + cv::Point2d(px_per_frame * k, 0.0);
-    sequence.push_back({render_similarity(texture, frame_size, 1.0, 0.0, anchor,
-                                          centre_of(frame_size)),
-                        k / fps, std::numeric_limits<double>::infinity()});
+    sequence.push_back(
+        {render_similarity(texture, frame_size, 1.0, 0.0, anchor, centre_of(frame_size)), k / fps,
+         std::numeric_limits<double>::infinity()});
   }
   return sequence;
 }
 
 std::vector<SceneFrame> rotation_sequence(cv::Size frame_size, int frames, double fps,
                                           double degrees_per_frame, std::uint64_t seed) {
-  const int side = static_cast<int>(std::ceil(std::hypot(frame_size.width, frame_size.height))) + 16;
+  const int side =
+      static_cast<int>(std::ceil(std::hypot(frame_size.width, frame_size.height))) + 16;
   const cv::Size texture_size(side, side);
   const cv::Mat texture = natural_texture(texture_size, seed);
   std::vector<SceneFrame> sequence;

@@ -4,12 +4,12 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 namespace monocle::test {
 namespace {
@@ -17,7 +17,10 @@ namespace {
 std::string quoted(const std::string& arg) {
   std::string out = "'";
   for (const char c : arg) {
-    if (c == '\'') out += "'\\''"; else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -27,9 +30,12 @@ std::string quoted(const std::string& arg) {
 HostRun run_host(const std::vector<std::string>& args) {
   const TempDir capture;
   std::string command = quoted(MONOCLE_HOST_BINARY);
-  for (const std::string& arg : args) command += " " + quoted(arg);
-  command += " > " + quoted((capture / "stdout").string()) + " 2> " + quoted((capture / "stderr").string()) +
-             " < /dev/null";
+  for (const std::string& arg : args) {
+    command += ' ';
+    command += quoted(arg);
+  }
+  command += " > " + quoted((capture / "stdout").string()) + " 2> " +
+             quoted((capture / "stderr").string()) + " < /dev/null";
   const int status = std::system(command.c_str());
   HostRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

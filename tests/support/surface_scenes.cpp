@@ -99,13 +99,13 @@ cv::Rect draw_box_on_floor(cv::Mat& image, cv::RNG& rng) {
   const int left = image.cols / 2 - width / 2 + rng.uniform(-image.cols / 10, image.cols / 10);
   const int front_top = image.rows * 2 / 5;
   const int shear = width / 6;
-  const std::array<cv::Point, 4> front{cv::Point(left, front_top),
-                                       cv::Point(left + width, front_top),
-                                       cv::Point(left + width, front_top + front_height),
-                                       cv::Point(left, front_top + front_height)};
+  const std::array<cv::Point, 4> front{
+      cv::Point(left, front_top), cv::Point(left + width, front_top),
+      cv::Point(left + width, front_top + front_height), cv::Point(left, front_top + front_height)};
   const std::array<cv::Point, 4> top{cv::Point(left + shear, front_top - top_depth),
                                      cv::Point(left + width + shear, front_top - top_depth),
-                                     cv::Point(left + width, front_top), cv::Point(left, front_top)};
+                                     cv::Point(left + width, front_top),
+                                     cv::Point(left, front_top)};
   cv::fillConvexPoly(image, front.data(), 4, cv::Scalar(120, 50, 40), cv::LINE_AA);
   cv::fillConvexPoly(image, top.data(), 4, cv::Scalar(150, 75, 60), cv::LINE_AA);
   std::vector<cv::Point> corners(front.begin(), front.end());
@@ -135,8 +135,8 @@ cv::Mat wall_with_side_clutter(double clutter_share, uint64_t seed) {
   cv::RNG rng(seed);
   cv::Mat scene = plain_wall(185, 3.0, 0.1, seed);
   const int side = static_cast<int>(std::lround(kSceneWidth * clutter_share));
-  for (const cv::Rect band : {cv::Rect(0, 0, side, kSceneHeight),
-                              cv::Rect(kSceneWidth - side, 0, side, kSceneHeight)}) {
+  for (const cv::Rect band :
+       {cv::Rect(0, 0, side, kSceneHeight), cv::Rect(kSceneWidth - side, 0, side, kSceneHeight)}) {
     cv::Mat view = scene(band);
     draw_clutter(view, 600, rng);
   }
@@ -158,7 +158,8 @@ FloorScene floor_from_above(double pitch_deg, FloorStyle style, bool with_object
       cv::Point2f(static_cast<float>(mid - far_half), 0.0F),
       cv::Point2f(static_cast<float>(mid + far_half), 0.0F),
       cv::Point2f(static_cast<float>(mid + near_half), static_cast<float>(texture_size.height / 2)),
-      cv::Point2f(static_cast<float>(mid - near_half), static_cast<float>(texture_size.height / 2))};
+      cv::Point2f(static_cast<float>(mid - near_half),
+                  static_cast<float>(texture_size.height / 2))};
   const std::array<cv::Point2f, 4> image_quad{
       cv::Point2f(0.0F, 0.0F), cv::Point2f(kSceneWidth, 0.0F),
       cv::Point2f(kSceneWidth, kSceneHeight), cv::Point2f(0.0F, kSceneHeight)};

@@ -39,8 +39,8 @@ enum class FloorStyle {
 };
 
 struct FloorScene {
-  cv::Mat image;                    // BGR, kSceneWidth x kSceneHeight
-  std::optional<cv::Rect> object;   // true image box of the object, if any
+  cv::Mat image;                   // BGR, kSceneWidth x kSceneHeight
+  std::optional<cv::Rect> object;  // true image box of the object, if any
 };
 
 // A floor seen from above with the camera pitched `pitch_deg` (-90 = straight

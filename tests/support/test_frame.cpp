@@ -6,7 +6,9 @@
 
 namespace monocle::test {
 
-monocle_image_view view_of(const cv::Mat& image) { return sdk::image_view_of(image); }
+monocle_image_view view_of(const cv::Mat& image) {
+  return sdk::image_view_of(image);
+}
 
 TestFrame::TestFrame(const cv::Mat& image, uint64_t sequence, double timestamp_s,
                      std::optional<float> pitch_deg, float roll_deg)

@@ -13,17 +13,22 @@
 namespace {
 
 std::shared_ptr<const monocle::PluginLibrary> load(const std::string& file) {
-  return monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / "good" / file);
+  return monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / "good" /
+                                      file);
 }
 
 monocle::test::TestFrame gray_frame(uint8_t level, uint64_t sequence) {
-  return {cv::Mat(48, 64, CV_8UC1, cv::Scalar(level)), sequence, static_cast<double>(sequence) / 10.0};
+  return {cv::Mat(48, 64, CV_8UC1, cv::Scalar(level)), sequence,
+          static_cast<double>(sequence) / 10.0};
 }
 
 TEST(AgentInstance, GoodAgentEvaluatesAndProcesses) {
   const auto plugin = load("monocle_agent_test_good.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"confidence", "0.7"}}), space, 3);
+  monocle::AgentInstance agent(plugin,
+                               monocle::test::settings_with_defaults(
+                                   plugin->schema(), plugin->schema().id, {{"confidence", "0.7"}}),
+                               space, 3);
   const auto frame = gray_frame(40, 0);
   float confidence = 0.0F;
   EXPECT_TRUE(agent.evaluate_confidence(frame.frame(), confidence).ok);
@@ -48,7 +53,10 @@ TEST(AgentInstance, GoodAgentEvaluatesAndProcesses) {
 TEST(AgentInstance, ParametersReachTheAgent) {
   const auto plugin = load("monocle_agent_test_good.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"dark_below", "20"}}), space, 3);
+  monocle::AgentInstance agent(plugin,
+                               monocle::test::settings_with_defaults(
+                                   plugin->schema(), plugin->schema().id, {{"dark_below", "20"}}),
+                               space, 3);
   monocle_result result{};
   ASSERT_TRUE(agent.process(gray_frame(40, 0).frame(), result).ok);
   EXPECT_EQ(result.obstacle, 0);  // 40 is not below 20
@@ -57,13 +65,17 @@ TEST(AgentInstance, ParametersReachTheAgent) {
 TEST(AgentInstance, ThrowingAgentIsContainedThenQuarantined) {
   const auto plugin = load("monocle_agent_test_failing.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"how", "throw"}}), space, 3);
+  monocle::AgentInstance agent(plugin,
+                               monocle::test::settings_with_defaults(
+                                   plugin->schema(), plugin->schema().id, {{"how", "throw"}}),
+                               space, 3);
   for (uint64_t i = 0; i < 3; ++i) {
     EXPECT_FALSE(agent.quarantined());
     monocle_result result{};
     const monocle::CallOutcome outcome = agent.process(gray_frame(10, i).frame(), result);
     EXPECT_FALSE(outcome.ok);
-    EXPECT_NE(outcome.error.find("deliberate failure in frame " + std::to_string(i)), std::string::npos)
+    EXPECT_NE(outcome.error.find("deliberate failure in frame " + std::to_string(i)),
+              std::string::npos)
         << outcome.error;
   }
   EXPECT_TRUE(agent.quarantined());
@@ -78,7 +90,10 @@ TEST(AgentInstance, ThrowingAgentIsContainedThenQuarantined) {
 TEST(AgentInstance, IntermittentFailuresDoNotQuarantine) {
   const auto plugin = load("monocle_agent_test_failing.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"how", "every_third"}}), space, 2);
+  monocle::AgentInstance agent(plugin,
+                               monocle::test::settings_with_defaults(
+                                   plugin->schema(), plugin->schema().id, {{"how", "every_third"}}),
+                               space, 2);
   int failures = 0;
   for (uint64_t i = 0; i < 12; ++i) {
     monocle_result result{};
@@ -91,7 +106,10 @@ TEST(AgentInstance, IntermittentFailuresDoNotQuarantine) {
 TEST(AgentInstance, FatalErrorQuarantinesAtOnce) {
   const auto plugin = load("monocle_agent_test_failing.so");
   monocle::MessageSpace space;
-  monocle::AgentInstance agent(plugin, monocle::test::settings_with_defaults(plugin->schema(), plugin->schema().id, {{"how", "fatal"}}), space, 100);
+  monocle::AgentInstance agent(plugin,
+                               monocle::test::settings_with_defaults(
+                                   plugin->schema(), plugin->schema().id, {{"how", "fatal"}}),
+                               space, 100);
   for (uint64_t i = 0; i < 3; ++i) {
     monocle_result result{};
     (void)agent.process(gray_frame(10, i).frame(), result);

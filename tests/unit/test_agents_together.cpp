@@ -30,13 +30,14 @@ class AgentsTogether : public ::testing::Test {
  protected:
   void SetUp() override {
     ontology_ = monocle::parse_ontology(
-        "version: 1\nagents:\n  optical_flow: {}\n  appearance_variation: {}\n  floor_detection: {}\n",
+        "version: 1\nagents:\n  optical_flow: {}\n  appearance_variation: {}\n  floor_detection: "
+        "{}\n",
         "together.yaml");
     catalog_ = monocle::PluginCatalog::scan(MONOCLE_PLUGIN_DIR);
     monocle::bind_agents(ontology_, catalog_.schemas());
     for (const monocle::AgentSettings& settings : ontology_.agents) {
-      agents_.push_back(std::make_unique<monocle::AgentInstance>(catalog_.find(settings.id), settings,
-                                                                 space_, 5));
+      agents_.push_back(std::make_unique<monocle::AgentInstance>(catalog_.find(settings.id),
+                                                                 settings, space_, 5));
     }
     scheduler_ = monocle::make_sequential_scheduler(agents_);
   }
@@ -106,7 +107,9 @@ TEST_F(AgentsTogether, TexturedObjectApproachingIsOpticalFlows) {
       ++under_threshold;
       if (outcomes[i].decision.obstacle) ++obstacle_frames_under_threshold;
     }
-    if (frames[i].true_ttc_s > 2.2) EXPECT_FALSE(outcomes[i].decision.obstacle);
+    if (frames[i].true_ttc_s > 2.2) {
+      EXPECT_FALSE(outcomes[i].decision.obstacle);
+    }
   }
   ASSERT_GT(under_threshold, 5);
   EXPECT_EQ(obstacle_frames_under_threshold, under_threshold);
@@ -124,8 +127,8 @@ TEST_F(AgentsTogether, SidewaysPanIsNoObstacle) {
 TEST_F(AgentsTogether, FloorWithObjectIsFloorDetectionsAndPlainFloorIsClear) {
   for (const bool with_object : {true, false}) {
     SCOPED_TRACE(with_object ? "with object" : "plain floor");
-    const auto scene = monocle::test::floor_from_above(-75.0, monocle::test::FloorStyle::kCarpet,
-                                                       with_object, 11);
+    const auto scene =
+        monocle::test::floor_from_above(-75.0, monocle::test::FloorStyle::kCarpet, with_object, 11);
     const std::vector<cv::Mat> images(8, scene.image);
     const auto outcomes = run(images, 30.0, -75.0F);
     for (size_t i = 1; i < outcomes.size(); ++i) {

@@ -21,7 +21,8 @@ class ArbiterTest : public ::testing::Test {
     settings.id = id;
     settings.weight = weight;
     for (const auto& spec : plugin_->schema().params) {
-      settings.params.push_back({spec.key, spec.type, spec.default_number, spec.default_text, true});
+      settings.params.push_back(
+          {spec.key, spec.type, spec.default_number, spec.default_text, true});
     }
     return std::make_unique<monocle::AgentInstance>(plugin_, settings, space_, 3);
   }

@@ -20,14 +20,17 @@ constexpr int kFrames = 20;
 
 // Gray frames: the test agent reports an obstacle where the mean is below 100.
 void write_video(const std::filesystem::path& file, const std::function<bool(int)>& dark) {
-  cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(64, 48));
+  cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                         cv::Size(64, 48));
   ASSERT_TRUE(writer.isOpened());
-  for (int i = 0; i < kFrames; ++i) writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(dark(i) ? 30 : 200)));
+  for (int i = 0; i < kFrames; ++i)
+    writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(dark(i) ? 30 : 200)));
 }
 
 void write_labels(const std::filesystem::path& file, const std::function<int(int)>& obstacle) {
   std::string text = "frame,obstacle,distance_m,ttc_s\n";
-  for (int i = 0; i < kFrames; ++i) text += std::to_string(i) + "," + std::to_string(obstacle(i)) + ",,\n";
+  for (int i = 0; i < kFrames; ++i)
+    text += std::to_string(i) + "," + std::to_string(obstacle(i)) + ",,\n";
   write_text(file, text);
 }
 
@@ -51,20 +54,30 @@ struct EvalFixture : ::testing::Test {
     // Wrong on purpose: frames 5..19 claimed obstacle, the clip is dark on 0..9.
     write_labels(dir / "shifted.csv", [](int i) { return i >= 5 ? 1 : 0; });
   }
-  monocle::test::HostRun eval(const std::string& manifest, const std::vector<std::string>& extra = {}) {
+  monocle::test::HostRun eval(const std::string& manifest,
+                              const std::vector<std::string>& extra = {}) {
     write_text(dir / "manifest.yaml", manifest);
-    std::vector<std::string> args{"eval", "--manifest", (dir / "manifest.yaml").string(), "--out",
-                                  (dir / "out").string(), "--config", (dir / "ontology.yaml").string(),
-                                  "--plugin-path", std::string(MONOCLE_TEST_PLUGIN_DIR) + "/good"};
+    std::vector<std::string> args{"eval",
+                                  "--manifest",
+                                  (dir / "manifest.yaml").string(),
+                                  "--out",
+                                  (dir / "out").string(),
+                                  "--config",
+                                  (dir / "ontology.yaml").string(),
+                                  "--plugin-path",
+                                  std::string(MONOCLE_TEST_PLUGIN_DIR) + "/good"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_host(args);
   }
-  nlohmann::json report() const { return nlohmann::json::parse(read_text(dir / "out" / "report.json")); }
+  nlohmann::json report() const {
+    return nlohmann::json::parse(read_text(dir / "out" / "report.json"));
+  }
 };
 
 TEST_F(EvalFixture, MatchingLabelsScorePerfectly) {
-  const auto run = eval("clips:\n  - name: dark\n    source: dark.avi\n    labels: dark.csv\n"
-                        "  - name: bright\n    source: bright.avi\n    labels: bright.csv\n");
+  const auto run = eval(
+      "clips:\n  - name: dark\n    source: dark.avi\n    labels: dark.csv\n"
+      "  - name: bright\n    source: bright.avi\n    labels: bright.csv\n");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto json = report();
   EXPECT_EQ(json.at("modes"), nlohmann::json({"adaptive", "only:test_good", "all-threads"}));
@@ -95,7 +108,8 @@ TEST_F(EvalFixture, MatchingLabelsScorePerfectly) {
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "dark.only-test_good.jsonl"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "dark.confidence.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "bright.contact.jpg"));
-  EXPECT_NE(read_text(dir / "out" / "report.md").find("| **detected** | **2 / 2** |"), std::string::npos);
+  EXPECT_NE(read_text(dir / "out" / "report.md").find("| **detected** | **2 / 2** |"),
+            std::string::npos);
 }
 
 TEST_F(EvalFixture, WrongLabelsGiveTheExpectedPrecisionAndRecall) {
@@ -119,12 +133,14 @@ TEST_F(EvalFixture, WrongLabelsGiveTheExpectedPrecisionAndRecall) {
 }
 
 TEST_F(EvalFixture, AbsentSourceIsSkippedWithANote) {
-  const auto run = eval("clips:\n  - name: gone\n    source: nowhere.avi\n  - name: dark\n    source: dark.avi\n"
-                        "    labels: dark.csv\n",
-                        {"--modes", "adaptive", "--no-pictures"});
+  const auto run = eval(
+      "clips:\n  - name: gone\n    source: nowhere.avi\n  - name: dark\n    source: dark.avi\n"
+      "    labels: dark.csv\n",
+      {"--modes", "adaptive", "--no-pictures"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto json = report();
-  EXPECT_NE(json.at("clips").at(0).at("skipped").get<std::string>().find("does not exist"), std::string::npos);
+  EXPECT_NE(json.at("clips").at(0).at("skipped").get<std::string>().find("does not exist"),
+            std::string::npos);
   EXPECT_TRUE(json.at("clips").at(1).at("skipped").is_null());
   EXPECT_NE(read_text(dir / "out" / "report.md").find("Skipped: source"), std::string::npos);
 }
@@ -132,8 +148,9 @@ TEST_F(EvalFixture, AbsentSourceIsSkippedWithANote) {
 TEST_F(EvalFixture, ManifestErrorsExitNonZeroWithFileAndLine) {
   const auto run = eval("clips:\n  - name: dark\n    source: dark.avi\n    lables: dark.csv\n");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find((dir / "manifest.yaml").string() + ":4:5: error: unknown clip key 'lables'"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find((dir / "manifest.yaml").string() + ":4:5: error: unknown clip key 'lables'"),
+      std::string::npos)
       << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "report.json"));
 }
@@ -142,7 +159,8 @@ TEST_F(EvalFixture, BadLabelsAndModesAreInputErrors) {
   write_text(dir / "broken.csv", "frame,obstacle,distance_m,ttc_s\n0,2,,\n");
   auto run = eval("clips:\n  - name: dark\n    source: dark.avi\n    labels: broken.csv\n");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("broken.csv:2: error: obstacle must be 1, 0 or empty"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("broken.csv:2: error: obstacle must be 1, 0 or empty"), std::string::npos)
+      << run.err;
   run = eval("clips:\n  - name: dark\n    source: dark.avi\n", {"--modes", "only:nobody"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("no active agent 'nobody'"), std::string::npos) << run.err;

@@ -23,8 +23,9 @@ std::string error_of(const std::function<void()>& action) {
 
 TEST(EvalManifest, ResolvesPathsAgainstTheManifestFolder) {
   const TempDir dir;
-  write_text(dir / "m.yaml", "clips:\n  - name: a\n    source: clips/a.avi\n    labels: /abs/labels.csv\n"
-                              "    fps: 12.5\n    pitch: -45\n");
+  write_text(dir / "m.yaml",
+             "clips:\n  - name: a\n    source: clips/a.avi\n    labels: /abs/labels.csv\n"
+             "    fps: 12.5\n    pitch: -45\n");
   const auto manifest = monocle::read_manifest(dir / "m.yaml");
   ASSERT_EQ(manifest.clips.size(), 1U);
   EXPECT_EQ(manifest.clips[0].source, dir.path() / "clips/a.avi");
@@ -37,22 +38,32 @@ TEST(EvalManifest, ResolvesPathsAgainstTheManifestFolder) {
 TEST(EvalManifest, ErrorsNameFileAndLine) {
   const TempDir dir;
   const auto file = (dir / "m.yaml").string();
-  write_text(dir / "m.yaml", "clips:\n  - name: a\n    source: a.avi\n  - name: a\n    source: b.avi\n    speed: 3\n"
-                              "  - name: c\n    fps: -1\n    source: c.avi\n  - name: a\n    source: d.avi\n");
+  write_text(
+      dir / "m.yaml",
+      "clips:\n  - name: a\n    source: a.avi\n  - name: a\n    source: b.avi\n    speed: 3\n"
+      "  - name: c\n    fps: -1\n    source: c.avi\n  - name: a\n    source: d.avi\n");
   const std::string text = error_of([&] { monocle::read_manifest(dir / "m.yaml"); });
   EXPECT_NE(text.find(file + ":6:5: error: unknown clip key 'speed'"), std::string::npos) << text;
-  EXPECT_NE(text.find(file + ":10:5: error: clip name 'a' is used twice"), std::string::npos) << text;
-  EXPECT_NE(text.find(file + ":8:10: error: 'fps' must be a number within 0.01..1000"), std::string::npos) << text;
+  EXPECT_NE(text.find(file + ":10:5: error: clip name 'a' is used twice"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find(file + ":8:10: error: 'fps' must be a number within 0.01..1000"),
+            std::string::npos)
+      << text;
 }
 
 TEST(EvalManifest, MissingSourceAndBadYamlAreErrors) {
   const TempDir dir;
   write_text(dir / "m.yaml", "clips:\n  - name: a\n");
-  EXPECT_NE(error_of([&] { monocle::read_manifest(dir / "m.yaml"); }).find(":2:5: error: clip 'a' has no 'source'"),
+  EXPECT_NE(error_of([&] {
+              monocle::read_manifest(dir / "m.yaml");
+            }).find(":2:5: error: clip 'a' has no 'source'"),
             std::string::npos);
   write_text(dir / "bad.yaml", "clips:\n  - name: [a\n");
-  EXPECT_NE(error_of([&] { monocle::read_manifest(dir / "bad.yaml"); }).find("not valid YAML"), std::string::npos);
-  EXPECT_NE(error_of([&] { monocle::read_manifest(dir / "absent.yaml"); }).find("cannot open the manifest"),
+  EXPECT_NE(error_of([&] { monocle::read_manifest(dir / "bad.yaml"); }).find("not valid YAML"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              monocle::read_manifest(dir / "absent.yaml");
+            }).find("cannot open the manifest"),
             std::string::npos);
 }
 
@@ -72,14 +83,17 @@ TEST(EvalLabels, ReadsValuesInfinityAndEmptyFields) {
 TEST(EvalLabels, BadRowsNameTheirLine) {
   const TempDir dir;
   const auto file = (dir / "labels.csv").string();
-  write_text(dir / "labels.csv", "frame,obstacle,distance_m,ttc_s\n0,1,,\n0,1,,\n1,yes,,\n2,0,far,\n");
+  write_text(dir / "labels.csv",
+             "frame,obstacle,distance_m,ttc_s\n0,1,,\n0,1,,\n1,yes,,\n2,0,far,\n");
   const std::string text = error_of([&] { monocle::read_labels(dir / "labels.csv"); });
   EXPECT_NE(text.find(file + ":3: error: frame 0 is labelled twice"), std::string::npos) << text;
-  EXPECT_NE(text.find(file + ":4: error: obstacle must be 1, 0 or empty"), std::string::npos) << text;
+  EXPECT_NE(text.find(file + ":4: error: obstacle must be 1, 0 or empty"), std::string::npos)
+      << text;
   EXPECT_NE(text.find(file + ":5: error: distance_m must be a number"), std::string::npos) << text;
   write_text(dir / "labels.csv", "frame,obstacle\n");
-  EXPECT_NE(error_of([&] { monocle::read_labels(dir / "labels.csv"); }).find(":1: error: header must be"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { monocle::read_labels(dir / "labels.csv"); }).find(":1: error: header must be"),
+      std::string::npos);
 }
 
 }  // namespace

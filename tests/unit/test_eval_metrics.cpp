@@ -31,8 +31,9 @@ std::vector<FrameOutcome> outcomes_of(const std::vector<bool>& values) {
 
 TEST(EvalMetrics, CountsAndRatios) {
   // truth 1 1 1 1 0 0 0 0 -, answers 1 1 1 0 1 0 0 0 1
-  const auto m = score_clip(labels_of({1, 1, 1, 1, 0, 0, 0, 0, -1}),
-                            outcomes_of({true, true, true, false, true, false, false, false, true}));
+  const auto m =
+      score_clip(labels_of({1, 1, 1, 1, 0, 0, 0, 0, -1}),
+                 outcomes_of({true, true, true, false, true, false, false, false, true}));
   EXPECT_EQ(m.true_positives, 3U);
   EXPECT_EQ(m.false_negatives, 1U);
   EXPECT_EQ(m.false_positives, 1U);
@@ -46,17 +47,21 @@ TEST(EvalMetrics, CountsAndRatios) {
 }
 
 TEST(EvalMetrics, DetectedNeedsHalfThePositivesAndFewFalseAlarms) {
-  EXPECT_TRUE(*score_clip(labels_of({1, 1, 0, 0, 0, 0, 0}), outcomes_of({true, false, false, false, false, false, true}))
+  EXPECT_TRUE(*score_clip(labels_of({1, 1, 0, 0, 0, 0, 0}),
+                          outcomes_of({true, false, false, false, false, false, true}))
                    .detected);  // recall 0.5, false alarms 0.2
-  EXPECT_FALSE(*score_clip(labels_of({1, 1, 1, 0}), outcomes_of({true, false, false, false})).detected);
+  EXPECT_FALSE(
+      *score_clip(labels_of({1, 1, 1, 0}), outcomes_of({true, false, false, false})).detected);
 }
 
 TEST(EvalMetrics, AllNegativeClipIsDetectedWhenQuiet) {
-  const auto quiet = score_clip(labels_of({0, 0, 0, 0, 0}), outcomes_of({false, false, false, false, true}));
+  const auto quiet =
+      score_clip(labels_of({0, 0, 0, 0, 0}), outcomes_of({false, false, false, false, true}));
   EXPECT_TRUE(*quiet.detected);
   EXPECT_FALSE(quiet.recall.has_value());
   EXPECT_FALSE(quiet.f1.has_value());
-  const auto noisy = score_clip(labels_of({0, 0, 0, 0, 0}), outcomes_of({false, false, false, true, true}));
+  const auto noisy =
+      score_clip(labels_of({0, 0, 0, 0, 0}), outcomes_of({false, false, false, true, true}));
   EXPECT_FALSE(*noisy.detected);
   EXPECT_DOUBLE_EQ(*noisy.precision, 0.0);
 }

@@ -116,10 +116,11 @@ TEST(ExecutionRate, LowConfidenceRunsLessOftenThanHighConfidence) {
   ExecutionRate high(1, 10);
   const std::vector<bool> low_runs = runs_for(low, std::vector<float>(100, 0.1F));
   const std::vector<bool> high_runs = runs_for(high, std::vector<float>(100, 0.9F));
-  const auto count = [](const std::vector<bool>& runs) { return std::count(runs.begin(), runs.end(), true); };
+  const auto count = [](const std::vector<bool>& runs) {
+    return std::count(runs.begin(), runs.end(), true);
+  };
   EXPECT_EQ(count(high_runs), 50);  // round(10 - 0.9 * 9) = 2
   EXPECT_EQ(count(low_runs), 12);   // round(10 - 0.1 * 9) = 9: frames 0, 9, ..., 99
 }
 
 }  // namespace
-

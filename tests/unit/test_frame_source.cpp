@@ -97,10 +97,22 @@ std::string error_text(const SourceOptions& options) {
 class Options {
  public:
   explicit Options(std::string source) { value_.source = std::move(source); }
-  Options& fps(double fps) { value_.fps = fps; return *this; }
-  Options& imu(const fs::path& file) { value_.imu = file; return *this; }
-  Options& pitch(float pitch_deg) { value_.fixed_pitch_deg = pitch_deg; return *this; }
-  Options& realtime() { value_.realtime = true; return *this; }
+  Options& fps(double fps) {
+    value_.fps = fps;
+    return *this;
+  }
+  Options& imu(const fs::path& file) {
+    value_.imu = file;
+    return *this;
+  }
+  Options& pitch(float pitch_deg) {
+    value_.fixed_pitch_deg = pitch_deg;
+    return *this;
+  }
+  Options& realtime() {
+    value_.realtime = true;
+    return *this;
+  }
   operator const SourceOptions&() const { return value_; }  // NOLINT: implicit on purpose
 
  private:
@@ -221,7 +233,8 @@ TEST_P(VideoFile, TruncatedFileOpensOrErrorsCleanly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Containers, VideoFile,
-                         testing::Values(Container{"clip.avi", "MJPG"}, Container{"clip.mp4", "mp4v"}),
+                         testing::Values(Container{"clip.avi", "MJPG"},
+                                         Container{"clip.mp4", "mp4v"}),
                          [](const auto& test_info) { return std::string(test_info.param.fourcc); });
 
 TEST(VideoFileErrors, MissingPathIsNamed) {
@@ -268,8 +281,7 @@ TEST(SourceOrientation, ImuTrackIsInterpolatedToFrameTimes) {
   const fs::path file = write_video(dir, "clip.avi", "MJPG", 5);
   const fs::path imu = dir / "imu.csv";
   std::ofstream(imu) << "t,pitch_deg,roll_deg\n0,0,0\n1,-50,10\n";
-  const auto source =
-      open_frame_source(Options(file.string()).fps(10.0).imu(imu).pitch(5.0F));
+  const auto source = open_frame_source(Options(file.string()).fps(10.0).imu(imu).pitch(5.0F));
   const std::vector<CapturedFrame> frames = read_all(*source);
   ASSERT_EQ(frames.size(), 5U);
   for (const CapturedFrame& frame : frames) {

@@ -83,10 +83,10 @@ AgentSchema schema(std::string id, std::vector<ParamSpec> params = {}) {
 
 // An appearance-variation-like agent with one parameter of each type.
 AgentSchema appearance_schema() {
-  return schema("appearance_variation",
-                {number_param("entropy_threshold", 3.5, 0.0, 8.0, "bits"),
-                 int_param("window", 5, 1, 31), bool_param("equalize", true),
-                 choice_param("mode", "fast", {"fast", "accurate"})});
+  return schema(
+      "appearance_variation",
+      {number_param("entropy_threshold", 3.5, 0.0, 8.0, "bits"), int_param("window", 5, 1, 31),
+       bool_param("equalize", true), choice_param("mode", "fast", {"fast", "accurate"})});
 }
 
 // Sends spdlog's default logger into a string for the test's lifetime.
@@ -413,17 +413,22 @@ TEST(OntologyErrors, EveryProblemInAFileIsReportedAtOnce) {
   } catch (const InputError& error) {
     const std::string prefix = file.string() + ":";
     EXPECT_EQ(std::string(error.what()),
-              prefix + "4:12: error: 'threads' in section 'host' must be an integer in 1..64, "
-                       "got 0\n" +
-                  prefix + "5:3: error: unknown key 'schedul' in section 'host'; valid keys: "
-                           "plugin_path, schedule, arbiter, hysteresis, threads, "
-                           "quarantine_after, log_level\n" +
-                  prefix + "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
-                           "keys: enabled, weight, period, params\n" +
-                  prefix + "11:14: error: 'enabled' in agent 'appearance_variation' must be "
-                           "true or false, got 'maybe'\n" +
-                  prefix + "12:5: error: duplicate key 'enabled' in agent "
-                           "'appearance_variation'; first set at line 11, column 5");
+              prefix +
+                  "4:12: error: 'threads' in section 'host' must be an integer in 1..64, "
+                  "got 0\n" +
+                  prefix +
+                  "5:3: error: unknown key 'schedul' in section 'host'; valid keys: "
+                  "plugin_path, schedule, arbiter, hysteresis, threads, "
+                  "quarantine_after, log_level\n" +
+                  prefix +
+                  "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
+                  "keys: enabled, weight, period, params\n" +
+                  prefix +
+                  "11:14: error: 'enabled' in agent 'appearance_variation' must be "
+                  "true or false, got 'maybe'\n" +
+                  prefix +
+                  "12:5: error: duplicate key 'enabled' in agent "
+                  "'appearance_variation'; first set at line 11, column 5");
     ASSERT_EQ(error.diagnostics().size(), 5U);
     EXPECT_EQ(error.diagnostics()[2].mark.line, 8);
     EXPECT_EQ(error.diagnostics()[2].mark.column, 5);
@@ -480,8 +485,7 @@ TEST(OntologyBind, AppliedDefaultsAreLogged) {
   EXPECT_NE(text.find("parameter 'window' not set, using default 5\n"), std::string::npos) << text;
   EXPECT_NE(text.find("parameter 'equalize' not set, using default true\n"), std::string::npos)
       << text;
-  EXPECT_NE(text.find("parameter 'mode' not set, using default fast\n"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("parameter 'mode' not set, using default fast\n"), std::string::npos) << text;
   ASSERT_EQ(ontology.agents[0].params.size(), 4U);
   EXPECT_EQ(ontology.agents[0].params[3].text, "fast");
   for (const ParamValue& value : ontology.agents[0].params) EXPECT_TRUE(value.defaulted);
@@ -538,8 +542,9 @@ agents:
 }
 
 TEST(OntologyBind, ParamNotAmongTheChoices) {
-  const std::string text = "version: 1\nagents:\n  appearance_variation:\n"
-                           "    params: {mode: slow}\n";
+  const std::string text =
+      "version: 1\nagents:\n  appearance_variation:\n"
+      "    params: {mode: slow}\n";
   EXPECT_EQ(bind_errors(text, {appearance_schema()}),
             "onto.yaml:4:20: error: parameter 'mode' of agent 'appearance_variation' must be "
             "one of: fast, accurate; got 'slow'");

@@ -79,8 +79,8 @@ TEST(OrientationTrack, ClampedOutsideTheRecording) {
 }
 
 TEST(OrientationTrack, RepeatedTimestampIsAStep) {
-  const OrientationTrack track({{0.0, {0.0F, 0.0F}}, {1.0, {-10.0F, 0.0F}}, {1.0, {-50.0F, 0.0F}},
-                                {2.0, {-50.0F, 0.0F}}});
+  const OrientationTrack track(
+      {{0.0, {0.0F, 0.0F}}, {1.0, {-10.0F, 0.0F}}, {1.0, {-50.0F, 0.0F}}, {2.0, {-50.0F, 0.0F}}});
   EXPECT_FLOAT_EQ(track.at(0.5).pitch_deg, -5.0F);
   EXPECT_FLOAT_EQ(track.at(1.0).pitch_deg, -50.0F);
   EXPECT_FLOAT_EQ(track.at(1.5).pitch_deg, -50.0F);

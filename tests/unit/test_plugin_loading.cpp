@@ -30,7 +30,8 @@ TEST(PluginLoading, GoodPluginNegotiatesAndDescribesItself) {
   EXPECT_DOUBLE_EQ(schema.params[0].default_number, 100.0);
   EXPECT_DOUBLE_EQ(schema.params[0].max, 255.0);
   EXPECT_EQ(schema.params[2].type, MONOCLE_PARAM_CHOICE);
-  EXPECT_EQ(schema.params[2].choices, (std::vector<std::string>{"constant", "alternating", "ramp"}));
+  EXPECT_EQ(schema.params[2].choices,
+            (std::vector<std::string>{"constant", "alternating", "ramp"}));
   EXPECT_TRUE(schema.library.is_absolute());
 }
 

@@ -25,13 +25,16 @@ std::filesystem::path write_video(const TempDir& dir) {
   EXPECT_TRUE(writer.isOpened());
   for (int i = 0; i < kFrames; ++i) {
     cv::Mat frame(64, 96, CV_8UC3, cv::Scalar::all(i < kFrames / 2 ? 200 : 30));
-    cv::putText(frame, std::to_string(i), {10, 40}, cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar::all(128));
+    cv::putText(frame, std::to_string(i), {10, 40}, cv::FONT_HERSHEY_SIMPLEX, 1.0,
+                cv::Scalar::all(128));
     writer.write(frame);
   }
   return file;
 }
 
-std::string plugin_dir() { return std::string(MONOCLE_TEST_PLUGIN_DIR) + "/good"; }
+std::string plugin_dir() {
+  return std::string(MONOCLE_TEST_PLUGIN_DIR) + "/good";
+}
 
 constexpr const char* kOntology = R"(version: 1
 host:
@@ -53,10 +56,10 @@ TEST(RunEndToEnd, WritesOneValidDecisionPerFrame) {
   const TempDir dir;
   const auto video = write_video(dir);
   write_text(dir / "ontology.yaml", kOntology);
-  const auto run = run_host({"run", "--config", (dir / "ontology.yaml").string(), "--source",
-                             video.string(), "--plugin-path", plugin_dir(), "--out",
-                             (dir / "out.jsonl").string(), "--summary", (dir / "summary.json").string(),
-                             "--messages", (dir / "messages.jsonl").string()});
+  const auto run =
+      run_host({"run", "--config", (dir / "ontology.yaml").string(), "--source", video.string(),
+                "--plugin-path", plugin_dir(), "--out", (dir / "out.jsonl").string(), "--summary",
+                (dir / "summary.json").string(), "--messages", (dir / "messages.jsonl").string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = read_json_lines(dir / "out.jsonl");
   ASSERT_EQ(lines.size(), static_cast<size_t>(kFrames));
@@ -139,9 +142,9 @@ TEST(RunEndToEnd, BadConfigNamesFileLineAndColumnAndExitsNonZero) {
   const TempDir dir;
   const auto video = write_video(dir);
   write_text(dir / "bad.yaml", "version: 1\nagents:\n  test_good:\n    wieght: 2\n");
-  const auto run = run_host({"run", "--config", (dir / "bad.yaml").string(), "--source",
-                             video.string(), "--plugin-path", plugin_dir(), "--out",
-                             (dir / "out.jsonl").string()});
+  const auto run =
+      run_host({"run", "--config", (dir / "bad.yaml").string(), "--source", video.string(),
+                "--plugin-path", plugin_dir(), "--out", (dir / "out.jsonl").string()});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find((dir / "bad.yaml").string() + ":4:5"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("wieght"), std::string::npos) << run.err;
@@ -161,8 +164,8 @@ TEST(RunEndToEnd, UnknownAgentListsTheAgentsFound) {
   const TempDir dir;
   const auto video = write_video(dir);
   write_text(dir / "ontology.yaml", "version: 1\nagents:\n  optical_flaw: {}\n");
-  const auto run = run_host({"check", "--config", (dir / "ontology.yaml").string(),
-                             "--plugin-path", plugin_dir()});
+  const auto run = run_host(
+      {"check", "--config", (dir / "ontology.yaml").string(), "--plugin-path", plugin_dir()});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("optical_flaw"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("test_good"), std::string::npos) << run.err;
@@ -181,7 +184,8 @@ TEST(RunEndToEnd, PluginsCommandListsIdsVersionsAndParameters) {
 }
 
 TEST(RunEndToEnd, PluginsCommandReportsBrokenPluginsAndFails) {
-  const auto run = run_host({"plugins", "--plugin-path", std::string(MONOCLE_TEST_PLUGIN_DIR) + "/abi"});
+  const auto run =
+      run_host({"plugins", "--plugin-path", std::string(MONOCLE_TEST_PLUGIN_DIR) + "/abi"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.out.find("speaks another ABI version"), std::string::npos) << run.out;
 }

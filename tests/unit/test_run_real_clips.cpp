@@ -30,13 +30,14 @@ TEST_P(RealClip, WritesOneValidLinePerFrame) {
                                    (kData / clip.source_args[0]).string()};
   for (size_t i = 1; i < clip.source_args.size(); ++i) {
     const std::string& arg = clip.source_args[i];
-    args.push_back(arg.rfind("--", 0) == 0 || arg.find('/') == std::string::npos ? arg : (kData / arg).string());
+    args.push_back(arg.rfind("--", 0) == 0 || arg.find('/') == std::string::npos
+                       ? arg
+                       : (kData / arg).string());
   }
-  for (const std::string& arg : {std::string("--schedule"), schedule, std::string("--out"),
-                                 (dir / "out.jsonl").string(), std::string("--messages"),
-                                 (dir / "messages.jsonl").string(), std::string("--summary"),
-                                 (dir / "summary.json").string(), std::string("--log-level"),
-                                 std::string("warn")}) {
+  for (const std::string& arg :
+       {std::string("--schedule"), schedule, std::string("--out"), (dir / "out.jsonl").string(),
+        std::string("--messages"), (dir / "messages.jsonl").string(), std::string("--summary"),
+        (dir / "summary.json").string(), std::string("--log-level"), std::string("warn")}) {
     args.push_back(arg);
   }
   const auto run = run_host(args);
@@ -66,15 +67,17 @@ TEST_P(RealClip, WritesOneValidLinePerFrame) {
 INSTANTIATE_TEST_SUITE_P(
     SharedData, RealClip,
     ::testing::Combine(
-        ::testing::Values(
-            Clip{"castle_simu", {"castle_simu/frames", "--fps", "10"}, 40},
-            Clip{"visp_cube_floor",
-                 {"visp_cube_floor/frames", "--fps", "25", "--imu", "visp_cube_floor/imu.csv"}, 80},
-            Clip{"cup_plain_wall", {"cup_plain_wall/cup.mp4"}, 217}),
+        ::testing::Values(Clip{"castle_simu", {"castle_simu/frames", "--fps", "10"}, 40},
+                          Clip{"visp_cube_floor",
+                               {"visp_cube_floor/frames", "--fps", "25", "--imu",
+                                "visp_cube_floor/imu.csv"},
+                               80},
+                          Clip{"cup_plain_wall", {"cup_plain_wall/cup.mp4"}, 217}),
         ::testing::Values(std::string("adaptive"), std::string("all-threads"))),
-    [](const auto& info) {
-      std::string name = std::get<0>(info.param).name + "_" + std::get<1>(info.param);
-      for (char& c : name) if (c == '-') c = '_';
+    [](const auto& param_info) {
+      std::string name = std::get<0>(param_info.param).name + "_" + std::get<1>(param_info.param);
+      for (char& c : name)
+        if (c == '-') c = '_';
       return name;
     });
 

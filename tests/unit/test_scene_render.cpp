@@ -15,7 +15,8 @@ namespace {
 using namespace monocle::scene;
 
 const Scenario& find(const std::vector<Scenario>& suite, const std::string& name) {
-  const auto it = std::find_if(suite.begin(), suite.end(), [&](const Scenario& s) { return s.name == name; });
+  const auto it =
+      std::find_if(suite.begin(), suite.end(), [&](const Scenario& s) { return s.name == name; });
   EXPECT_NE(it, suite.end()) << name;
   return *it;
 }
@@ -29,7 +30,8 @@ TEST(SceneRender, PlainWallDistanceShrinksAtTheWalkingSpeed) {
   int obstacle_frames = 0;
   for (int frame = 0; frame < wall.frames; frame += 5) {
     const double t = frame / wall.fps;
-    const FrameTruth truth = truth_of(wall, render(wall.scene, wall.camera, pose_at(wall.path, t)), t);
+    const FrameTruth truth =
+        truth_of(wall, render(wall.scene, wall.camera, pose_at(wall.path, t)), t);
     ASSERT_TRUE(truth.distance_m.has_value());
     EXPECT_NEAR(*truth.distance_m, 4.0 - speed * t, 1e-3) << "frame " << frame;
     EXPECT_NEAR(*truth.ttc_s, *truth.distance_m / speed, 1e-3);
@@ -67,7 +69,8 @@ TEST(SceneRender, FloorObjectBecomesAnObstacleAsTheCameraPassesOverIt) {
   const Scenario& s = find(suite, "floor_object_from_above");
   EXPECT_FALSE(render_frame(s, 0, 1).truth.obstacle);  // box not yet in the central region
   bool seen = false;
-  for (int frame = 0; frame < s.frames; frame += 3) seen |= render_frame(s, frame, 1).truth.obstacle;
+  for (int frame = 0; frame < s.frames; frame += 3)
+    seen |= render_frame(s, frame, 1).truth.obstacle;
   EXPECT_TRUE(seen);
 }
 
@@ -94,7 +97,7 @@ TEST(SceneRender, ColourfulBoxIsFarMoreVariedThanThePlainWall) {
     cv::meanStdDev(gray(central), mean, deviation);
     return deviation[0];
   };
-  EXPECT_LT(spread(find(suite, "plain_wall_approach"), 80), 6.0);   // noise only
+  EXPECT_LT(spread(find(suite, "plain_wall_approach"), 80), 6.0);  // noise only
   EXPECT_GT(spread(find(suite, "colourful_obstacle_approach"), 80), 25.0);
 }
 

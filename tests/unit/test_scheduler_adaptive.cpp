@@ -23,7 +23,8 @@ using monocle::AgentFrameReport;
 using monocle::AgentInstance;
 using monocle::test::make_test_agent;
 
-std::shared_ptr<const monocle::PluginLibrary> load(const std::string& folder, const std::string& file) {
+std::shared_ptr<const monocle::PluginLibrary> load(const std::string& folder,
+                                                   const std::string& file) {
   return monocle::test::load_test_plugin(folder, file);
 }
 
@@ -66,8 +67,12 @@ double value_of(const AgentFrameReport& report, const std::string& name) {
   return -1.0;
 }
 
-monocle::SchedulerOptions replay() { return {}; }
-monocle::SchedulerOptions realtime(std::chrono::microseconds budget) { return {true, budget}; }
+monocle::SchedulerOptions replay() {
+  return {};
+}
+monocle::SchedulerOptions realtime(std::chrono::microseconds budget) {
+  return {true, budget};
+}
 
 TEST(AdaptiveScheduler, LowConfidenceAgentEstimatesLessOftenThanConfidentOne) {
   monocle::MessageSpace space;
@@ -108,10 +113,12 @@ TEST(AdaptiveScheduler, RatesFollowConfidenceChangesWithinAFewFrames) {
   constexpr size_t kSwitch = 25;
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_test_agent(probe(), space, "losing",
-                              {{"confidence", "1"}, {"confidence_after", "0"}, {"switch_frame", "25"}}));
-  agents.push_back(make_test_agent(probe(), space, "gaining",
-                              {{"confidence", "0"}, {"confidence_after", "1"}, {"switch_frame", "25"}}));
+  agents.push_back(
+      make_test_agent(probe(), space, "losing",
+                      {{"confidence", "1"}, {"confidence_after", "0"}, {"switch_frame", "25"}}));
+  agents.push_back(
+      make_test_agent(probe(), space, "gaining",
+                      {{"confidence", "0"}, {"confidence_after", "1"}, {"switch_frame", "25"}}));
   monocle::AdaptiveScheduler scheduler(agents, 2, replay());
   const auto frames = run_frames(scheduler, 60);
 
@@ -134,14 +141,17 @@ TEST(AdaptiveScheduler, ReplayGivesTheSameRunsEveryTime) {
   const auto record = [] {
     monocle::MessageSpace space;
     std::vector<std::unique_ptr<AgentInstance>> agents;
-    agents.push_back(make_test_agent(probe(), space, "a", {{"confidence", "0.3"}, {"check_sleep_ms", "1"}}));
-    agents.push_back(make_test_agent(probe(), space, "b",
-                                {{"confidence", "0.9"}, {"confidence_after", "0.2"}, {"switch_frame", "12"}}));
+    agents.push_back(
+        make_test_agent(probe(), space, "a", {{"confidence", "0.3"}, {"check_sleep_ms", "1"}}));
+    agents.push_back(make_test_agent(
+        probe(), space, "b",
+        {{"confidence", "0.9"}, {"confidence_after", "0.2"}, {"switch_frame", "12"}}));
     agents.push_back(make_test_agent(probe(), space, "c", {{"confidence", "0.6"}}));
     monocle::AdaptiveScheduler scheduler(agents, 3, replay());
     std::vector<std::tuple<bool, int, uint64_t>> trace;
     for (const auto& reports : run_frames(scheduler, 40)) {
-      for (const AgentFrameReport& report : reports) trace.emplace_back(report.ran, report.period, report.result_frame);
+      for (const AgentFrameReport& report : reports)
+        trace.emplace_back(report.ran, report.period, report.result_frame);
     }
     return trace;
   };
@@ -156,8 +166,9 @@ void expect_no_reentry(const monocle::SchedulerOptions& options, int frames,
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
   for (const char* id : {"p1", "p2", "p3"}) {
-    agents.push_back(make_test_agent(probe(), space, id,
-                                {{"confidence", "1"}, {"check_sleep_ms", "2"}, {"process_sleep_ms", "3"}}));
+    agents.push_back(
+        make_test_agent(probe(), space, id,
+                        {{"confidence", "1"}, {"check_sleep_ms", "2"}, {"process_sleep_ms", "3"}}));
   }
   std::vector<std::vector<AgentFrameReport>> all;
   {
@@ -165,7 +176,8 @@ void expect_no_reentry(const monocle::SchedulerOptions& options, int frames,
     all = run_frames(scheduler, frames, pause);
   }
   for (size_t a = 0; a < agents.size(); ++a) {
-    EXPECT_FALSE(agents[a]->quarantined()) << agents[a]->id() << ": " << agents[a]->quarantine_reason();
+    EXPECT_FALSE(agents[a]->quarantined())
+        << agents[a]->id() << ": " << agents[a]->quarantine_reason();
     EXPECT_EQ(agents[a]->failures(), 0U);
     // Every estimation reported exactly once, none lost or doubled.
     int reported = 0;
@@ -193,7 +205,8 @@ TEST(AdaptiveScheduler, SlowAgentNeitherHoldsBackOthersNorQueuesFramesInRealtime
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
   agents.push_back(make_test_agent(probe(), space, "fast", {{"confidence", "1"}}));
-  agents.push_back(make_test_agent(probe(), space, "slow", {{"confidence", "1"}, {"process_sleep_ms", "40"}}));
+  agents.push_back(
+      make_test_agent(probe(), space, "slow", {{"confidence", "1"}, {"process_sleep_ms", "40"}}));
   constexpr int kFrames = 60;
   monocle::AdaptiveScheduler scheduler(agents, 2, realtime(std::chrono::milliseconds(20)));
   // The test paces frames like a fast camera; what it checks is counts.
@@ -226,11 +239,11 @@ TEST(AdaptiveScheduler, QuarantinedAgentInThePoolDoesNotStopTheOthers) {
     SCOPED_TRACE(live ? "realtime" : "replay");
     monocle::MessageSpace space;
     std::vector<std::unique_ptr<AgentInstance>> agents;
-    agents.push_back(make_test_agent(load("good", "monocle_agent_test_failing.so"), space, "failing",
-                                {{"how", "fatal"}}));
+    agents.push_back(make_test_agent(load("good", "monocle_agent_test_failing.so"), space,
+                                     "failing", {{"how", "fatal"}}));
     agents.push_back(make_test_agent(probe(), space, "healthy", {{"confidence", "1"}}));
-    monocle::AdaptiveScheduler scheduler(
-        agents, 2, live ? realtime(std::chrono::milliseconds(50)) : replay());
+    monocle::AdaptiveScheduler scheduler(agents, 2,
+                                         live ? realtime(std::chrono::milliseconds(50)) : replay());
     const auto frames = run_frames(scheduler, 20);
     EXPECT_TRUE(agents[0]->quarantined());
     EXPECT_TRUE(frames.back()[0].quarantined);
@@ -246,8 +259,9 @@ TEST(AdaptiveScheduler, MakeSchedulerPicksAdaptiveByDefault) {
   agents.push_back(make_test_agent(probe(), space, "a", {}));
   const monocle::HostSettings settings;
   EXPECT_STREQ(monocle::make_scheduler(settings.schedule, agents, settings)->name(), "adaptive");
-  EXPECT_STREQ(monocle::make_scheduler(monocle::ScheduleKind::all_threads, agents, settings)->name(),
-               "all-threads");
+  EXPECT_STREQ(
+      monocle::make_scheduler(monocle::ScheduleKind::all_threads, agents, settings)->name(),
+      "all-threads");
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ using monocle::AgentFrameReport;
 using monocle::AgentInstance;
 using monocle::test::make_test_agent;
 
-std::shared_ptr<const monocle::PluginLibrary> load(const std::string& folder, const std::string& file) {
+std::shared_ptr<const monocle::PluginLibrary> load(const std::string& folder,
+                                                   const std::string& file) {
   return monocle::test::load_test_plugin(folder, file);
 }
 
@@ -41,8 +42,10 @@ TEST(AllThreadsScheduler, EveryAgentEstimatesEveryFrameLikeTheSequentialSchedule
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
   const auto good = load("good", "monocle_agent_test_good.so");
-  agents.push_back(make_test_agent(good, space, "unsuited", {{"confidence", "0.05"}, {"post_messages", "0"}}));
-  agents.push_back(make_test_agent(good, space, "alternating", {{"mode", "alternating"}, {"post_messages", "0"}}));
+  agents.push_back(
+      make_test_agent(good, space, "unsuited", {{"confidence", "0.05"}, {"post_messages", "0"}}));
+  agents.push_back(make_test_agent(good, space, "alternating",
+                                   {{"mode", "alternating"}, {"post_messages", "0"}}));
   const auto threaded = run_frames(*monocle::make_all_threads_scheduler(agents), 12);
   const auto sequential = run_frames(*monocle::make_sequential_scheduler(agents), 12);
 
@@ -65,7 +68,8 @@ TEST(AllThreadsScheduler, OneThreadPerAgentNeverEntersAnAgentTwice) {
   std::vector<std::unique_ptr<AgentInstance>> agents;
   const auto probe = load("scheduling", "monocle_agent_scheduling_probe.so");
   for (const char* id : {"p1", "p2", "p3"}) {
-    agents.push_back(make_test_agent(probe, space, id, {{"check_sleep_ms", "1"}, {"process_sleep_ms", "1"}}));
+    agents.push_back(
+        make_test_agent(probe, space, id, {{"check_sleep_ms", "1"}, {"process_sleep_ms", "1"}}));
   }
   const auto frames = run_frames(*monocle::make_all_threads_scheduler(agents), 15);
   for (const auto& agent : agents) EXPECT_FALSE(agent->quarantined()) << agent->quarantine_reason();
@@ -77,7 +81,8 @@ TEST(AllThreadsScheduler, OneThreadPerAgentNeverEntersAnAgentTwice) {
 TEST(AllThreadsScheduler, QuarantinedAgentDoesNotStopTheOthers) {
   monocle::MessageSpace space;
   std::vector<std::unique_ptr<AgentInstance>> agents;
-  agents.push_back(make_test_agent(load("good", "monocle_agent_test_failing.so"), space, "failing", {{"how", "fatal"}}));
+  agents.push_back(make_test_agent(load("good", "monocle_agent_test_failing.so"), space, "failing",
+                                   {{"how", "fatal"}}));
   agents.push_back(make_test_agent(load("good", "monocle_agent_test_good.so"), space, "good", {}));
   const auto frames = run_frames(*monocle::make_all_threads_scheduler(agents), 10);
   EXPECT_TRUE(agents[0]->quarantined());

@@ -14,8 +14,8 @@
 
 namespace {
 
-std::unique_ptr<monocle::AgentInstance> make_agent(monocle::MessageSpace& space, const std::string& id,
-                                                   double confidence) {
+std::unique_ptr<monocle::AgentInstance> make_agent(monocle::MessageSpace& space,
+                                                   const std::string& id, double confidence) {
   return monocle::test::make_test_agent(
       monocle::test::load_test_plugin("good", "monocle_agent_test_good.so"), space, id,
       {{"confidence", std::to_string(confidence)}, {"post_messages", "0"}});

@@ -45,9 +45,9 @@ std::vector<json> run(const TempDir& dir, const fs::path& clip, const std::strin
                       const std::string& name) {
   const fs::path out = dir / (name + ".jsonl");
   const monocle::test::HostRun result = monocle::test::run_host(
-      {"run", "--config", std::string(MONOCLE_SOURCE_DIR) + "/config/ontology.yaml", "--plugin-path",
-       MONOCLE_PLUGIN_DIR, "--source", clip.string(), "--schedule", schedule, "--out", out.string(),
-       "--log-level", "warn"});
+      {"run", "--config", std::string(MONOCLE_SOURCE_DIR) + "/config/ontology.yaml",
+       "--plugin-path", MONOCLE_PLUGIN_DIR, "--source", clip.string(), "--schedule", schedule,
+       "--out", out.string(), "--log-level", "warn"});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   return monocle::test::read_json_lines(out);
 }
@@ -60,8 +60,8 @@ std::set<std::string> keys_of(const json& object) {
 
 // Keys every agent entry has whatever happened (region, values, error and
 // quarantined appear only when there is something to say).
-const std::set<std::string> kAgentKeys = {"ran", "confidence", "gate_confidence", "obstacle",
-                                          "ttc_s", "age", "period", "cpu_ms"};
+const std::set<std::string> kAgentKeys = {"ran",   "confidence", "gate_confidence", "obstacle",
+                                          "ttc_s", "age",        "period",          "cpu_ms"};
 
 json without_cpu(json line) {
   for (auto& [id, agent] : line["agents"].items()) agent.erase("cpu_ms");
@@ -92,7 +92,8 @@ TEST_F(SchedulesOnAClip, AdaptiveAndAllThreadsWriteTheSameSchema) {
       const json& baseline = all[i]["agents"][id];
       for (const std::string& key : kAgentKeys) {
         EXPECT_TRUE(agent.contains(key)) << "adaptive line " << i << " " << id << " lacks " << key;
-        EXPECT_TRUE(baseline.contains(key)) << "all-threads line " << i << " " << id << " lacks " << key;
+        EXPECT_TRUE(baseline.contains(key))
+            << "all-threads line " << i << " " << id << " lacks " << key;
       }
       EXPECT_EQ(baseline["period"], 1);
       EXPECT_TRUE(baseline["ran"].get<bool>());

@@ -16,8 +16,13 @@ const monocle_param_decl kParams[] = {
 };
 
 const monocle_agent_descriptor kDescriptor = {
-    sizeof(monocle_agent_descriptor), "edge_density", "Edge density (SDK example)", "0.1.0",
-    "Reports an obstacle when the central region has almost no edges.", kParams, 2};
+    sizeof(monocle_agent_descriptor),
+    "edge_density",
+    "Edge density (SDK example)",
+    "0.1.0",
+    "Reports an obstacle when the central region has almost no edges.",
+    kParams,
+    2};
 
 class EdgeDensityAgent final : public monocle::sdk::Agent {
  public:
@@ -34,7 +39,8 @@ class EdgeDensityAgent final : public monocle::sdk::Agent {
     const cv::Mat gray = monocle::sdk::gray_of(frame);
     const cv::Rect centre(gray.cols / 4, gray.rows / 4, gray.cols / 2, gray.rows / 2);
     cv::Canny(gray(centre), edges_, canny_low_, canny_low_ * 3.0);
-    const double share = static_cast<double>(cv::countNonZero(edges_)) / static_cast<double>(edges_.total());
+    const double share =
+        static_cast<double>(cv::countNonZero(edges_)) / static_cast<double>(edges_.total());
     result.set_obstacle(share < edge_share_below_);
     result.set_confidence(0.5F);
     result.set_region(centre.x, centre.y, centre.width, centre.height);

@@ -3,14 +3,14 @@
 #ifndef MONOCLE_AGENT_ABI_H
 #define MONOCLE_AGENT_ABI_H
 
-#include "abi/version.h"
-#include "abi/status.h"
-#include "abi/image.h"
-#include "abi/result.h"
-#include "abi/params.h"
-#include "abi/message.h"
-#include "abi/host.h"
 #include "abi/agent.h"
 #include "abi/entry.h"
+#include "abi/host.h"
+#include "abi/image.h"
+#include "abi/message.h"
+#include "abi/params.h"
+#include "abi/result.h"
+#include "abi/status.h"
+#include "abi/version.h"
 
 #endif /* MONOCLE_AGENT_ABI_H */

@@ -84,8 +84,8 @@ TEST(AppearanceVariation, JudgesTheCentreAheadNotTheWholeFrame) {
 
 TEST(AppearanceVariation, PlainFloorSeenFromAboveIsNotItsScene) {
   for (const float pitch : {-60.0F, -75.0F, -90.0F}) {
-    const auto floor = monocle::test::floor_from_above(pitch, monocle::test::FloorStyle::kPlain,
-                                                       false, 8);
+    const auto floor =
+        monocle::test::floor_from_above(pitch, monocle::test::FloorStyle::kPlain, false, 8);
     const Outcome known = run(floor.image, pitch);
     EXPECT_LE(known.result.confidence, 0.3F) << "pitch " << pitch;
     EXPECT_LE(known.cheap_confidence, 0.3F) << "pitch " << pitch;

@@ -80,11 +80,12 @@ TEST(AppearanceVariationClips, CupPlainWallIsAConfidentObstacle) {
     central_sum += row.central_bits;
   }
   const double frames = static_cast<double>(figures.size());
-  std::printf("cup_plain_wall: %zu frames, obstacle %.1f %%, obstacle with confidence >= 0.7 "
-              "%.1f %%, central entropy min %.2f mean %.2f max %.2f bits\n",
-              figures.size(), 100.0 * static_cast<double>(obstacle_frames) / frames,
-              100.0 * static_cast<double>(confident_obstacle_frames) / frames, central_min,
-              central_sum / frames, central_max);
+  std::printf(
+      "cup_plain_wall: %zu frames, obstacle %.1f %%, obstacle with confidence >= 0.7 "
+      "%.1f %%, central entropy min %.2f mean %.2f max %.2f bits\n",
+      figures.size(), 100.0 * static_cast<double>(obstacle_frames) / frames,
+      100.0 * static_cast<double>(confident_obstacle_frames) / frames, central_min,
+      central_sum / frames, central_max);
   // The cup and the hand cover up to half of the central region, so the wall
   // is "the way ahead" only on part of the clip (figures in the docs); these
   // bounds guard the measured rates.

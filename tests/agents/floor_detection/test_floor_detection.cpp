@@ -85,8 +85,8 @@ INSTANTIATE_TEST_SUITE_P(PitchAndFloor, FloorFromAbove,
 
 TEST(FloorDetection, LevelOrUnknownPitchIsNotConfident) {
   const auto scene = monocle::test::floor_from_above(-75.0, FloorStyle::kCarpet, true, 31);
-  for (const std::optional<float> pitch : {std::optional<float>(0.0F), std::optional<float>(),
-                                           std::optional<float>(10.0F)}) {
+  for (const std::optional<float> pitch :
+       {std::optional<float>(0.0F), std::optional<float>(), std::optional<float>(10.0F)}) {
     const Outcome outcome = run(scene.image, pitch);
     EXPECT_LT(outcome.cheap_confidence, 0.2F);
     EXPECT_LT(outcome.result.confidence, 0.2F);

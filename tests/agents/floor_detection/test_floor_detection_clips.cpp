@@ -11,9 +11,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <map>
 
 namespace {
@@ -22,10 +22,10 @@ using monocle::agents::floor_detection::FloorDetectionAgent;
 
 // The cube's box drawn by hand on a few frames (looked at, not computed).
 const std::map<int, cv::Rect> kCubeBoxes{{0, cv::Rect(182, 75, 68, 70)},
-                                          {20, cv::Rect(178, 82, 68, 66)},
-                                          {40, cv::Rect(145, 98, 83, 92)},
-                                          {60, cv::Rect(115, 80, 107, 110)},
-                                          {79, cv::Rect(100, 68, 122, 124)}};
+                                         {20, cv::Rect(178, 82, 68, 66)},
+                                         {40, cv::Rect(145, 98, 83, 92)},
+                                         {60, cv::Rect(115, 80, 107, 110)},
+                                         {79, cv::Rect(100, 68, 122, 124)}};
 
 // A region "lands on the cube" when its intersection over union with the
 // hand-drawn box reaches this: loose, since the boxes are drawn by eye and
@@ -79,10 +79,10 @@ ClipFigures run_visp_clip(const std::filesystem::path& frames) {
                   box->second.width, box->second.height, result.has_region != 0 ? iou : 0.0);
     }
   }
-  std::printf("visp_cube_floor: %d frames, obstacle on %d (%.1f %%), mean confidence %.2f, "
-              "region on the hand-labelled cube %d of %d\n",
-              total, detected, 100.0 * detected / total, confidence_sum / total, labelled_hits,
-              labelled);
+  std::printf(
+      "visp_cube_floor: %d frames, obstacle on %d (%.1f %%), mean confidence %.2f, "
+      "region on the hand-labelled cube %d of %d\n",
+      total, detected, 100.0 * detected / total, confidence_sum / total, labelled_hits, labelled);
   return figures;
 }
 

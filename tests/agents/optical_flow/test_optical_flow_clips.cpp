@@ -15,9 +15,10 @@ namespace monocle::test {
 namespace {
 
 void print_steps(const char* clip, const std::vector<FlowStep>& steps) {
-  std::printf("%s: frame  ttc_est  ttc_true  obstacle  confidence  scene_conf  tracked  inliers  "
-              "scale\n",
-              clip);
+  std::printf(
+      "%s: frame  ttc_est  ttc_true  obstacle  confidence  scene_conf  tracked  inliers  "
+      "scale\n",
+      clip);
   for (const FlowStep& step : steps) {
     std::printf("%s: %5zu  %7.2f  %8.2f  %8d  %10.2f  %10.2f  %7.0f  %7.0f  %.5f\n", clip,
                 step.frame, step.result.has_ttc != 0 ? step.result.ttc_s : std::nan(""),
@@ -87,10 +88,11 @@ TEST(OpticalFlowClips, CastleSimuApproachThenOrbit) {
   const double median_ratio = ratios[ratios.size() / 2];
   const double mean_error = relative_error_sum / static_cast<double>(estimated.size());
   const double mean_confidence = confidence_sum / static_cast<double>(estimated.size());
-  std::printf("castle_simu: frames 2-14 rank correlation of TTC with frame %.2f; frames 2-26 "
-              "rank correlation with truth %.2f, median est/true %.2f, mean |relative error| "
-              "%.0f %%, mean confidence %.2f\n",
-              rho_falling, rho_truth, median_ratio, 100.0 * mean_error, mean_confidence);
+  std::printf(
+      "castle_simu: frames 2-14 rank correlation of TTC with frame %.2f; frames 2-26 "
+      "rank correlation with truth %.2f, median est/true %.2f, mean |relative error| "
+      "%.0f %%, mean confidence %.2f\n",
+      rho_falling, rho_truth, median_ratio, 100.0 * mean_error, mean_confidence);
   EXPECT_LT(rho_falling, -0.8);
   EXPECT_GT(rho_truth, 0.7);
   EXPECT_GT(median_ratio, 0.5);

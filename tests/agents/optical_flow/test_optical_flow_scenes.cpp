@@ -13,7 +13,9 @@ namespace {
 constexpr double kThresholdS = 2.0;  // the declared default ttc_threshold_s
 constexpr double kTtcTolerance = 0.15;
 
-double relative_error(double estimate, double truth) { return std::abs(estimate - truth) / truth; }
+double relative_error(double estimate, double truth) {
+  return std::abs(estimate - truth) / truth;
+}
 
 // Every estimate: confident, TTC within tolerance, obstacle iff TTC is clearly
 // under the threshold. Returns the worst relative TTC error.
@@ -123,9 +125,10 @@ TEST(OpticalFlowScenes, SidewaysPanFoolsThePapersPerVectorCentreMethod) {
     share_sum += step.value("vector_share_below");
   }
   const double mean_share = share_sum / static_cast<double>(estimates.size());
-  std::printf("pan, per_vector_centre: %zu of %zu frames false obstacles, mean %.0f %% of "
-              "vectors under %.1f s\n",
-              false_obstacles, estimates.size(), 100.0 * mean_share, kThresholdS);
+  std::printf(
+      "pan, per_vector_centre: %zu of %zu frames false obstacles, mean %.0f %% of "
+      "vectors under %.1f s\n",
+      false_obstacles, estimates.size(), 100.0 * mean_share, kThresholdS);
   EXPECT_GT(mean_share, 0.3);
   EXPECT_GT(false_obstacles, estimates.size() / 2);
 }
@@ -142,8 +145,7 @@ TEST(OpticalFlowScenes, PapersPerVectorCentreMethodIsRightForACentredApproach) {
 }
 
 TEST(OpticalFlowScenes, InPlaneRotationIsNoObstacle) {
-  const auto estimates =
-      estimates_of(run_flow(rotation_sequence({320, 240}, 40, 30.0, 1.5, 13)));
+  const auto estimates = estimates_of(run_flow(rotation_sequence({320, 240}, 40, 30.0, 1.5, 13)));
   ASSERT_GE(estimates.size(), 30U);
   for (const FlowStep& step : estimates) {
     SCOPED_TRACE("frame " + std::to_string(step.frame));

@@ -29,6 +29,10 @@ class AdaptiveScheduler final : public Scheduler {
   AdaptiveScheduler(const std::vector<std::unique_ptr<AgentInstance>>& agents, int threads,
                     const SchedulerOptions& options);
   ~AdaptiveScheduler() override;  // waits for work in flight (it uses the agents)
+  AdaptiveScheduler(const AdaptiveScheduler&) = delete;
+  AdaptiveScheduler& operator=(const AdaptiveScheduler&) = delete;
+  AdaptiveScheduler(AdaptiveScheduler&&) = delete;
+  AdaptiveScheduler& operator=(AdaptiveScheduler&&) = delete;
 
   void run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
                  std::vector<AgentFrameReport>& reports) override;

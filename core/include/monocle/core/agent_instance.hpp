@@ -58,7 +58,7 @@ class AgentInstance {
   // confidence check must not hide a process() that fails every frame.
   CallOutcome account(monocle_status status, double cpu_ms, const char* call, uint64_t frame,
                       int& consecutive) noexcept;
-  std::string plugin_error_text() const noexcept;
+  [[nodiscard]] std::string plugin_error_text() const noexcept;
 
   static void host_log(const monocle_host* self, int32_t level, const char* message);
   static monocle_status host_post(const monocle_host* self, const monocle_message* message);

@@ -34,8 +34,8 @@ struct AgentSchema {
 };
 
 // Copies a plugin's C descriptor into owned strings.
-AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor,
-                                   uint32_t abi_version, const std::filesystem::path& library);
+AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor, uint32_t abi_version,
+                                   const std::filesystem::path& library);
 
 // "double", "int", "bool", "choice".
 const char* param_type_name(monocle_param_type type) noexcept;

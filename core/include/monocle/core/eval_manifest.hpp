@@ -11,12 +11,12 @@ namespace monocle {
 
 struct EvalClip {
   std::string name;
-  std::filesystem::path source;               // video file or folder of frames
+  std::filesystem::path source;  // video file or folder of frames
   std::optional<double> fps;
   std::optional<std::filesystem::path> labels;
   std::optional<std::filesystem::path> imu;
   std::optional<float> pitch_deg;
-  int line = 0;                               // where the clip starts in the manifest
+  int line = 0;  // where the clip starts in the manifest
 };
 
 struct EvalManifest {

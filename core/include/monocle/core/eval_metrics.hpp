@@ -26,13 +26,13 @@ struct DetectionMetrics {
   uint64_t false_positives = 0;
   uint64_t true_negatives = 0;
   uint64_t false_negatives = 0;
-  uint64_t unlabelled = 0;          // decisions on frames without an obstacle label
-  std::optional<double> precision;  // TP / (TP + FP)
-  std::optional<double> recall;     // TP / (TP + FN)
-  std::optional<double> f1;         // 2PR / (P + R); 0 when P = R = 0
+  uint64_t unlabelled = 0;                 // decisions on frames without an obstacle label
+  std::optional<double> precision;         // TP / (TP + FP)
+  std::optional<double> recall;            // TP / (TP + FN)
+  std::optional<double> f1;                // 2PR / (P + R); 0 when P = R = 0
   std::optional<double> false_alarm_rate;  // FP / (FP + TN)
-  std::optional<bool> detected;     // empty when no frame is labelled
-  uint64_t ttc_frames = 0;          // frames with a finite labelled TTC and a decision TTC
+  std::optional<bool> detected;            // empty when no frame is labelled
+  uint64_t ttc_frames = 0;                 // frames with a finite labelled TTC and a decision TTC
   std::optional<double> ttc_median_relative_error;  // median |ttc - truth| / truth
 
   [[nodiscard]] uint64_t positives() const noexcept { return true_positives + false_negatives; }
@@ -41,7 +41,8 @@ struct DetectionMetrics {
 
 // Frame i of `outcomes` is compared with labels[i]; frames past the labels
 // count as unlabelled.
-DetectionMetrics score_clip(const std::vector<FrameLabel>& labels, const std::vector<FrameOutcome>& outcomes);
+DetectionMetrics score_clip(const std::vector<FrameLabel>& labels,
+                            const std::vector<FrameOutcome>& outcomes);
 
 // (system - baseline) / baseline: the paper's "66.6 % better" with successes
 // counted per scenario. Empty when the baseline is zero.

@@ -18,7 +18,8 @@ namespace monocle {
 // ground-truth obstacle frames shaded, and strips below for the chosen
 // agent, the system's obstacle answer and the truth.
 cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTrace>& trace,
-                             const std::vector<FrameLabel>& labels, const std::vector<std::string>& agent_ids);
+                             const std::vector<FrameLabel>& labels,
+                             const std::vector<std::string>& agent_ids);
 
 // About `count` frames spread over the clip, each with the decision written
 // on it (agent, obstacle yes/no, confidence, truth) and the chosen agent's

@@ -22,7 +22,7 @@ struct ModeTally {
 
 struct OverallSummary {
   std::vector<ModeTally> modes;
-  std::optional<int> system_detected;     // adaptive
+  std::optional<int> system_detected;  // adaptive
   std::optional<int> best_single_detected;
   std::optional<std::string> best_single_mode;
   std::optional<double> mean_single_detected;

@@ -18,7 +18,7 @@ namespace monocle {
 
 // One way of running the host on a clip.
 struct EvalMode {
-  std::string name;                 // adaptive | all-threads | only:<agent id>
+  std::string name;  // adaptive | all-threads | only:<agent id>
   ScheduleKind schedule = ScheduleKind::adaptive;
   std::optional<std::string> only;  // the single agent, for only:<id>
   [[nodiscard]] bool single_agent() const noexcept { return only.has_value(); }
@@ -64,7 +64,8 @@ struct EvalOptions {
 
 // Expands the --modes words against the ontology's agents. Throws InputError
 // for an unknown word or agent.
-std::vector<EvalMode> expand_modes(const std::vector<std::string>& words, const std::vector<std::string>& agent_ids);
+std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
+                                   const std::vector<std::string>& agent_ids);
 
 // Runs everything; report.json and report.md are rewritten after each clip so
 // an interrupted evaluation leaves valid files. Throws InputError for a bad

@@ -24,7 +24,7 @@ struct AgentFrameReport {
   int period = 1;                // frames between full estimations at this moment
   double confidence_cpu_ms = 0.0;
   double process_cpu_ms = 0.0;
-  std::string error;             // this frame's failure, if any
+  std::string error;  // this frame's failure, if any
   bool quarantined = false;
 
   [[nodiscard]] uint64_t age(uint64_t frame) const noexcept { return frame - result_frame; }
@@ -44,8 +44,8 @@ struct Decision {
   std::optional<double> ttc_s;       // finite TTC from the chosen agent
   std::optional<std::string> runner_up;
   double runner_up_score = 0.0;
-  bool held_by_hysteresis = false;   // the leader kept its place within the margin
-  uint64_t result_age = 0;           // frames since the chosen result was computed
+  bool held_by_hysteresis = false;  // the leader kept its place within the margin
+  uint64_t result_age = 0;          // frames since the chosen result was computed
 };
 
 struct FrameRecord {

@@ -33,11 +33,11 @@ struct CapturedFrame {
 enum class SourceKind { video_file, image_folder, camera, pipeline_or_url };
 
 struct SourceOptions {
-  std::string source;                         // path, folder, index, /dev/videoN, pipeline, URL
-  std::optional<double> fps;                  // required for image folders; overrides files
-  std::optional<std::filesystem::path> imu;   // sidecar CSV t,pitch_deg,roll_deg
-  std::optional<float> fixed_pitch_deg;       // --pitch
-  bool realtime = false;                      // pace files at their frame rate
+  std::string source;                        // path, folder, index, /dev/videoN, pipeline, URL
+  std::optional<double> fps;                 // required for image folders; overrides files
+  std::optional<std::filesystem::path> imu;  // sidecar CSV t,pitch_deg,roll_deg
+  std::optional<float> fixed_pitch_deg;      // --pitch
+  bool realtime = false;                     // pace files at their frame rate
 };
 
 class FrameSource {
@@ -53,7 +53,7 @@ class FrameSource {
   // live source disappears (the reason is logged). Never throws for end of input.
   virtual bool next(CapturedFrame& frame) = 0;
   [[nodiscard]] virtual SourceKind kind() const noexcept = 0;
-  [[nodiscard]] virtual std::string describe() const = 0;  // for logs and summaries
+  [[nodiscard]] virtual std::string describe() const = 0;         // for logs and summaries
   [[nodiscard]] virtual double nominal_fps() const noexcept = 0;  // 0 if unknown
 
   // Why the stream stopped early, once next() has returned false: empty at a

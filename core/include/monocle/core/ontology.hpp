@@ -23,16 +23,16 @@ struct HostSettings {
   std::optional<std::filesystem::path> plugin_path;  // resolved against the YAML's folder
   ScheduleKind schedule = ScheduleKind::adaptive;
   ArbiterKind arbiter = ArbiterKind::most_confident;
-  double hysteresis = 0.05;     // 0..1: margin a challenger needs to take over
-  int threads = 2;              // worker threads for agents, 1..64
-  int quarantine_after = 5;     // consecutive failures before an agent is quarantined
+  double hysteresis = 0.05;  // 0..1: margin a challenger needs to take over
+  int threads = 2;           // worker threads for agents, 1..64
+  int quarantine_after = 5;  // consecutive failures before an agent is quarantined
   std::string log_level = "info";
 };
 
 struct ParamValue {
   std::string key;
   monocle_param_type type = MONOCLE_PARAM_DOUBLE;
-  double number = 0.0;     // BOOL (0 or 1), INT, DOUBLE
+  double number = 0.0;  // BOOL (0 or 1), INT, DOUBLE
   // CHOICE: the chosen text. In AgentSettings::given_params (before binding,
   // when the declared type is not known yet) every value keeps the scalar as
   // written, and `type` says how it reads: BOOL for true/false, DOUBLE for a
@@ -44,14 +44,14 @@ struct ParamValue {
 struct AgentSettings {
   std::string id;
   bool enabled = true;
-  double weight = 1.0;     // >= 0; multiplies confidence in the arbiter
-  int min_period = 1;      // full estimation at least every max_period frames,
-  int max_period = 10;     // at most every min_period frames (1 = every frame)
+  double weight = 1.0;             // >= 0; multiplies confidence in the arbiter
+  int min_period = 1;              // full estimation at least every max_period frames,
+  int max_period = 10;             // at most every min_period frames (1 = every frame)
   std::vector<ParamValue> params;  // after bind_agents: one per declared param, in order
   SourceMark mark;                 // where the agent's entry starts in the YAML
-  std::map<std::string, SourceMark> param_marks;  // where each given param was (its key)
+  std::map<std::string, SourceMark> param_marks;        // where each given param was (its key)
   std::map<std::string, SourceMark> param_value_marks;  // where each given param's value was
-  std::map<std::string, ParamValue> given_params;  // as read, before binding
+  std::map<std::string, ParamValue> given_params;       // as read, before binding
 };
 
 struct Ontology {

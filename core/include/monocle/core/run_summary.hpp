@@ -30,10 +30,10 @@ struct RunSummary {
   uint64_t obstacle_frames = 0;
   uint64_t messages = 0;
   double wall_s = 0.0;
-  double cpu_s = 0.0;           // whole process, user + system
+  double cpu_s = 0.0;  // whole process, user + system
   double fps = 0.0;
   long peak_rss_kib = 0;
-  std::string end_reason;       // "end of input", "interrupted", "--max-frames"
+  std::string end_reason;  // "end of input", "interrupted", "--max-frames"
   std::vector<AgentRunStats> agents;
 };
 

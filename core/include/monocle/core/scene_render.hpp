@@ -26,7 +26,7 @@ struct Texture {
   Pattern pattern = Pattern::plain;
   Vec3 a{200, 200, 200};  // BGR 0..255
   Vec3 b{60, 60, 60};
-  double scale = 0.25;    // metres
+  double scale = 0.25;  // metres
   double contrast = 0.3;
   uint32_t seed = 1;
 };
@@ -65,10 +65,10 @@ struct Camera {
 Vec3 forward_of(const Pose& pose);
 
 struct RenderedView {
-  cv::Mat image;    // BGR8, before sensor nuisances
-  cv::Mat depth;    // CV_32F camera depth in metres; +inf where nothing is hit
-  cv::Mat floor;    // CV_8U 1 where the floor is seen
-  cv::Mat points;   // CV_32FC3 world point seen by each pixel
+  cv::Mat image;   // BGR8, before sensor nuisances
+  cv::Mat depth;   // CV_32F camera depth in metres; +inf where nothing is hit
+  cv::Mat floor;   // CV_8U 1 where the floor is seen
+  cv::Mat points;  // CV_32FC3 world point seen by each pixel
 };
 
 RenderedView render(const Scene& scene, const Camera& camera, const Pose& pose);

@@ -19,10 +19,10 @@ struct Keyframe {
 Pose pose_at(const std::vector<Keyframe>& path, double t);
 
 struct Nuisances {
-  double noise_sigma = 3.0;         // gray levels, per channel, per frame
+  double noise_sigma = 3.0;          // gray levels, per channel, per frame
   double exposure_amplitude = 0.08;  // gain swings by this share
   double exposure_period_s = 3.7;
-  double blur_sigma = 0.6;           // optics, pixels
+  double blur_sigma = 0.6;  // optics, pixels
 };
 
 // What makes a frame an obstacle frame: something that is not floor, nearer

@@ -23,7 +23,8 @@ FrameTruth truth_of(const Scenario& scenario, const RenderedView& view, double t
 
 // Sensor nuisances (exposure, blur, noise) applied to a rendered image;
 // deterministic for (seed, frame).
-cv::Mat apply_nuisances(const cv::Mat& clean, const Nuisances& nuisances, double t, uint32_t seed, int frame);
+cv::Mat apply_nuisances(const cv::Mat& clean, const Nuisances& nuisances, double t, uint32_t seed,
+                        int frame);
 
 struct RenderedFrame {
   cv::Mat image;  // what the camera delivers

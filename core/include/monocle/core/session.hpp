@@ -18,11 +18,11 @@ namespace monocle {
 struct RunOptions {
   HostSetupOptions setup;
   SourceOptions source;
-  std::string out = "-";                           // JSONL decisions, "-" = stdout
-  std::optional<std::filesystem::path> summary;    // JSON summary file
-  std::optional<std::filesystem::path> messages;   // JSONL message recording
-  std::string show_messages = "off";               // off | decisions | all (stderr)
-  std::optional<ScheduleKind> schedule;            // overrides the ontology's
+  std::string out = "-";                          // JSONL decisions, "-" = stdout
+  std::optional<std::filesystem::path> summary;   // JSON summary file
+  std::optional<std::filesystem::path> messages;  // JSONL message recording
+  std::string show_messages = "off";              // off | decisions | all (stderr)
+  std::optional<ScheduleKind> schedule;           // overrides the ontology's
   std::optional<uint64_t> max_frames;
 };
 

@@ -43,8 +43,8 @@ typedef struct monocle_agent_descriptor {
 } monocle_agent_descriptor;
 
 typedef struct monocle_agent_api {
-  uint32_t struct_size;  /* sizeof(monocle_agent_api) as the plugin compiled it */
-  uint32_t abi_version;  /* the revision chosen by the plugin's entry point */
+  uint32_t struct_size; /* sizeof(monocle_agent_api) as the plugin compiled it */
+  uint32_t abi_version; /* the revision chosen by the plugin's entry point */
   const monocle_agent_descriptor* descriptor;
 
   /* [host-main] Creates an instance. `host` stays valid until destroy().

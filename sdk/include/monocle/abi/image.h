@@ -26,9 +26,9 @@ typedef struct monocle_image_view {
 /* One frame as the hardware agent delivered it, plus what the host derived
  * from it once for every agent (so no agent repeats the conversion). */
 typedef struct monocle_frame {
-  uint32_t struct_size;   /* sizeof(monocle_frame) as the host compiled it */
-  uint64_t sequence;      /* 0-based index of the frame in the run */
-  double timestamp_s;     /* seconds since the first frame of the run */
+  uint32_t struct_size;     /* sizeof(monocle_frame) as the host compiled it */
+  uint64_t sequence;        /* 0-based index of the frame in the run */
+  double timestamp_s;       /* seconds since the first frame of the run */
   monocle_image_view image; /* as captured: BGR8 or GRAY8 */
   monocle_image_view gray;  /* always present: GRAY8, same size as image */
   /* Camera orientation. Only meaningful when orientation_known != 0.

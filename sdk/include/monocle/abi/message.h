@@ -15,18 +15,18 @@ typedef enum monocle_performative {
   MONOCLE_PROPOSE = 3, /* "I offer": e.g. to take over a scene */
   MONOCLE_ACCEPT = 4,
   MONOCLE_REJECT = 5,
-  MONOCLE_FAILURE = 6  /* "I could not": errors, quarantine notices */
+  MONOCLE_FAILURE = 6 /* "I could not": errors, quarantine notices */
 } monocle_performative;
 
 typedef struct monocle_message {
   uint32_t struct_size;
-  const char* sender;   /* agent id or "host"; filled in by the host on post */
-  const char* receiver; /* agent id, or NULL for a broadcast */
-  int32_t performative; /* a monocle_performative */
+  const char* sender;       /* agent id or "host"; filled in by the host on post */
+  const char* receiver;     /* agent id, or NULL for a broadcast */
+  int32_t performative;     /* a monocle_performative */
   const char* concept_name; /* ontology concept: "confidence", "obstacle", "ttc", ... */
-  const char* content;  /* free text, may be NULL */
-  double value;         /* the concept's number, when it has one */
-  uint64_t frame;       /* sequence of the frame the message is about */
+  const char* content;      /* free text, may be NULL */
+  double value;             /* the concept's number, when it has one */
+  uint64_t frame;           /* sequence of the frame the message is about */
 } monocle_message;
 
 #endif /* MONOCLE_ABI_MESSAGE_H */

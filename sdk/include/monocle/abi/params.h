@@ -18,15 +18,15 @@ typedef enum monocle_param_type {
 
 /* A parameter declaration. All strings are static for the plugin's lifetime. */
 typedef struct monocle_param_decl {
-  const char* key;  /* [a-z0-9_]+, unique within the agent */
-  int32_t type;     /* a monocle_param_type */
+  const char* key;       /* [a-z0-9_]+, unique within the agent */
+  int32_t type;          /* a monocle_param_type */
   double default_number; /* BOOL, INT, DOUBLE */
   double min;            /* INT, DOUBLE: inclusive range */
   double max;
-  const char* default_text;     /* CHOICE */
-  const char* const* choices;   /* CHOICE: NULL-terminated list */
-  const char* unit;  /* "s", "px", "bits", ... or NULL */
-  const char* help;  /* one sentence shown to users */
+  const char* default_text;   /* CHOICE */
+  const char* const* choices; /* CHOICE: NULL-terminated list */
+  const char* unit;           /* "s", "px", "bits", ... or NULL */
+  const char* help;           /* one sentence shown to users */
 } monocle_param_decl;
 
 /* A validated value handed to create(). Borrowed for the create() call. */

@@ -155,23 +155,30 @@ class Agent {
 // Convenience constructors for parameter declarations.
 constexpr monocle_param_decl double_param(const char* key, double default_value, double min,
                                           double max, const char* unit, const char* help) {
-  return monocle_param_decl{key, MONOCLE_PARAM_DOUBLE, default_value, min, max,
-                            nullptr, nullptr, unit, help};
+  return monocle_param_decl{
+      key, MONOCLE_PARAM_DOUBLE, default_value, min, max, nullptr, nullptr, unit, help};
 }
 constexpr monocle_param_decl int_param(const char* key, int default_value, int min, int max,
                                        const char* unit, const char* help) {
-  return monocle_param_decl{key, MONOCLE_PARAM_INT, static_cast<double>(default_value),
-                            static_cast<double>(min), static_cast<double>(max),
-                            nullptr, nullptr, unit, help};
+  return monocle_param_decl{key,
+                            MONOCLE_PARAM_INT,
+                            static_cast<double>(default_value),
+                            static_cast<double>(min),
+                            static_cast<double>(max),
+                            nullptr,
+                            nullptr,
+                            unit,
+                            help};
 }
 constexpr monocle_param_decl bool_param(const char* key, bool default_value, const char* help) {
-  return monocle_param_decl{key, MONOCLE_PARAM_BOOL, default_value ? 1.0 : 0.0, 0.0, 1.0,
-                            nullptr, nullptr, nullptr, help};
+  return monocle_param_decl{
+      key, MONOCLE_PARAM_BOOL, default_value ? 1.0 : 0.0, 0.0, 1.0, nullptr, nullptr, nullptr,
+      help};
 }
 constexpr monocle_param_decl choice_param(const char* key, const char* default_value,
                                           const char* const* choices, const char* help) {
-  return monocle_param_decl{key, MONOCLE_PARAM_CHOICE, 0.0, 0.0, 0.0,
-                            default_value, choices, nullptr, help};
+  return monocle_param_decl{
+      key, MONOCLE_PARAM_CHOICE, 0.0, 0.0, 0.0, default_value, choices, nullptr, help};
 }
 
 namespace detail {
@@ -268,9 +275,15 @@ struct Adapter {
   }
 
   static const monocle_agent_api* table(const monocle_agent_descriptor* descriptor) noexcept {
-    static const monocle_agent_api api{
-        sizeof(monocle_agent_api), MONOCLE_ABI_VERSION, descriptor, &create, &destroy,
-        &evaluate_confidence,      &process,            &on_message, &last_error};
+    static const monocle_agent_api api{sizeof(monocle_agent_api),
+                                       MONOCLE_ABI_VERSION,
+                                       descriptor,
+                                       &create,
+                                       &destroy,
+                                       &evaluate_confidence,
+                                       &process,
+                                       &on_message,
+                                       &last_error};
     return &api;
   }
 };
@@ -292,13 +305,13 @@ inline monocle_status negotiate(uint32_t host_min_abi, uint32_t host_max_abi,
 
 // Defines the plugin's single exported entry point for `AgentClass`, described
 // by `descriptor` (a monocle_agent_descriptor with static storage).
-#define MONOCLE_AGENT_PLUGIN(AgentClass, descriptor)                                         \
-  MONOCLE_EXTERN_C MONOCLE_EXPORT monocle_status monocle_agent_entry_v1(                     \
-      uint32_t host_min_abi, uint32_t host_max_abi, const monocle_agent_api** out_api)       \
-      MONOCLE_NOEXCEPT {                                                                     \
-    return ::monocle::sdk::detail::negotiate(                                                \
-        host_min_abi, host_max_abi,                                                          \
-        ::monocle::sdk::detail::Adapter<AgentClass>::table(&(descriptor)), out_api);         \
+#define MONOCLE_AGENT_PLUGIN(AgentClass, descriptor)                                   \
+  MONOCLE_EXTERN_C MONOCLE_EXPORT monocle_status monocle_agent_entry_v1(               \
+      uint32_t host_min_abi, uint32_t host_max_abi, const monocle_agent_api** out_api) \
+      MONOCLE_NOEXCEPT {                                                               \
+    return ::monocle::sdk::detail::negotiate(                                          \
+        host_min_abi, host_max_abi,                                                    \
+        ::monocle::sdk::detail::Adapter<AgentClass>::table(&(descriptor)), out_api);   \
   }
 
 #endif  // MONOCLE_SDK_AGENT_PLUGIN_HPP

@@ -20,7 +20,9 @@ inline cv::Mat view_of(const monocle_image_view& image) {
           static_cast<size_t>(image.stride_bytes)};
 }
 
-inline cv::Mat gray_of(const monocle_frame& frame) { return view_of(frame.gray); }
+inline cv::Mat gray_of(const monocle_frame& frame) {
+  return view_of(frame.gray);
+}
 
 // The other direction, for hosts and tests building frames: a borrowed view
 // of an 8-bit, 1- or 3-channel (BGR) cv::Mat, valid while the Mat's pixels are.

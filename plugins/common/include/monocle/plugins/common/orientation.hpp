@@ -24,7 +24,9 @@ namespace monocle::plugins::common {
   return std::clamp((x - low) / (high - low), 0.0, 1.0);
 }
 
-[[nodiscard]] inline double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+[[nodiscard]] inline double logistic(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
 
 }  // namespace monocle::plugins::common
 
