@@ -16,6 +16,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 
 namespace monocle {
@@ -43,6 +44,13 @@ long peak_rss_kib() {
                            // ru_maxrss inside a union in struct rusage
 }
 
+// "2.35s", "inf" (not approaching) or "none" (the agent has no TTC).
+std::string ttc_text(const monocle_result& result) {
+  if (result.has_ttc == 0 || std::isnan(result.ttc_s)) return "none";
+  if (!std::isfinite(result.ttc_s)) return "inf";
+  return fmt::format("{:.2f}s", result.ttc_s);
+}
+
 // The agents' results and the host's decision, as messages on the space:
 // what the paper's message space agent displays.
 void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
@@ -50,7 +58,7 @@ void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
     if (report.ran) {
       space.post(Message{report.agent->id(), "", MONOCLE_INFORM, "obstacle",
                          fmt::format("obstacle={} ttc={}", report.result.obstacle != 0,
-                                     report.result.has_ttc != 0 ? report.result.ttc_s : -1.0),
+                                     ttc_text(report.result)),
                          report.result.confidence, record.frame});
     } else if (report.evaluated) {
       space.post(Message{report.agent->id(), "", MONOCLE_INFORM, "confidence", "",
