@@ -14,10 +14,49 @@ std::filesystem::path choose_plugin_folder(const HostSetupOptions& options,
   return default_plugin_folder();
 }
 
+// The file has structural errors, but part of it could be read: check what
+// was read against the plugins too, so the user sees every problem in one
+// go (a misspelt host key and a parameter out of range, say), then fail.
+[[noreturn]] void fail_with_every_problem(const OntologyError& error,
+                                          const HostSetupOptions& options) {
+  Diagnostics all = error.diagnostics();
+  try {
+    Ontology partial = error.partial();
+    const std::filesystem::path folder =
+        options.plugin_path.value_or(partial.host.plugin_path.value_or(default_plugin_folder()));
+    std::vector<std::string> wanted;
+    for (const AgentSettings* agent : partial.enabled_agents()) wanted.push_back(agent->id);
+    const PluginCatalog catalog = PluginCatalog::scan(folder, wanted);
+    bind_agents(partial, catalog.schemas());
+  } catch (const InputError& more) {
+    for (const Diagnostic& diagnostic : more.diagnostics()) {
+      const bool already = std::any_of(all.begin(), all.end(), [&](const Diagnostic& known) {
+        return known.file == diagnostic.file && known.mark.line == diagnostic.mark.line &&
+               known.mark.column == diagnostic.mark.column;
+      });
+      if (!already) all.push_back(diagnostic);
+    }
+  } catch (const std::exception& other) {
+    spdlog::debug("ontology: could not check parameters after structural errors: {}", other.what());
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.mark.line != b.mark.line ? a.mark.line < b.mark.line : a.mark.column < b.mark.column;
+  });
+  throw InputError(std::move(all));
+}
+
+Ontology load_checked_ontology(const HostSetupOptions& options) {
+  try {
+    return load_ontology(options.config);
+  } catch (const OntologyError& error) {
+    fail_with_every_problem(error, options);
+  }
+}
+
 }  // namespace
 
 PreparedHost prepare_host(const HostSetupOptions& options) {
-  Ontology ontology = load_ontology(options.config);
+  Ontology ontology = load_checked_ontology(options);
   if (!options.log_level_from_command_line) {
     spdlog::set_level(spdlog::level::from_str(ontology.host.log_level));
   }

@@ -256,7 +256,10 @@ Ontology read_document(const YAML::Node& root, const std::filesystem::path& file
                    "e.g. 'agents: {optical_flow: {}}'");
     }
   }
-  if (reader.has_errors()) throw InputError(reader.take_diagnostics());
+  if (reader.has_errors()) {
+    if (root.IsMap()) throw OntologyError(reader.take_diagnostics(), std::move(ontology));
+    throw InputError(reader.take_diagnostics());
+  }
   return ontology;
 }
 

@@ -56,10 +56,10 @@ std::string ttc_text(const monocle_result& result) {
 void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
   for (const AgentFrameReport& report : record.agents) {
     if (report.ran) {
-      space.post(Message{report.agent->id(), "", MONOCLE_INFORM, "obstacle",
-                         fmt::format("obstacle={} ttc={}", report.result.obstacle != 0,
-                                     ttc_text(report.result)),
-                         report.result.confidence, record.frame});
+      space.post(Message{
+          report.agent->id(), "", MONOCLE_INFORM, "obstacle",
+          fmt::format("obstacle={} ttc={}", report.result.obstacle != 0, ttc_text(report.result)),
+          report.result.confidence, record.frame});
     } else if (report.evaluated) {
       space.post(Message{report.agent->id(), "", MONOCLE_INFORM, "confidence", "",
                          report.gate_confidence, record.frame});

@@ -150,6 +150,22 @@ TEST(RunEndToEnd, BadConfigNamesFileLineAndColumnAndExitsNonZero) {
   EXPECT_NE(run.err.find("wieght"), std::string::npos) << run.err;
 }
 
+TEST(RunEndToEnd, StructuralAndParameterErrorsAreReportedTogether) {
+  const TempDir dir;
+  write_text(dir / "bad.yaml",
+             "version: 1\nhost:\n  threds: 2\nagents:\n  test_good:\n    params:\n"
+             "      dark_below: 300\n      mode: sideways\n");
+  const auto run = run_host({"check", "--config", (dir / "bad.yaml").string(), "--plugin-path",
+                             plugin_dir(), "--log-level", "off"});
+  EXPECT_EQ(run.exit_code, 2);
+  const std::string file = (dir / "bad.yaml").string();
+  const auto line_of = [&](const std::string& mark) { return run.err.find(file + mark); };
+  EXPECT_NE(line_of(":3:3: error: unknown key 'threds'"), std::string::npos) << run.err;
+  EXPECT_NE(line_of(":7:19: error:"), std::string::npos) << run.err;  // dark_below out of range
+  EXPECT_NE(line_of(":8:13: error:"), std::string::npos) << run.err;  // mode not a choice
+  EXPECT_LT(line_of(":3:3:"), line_of(":7:19:"));                     // in file order
+}
+
 TEST(RunEndToEnd, MissingSourceIsAClearError) {
   const TempDir dir;
   write_text(dir / "ontology.yaml", kOntology);

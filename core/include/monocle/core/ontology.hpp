@@ -64,8 +64,23 @@ struct Ontology {
   [[nodiscard]] const AgentSettings* find_agent(std::string_view id) const;
 };
 
+// Thrown by load_ontology/parse_ontology when the file is a YAML mapping
+// but has structural errors: carries what could be read, so the caller can
+// still check the agents' parameters against their plugins and report those
+// problems together with the structural ones, all at once.
+class OntologyError : public InputError {
+ public:
+  OntologyError(Diagnostics diagnostics, Ontology partial)
+      : InputError(std::move(diagnostics)), partial_(std::move(partial)) {}
+  [[nodiscard]] const Ontology& partial() const noexcept { return partial_; }
+
+ private:
+  Ontology partial_;
+};
+
 // Parses and validates the file's structure (keys, types, ranges) without
-// knowing any plugin. Throws InputError listing every problem found.
+// knowing any plugin. Throws InputError listing every problem found
+// (OntologyError when part of the file could be read).
 Ontology load_ontology(const std::filesystem::path& file);
 
 // Same, from text (for tests); `file` names it in diagnostics.
