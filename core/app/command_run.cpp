@@ -85,7 +85,9 @@ int run_command(const std::vector<std::string>& args) {
 
   const RunSummary summary = run_session(options);
   std::cerr << to_text(summary);
-  return kExitOk;
+  // Every decision made so far is written; still, a source that broke off
+  // (a truncated file, a camera that disappeared) is not a clean end.
+  return summary.input_failed ? kExitFailure : kExitOk;
 }
 
 }  // namespace monocle::app

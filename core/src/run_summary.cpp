@@ -34,6 +34,7 @@ nlohmann::json to_json(const RunSummary& summary) {
            summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0},
           {"peak_rss_kib", summary.peak_rss_kib},
           {"end_reason", summary.end_reason},
+          {"input_failed", summary.input_failed},
           {"agents", agents}};
 }
 

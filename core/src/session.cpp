@@ -152,7 +152,13 @@ RunSummary run_session(const RunOptions& options) {
       summary.end_reason = "--max-frames";
       break;
     }
-    if (!source->next(captured)) break;
+    if (!source->next(captured)) {
+      if (const std::optional<std::string> failure = source->failure(); failure.has_value()) {
+        summary.end_reason = "input failed: " + *failure;
+        summary.input_failed = true;
+      }
+      break;
+    }
     const monocle_frame frame = to_abi(captured);
     const std::vector<Message> inbox = space.drain();
     scheduler->run_frame(frame, inbox, record.agents);

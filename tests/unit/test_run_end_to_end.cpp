@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -164,6 +165,33 @@ TEST(RunEndToEnd, StructuralAndParameterErrorsAreReportedTogether) {
   EXPECT_NE(line_of(":7:19: error:"), std::string::npos) << run.err;  // dark_below out of range
   EXPECT_NE(line_of(":8:13: error:"), std::string::npos) << run.err;  // mode not a choice
   EXPECT_LT(line_of(":3:3:"), line_of(":7:19:"));                     // in file order
+}
+
+TEST(RunEndToEnd, SourceBreakingOffKeepsEveryDecisionAndExitsNonZero) {
+  const TempDir dir;
+  std::filesystem::create_directories(dir / "frames");
+  for (int i = 0; i < 10; ++i) {
+    const std::string name = (dir / "frames" / (std::to_string(i) + ".png")).string();
+    if (i == 6) {
+      write_text(name, "\x89PNG but not really");  // a broken image mid-folder
+    } else {
+      cv::imwrite(name, cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(i < 3 ? 200 : 30)));
+    }
+  }
+  write_text(dir / "ontology.yaml", kOntology);
+  const auto run =
+      run_host({"run", "--config", (dir / "ontology.yaml").string(), "--source",
+                (dir / "frames").string(), "--fps", "10", "--plugin-path", plugin_dir(), "--only",
+                "test_good", "--out", (dir / "out.jsonl").string(), "--summary",
+                (dir / "summary.json").string(), "--log-level", "error"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const auto lines = read_json_lines(dir / "out.jsonl");
+  ASSERT_EQ(lines.size(), 6U);  // frames 0..5, every one complete and valid
+  EXPECT_EQ(lines.back().at("frame"), 5);
+  const auto summary = nlohmann::json::parse(monocle::test::read_text(dir / "summary.json"));
+  EXPECT_TRUE(summary.at("input_failed").get<bool>());
+  EXPECT_NE(summary.at("end_reason").get<std::string>().find("6.png"), std::string::npos)
+      << summary.at("end_reason");
 }
 
 TEST(RunEndToEnd, MissingSourceIsAClearError) {

@@ -33,7 +33,8 @@ struct RunSummary {
   double cpu_s = 0.0;  // whole process, user + system
   double fps = 0.0;
   long peak_rss_kib = 0;
-  std::string end_reason;  // "end of input", "interrupted", "--max-frames"
+  std::string end_reason;     // "end of input", "interrupted", "--max-frames", "input failed: ..."
+  bool input_failed = false;  // the source broke off (truncated file, camera gone)
   std::vector<AgentRunStats> agents;
 };
 
