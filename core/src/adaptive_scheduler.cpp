@@ -74,13 +74,15 @@ struct Lane {
   AgentFrameReport work;  // [agent strand while busy, host-main otherwise]
 
   // Realtime only: what the agent works on, owned so it outlives the frame.
-  FrameCopy frame;                         // [as work]
-  std::vector<Message> held;               // [as work] messages handed over
-  std::vector<const Message*> held_order;  // [as work] views of `held`
-  std::vector<Message> waiting;            // [host-main] arrived since the last hand-over
-  bool busy = false;                       // [State::mutex] a frame is in its hands
-  bool fresh = false;                      // [State::mutex] `work` is finished, not yet reported
-  int in_flight = 0;                       // [State::mutex] frames handed over, not finished
+  FrameCopy frame;                                   // [as work]
+  std::vector<Message> held;                         // [as work] messages handed over
+  std::vector<const Message*> held_order;            // [as work] views of `held`
+  std::vector<Message> waiting;                      // [host-main] arrived since the last hand-over
+  bool busy = false;                                 // [State::mutex] a frame is in its hands
+  std::chrono::steady_clock::time_point busy_since;  // [State::mutex] when it got it
+  uint64_t busy_frame = 0;                           // [State::mutex] the frame it got
+  bool fresh = false;  // [State::mutex] `work` is finished, not yet reported
+  int in_flight = 0;   // [State::mutex] frames handed over, not finished
 };
 
 // True when the host told `agent` that its result was the one taken.
@@ -222,6 +224,18 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
     dispatched[i] = false;
     if (lane.busy) {
       ++stats.busy_skips;
+      const auto busy_for = std::chrono::steady_clock::now() - lane.busy_since;
+      if (options.watchdog.count() > 0 && busy_for > options.watchdog) {
+        // The call cannot be interrupted in-process; what the watchdog can do
+        // is stop scheduling the agent so the others carry on.
+        (void)lane.agent.quarantine(
+            "watchdog: still in one call after " +
+                std::to_string(
+                    std::chrono::duration_cast<std::chrono::milliseconds>(busy_for).count()) +
+                " ms (limit " + std::to_string(options.watchdog.count()) + " ms), handed frame " +
+                std::to_string(lane.busy_frame),
+            frame.sequence);
+      }
       mark_carried(reports[i], lane.agent);
       continue;
     }
@@ -231,7 +245,13 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
       ++stats.busy_skips;
       continue;
     }
+    if (lane.agent.quarantined()) {
+      mark_carried(reports[i], lane.agent);
+      continue;
+    }
     lane.busy = true;
+    lane.busy_since = std::chrono::steady_clock::now();
+    lane.busy_frame = frame.sequence;
     ++lane.in_flight;
     stats.max_pending_per_agent = std::max(stats.max_pending_per_agent, lane.in_flight);
     dispatched[i] = true;

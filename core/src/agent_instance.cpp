@@ -104,15 +104,11 @@ CallOutcome AgentInstance::account(monocle_status status, double cpu_ms, const c
                     "): " + plugin_error_text();
     spdlog::warn("agent '{}': frame {}: {}", id_, frame, outcome.error);
     const bool fatal = status == MONOCLE_ERROR_FATAL;
-    if (!quarantined_ && (fatal || consecutive >= quarantine_after_)) {
-      quarantined_ = true;
-      quarantine_reason_ =
+    if (fatal || consecutive >= quarantine_after_) {
+      (void)quarantine(
           fatal ? "fatal error: " + outcome.error
-                : std::to_string(consecutive) + " consecutive failures, last: " + outcome.error;
-      spdlog::error("agent '{}': quarantined for the rest of the run ({})", id_,
-                    quarantine_reason_);
-      messages_.post(
-          Message{"host", "", MONOCLE_FAILURE, "quarantine", quarantine_reason_, 0.0, frame});
+                : std::to_string(consecutive) + " consecutive failures, last: " + outcome.error,
+          frame);
     }
   } catch (...) {
     // Out of memory while describing a failure: the status already says enough.
@@ -158,6 +154,28 @@ CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& r
   }
   return account(status, watch.elapsed_ms(), "process", frame.sequence,
                  consecutive_process_failures_);
+}
+
+std::string AgentInstance::quarantine_reason() const {
+  const std::lock_guard lock(quarantine_mutex_);
+  return quarantine_reason_;
+}
+
+bool AgentInstance::quarantine(const std::string& reason, uint64_t frame) noexcept {
+  try {
+    {
+      const std::lock_guard lock(quarantine_mutex_);
+      if (quarantined_) return false;
+      quarantine_reason_ = reason;
+      quarantined_ = true;
+    }
+    spdlog::error("agent '{}': quarantined for the rest of the run ({})", id_, reason);
+    messages_.post(Message{"host", "", MONOCLE_FAILURE, "quarantine", reason, 0.0, frame});
+    return true;
+  } catch (...) {
+    quarantined_ = true;  // even without the words, stop calling it
+    return true;
+  }
 }
 
 void AgentInstance::deliver(const Message& message) noexcept {

@@ -122,6 +122,7 @@ RunSummary run_session(const RunOptions& options) {
   scheduling.realtime = options.source.realtime || source->kind() == SourceKind::camera ||
                         source->kind() == SourceKind::pipeline_or_url;
   scheduling.frame_budget = frame_budget_for(source->nominal_fps());
+  scheduling.watchdog = watchdog_for(scheduling.frame_budget);
   std::unique_ptr<Scheduler> scheduler =
       make_scheduler(schedule, agents, host.ontology.host, scheduling);
   Arbiter arbiter(host.ontology.host.hysteresis);

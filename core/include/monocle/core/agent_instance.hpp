@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace monocle {
@@ -49,7 +50,11 @@ class AgentInstance {
   [[nodiscard]] int min_period() const noexcept { return min_period_; }
   [[nodiscard]] int max_period() const noexcept { return max_period_; }
   [[nodiscard]] bool quarantined() const noexcept { return quarantined_; }
-  [[nodiscard]] const std::string& quarantine_reason() const noexcept { return quarantine_reason_; }
+  [[nodiscard]] std::string quarantine_reason() const;
+  // [host-main or agent strand] Stops the agent being called for the rest of
+  // the run (e.g. the watchdog found it overrunning), telling the message
+  // space why. Only the first quarantine counts; returns whether this was it.
+  bool quarantine(const std::string& reason, uint64_t frame) noexcept;
   [[nodiscard]] uint64_t failures() const noexcept { return failures_; }
 
  private:
@@ -77,6 +82,7 @@ class AgentInstance {
   int consecutive_process_failures_ = 0;
   uint64_t failures_ = 0;
   std::atomic<bool> quarantined_ = false;
+  mutable std::mutex quarantine_mutex_;  // the reason may be set from two threads
   std::string quarantine_reason_;
   std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };

@@ -18,11 +18,18 @@ struct SchedulerOptions {
   // replays): run_frame waits for every agent, so decisions are repeatable.
   bool realtime = false;
   std::chrono::microseconds frame_budget{33'333};
+  // Realtime only: an agent still inside one call after this long is
+  // quarantined (the watchdog): it is never handed another frame, and the
+  // rest of the run goes on without it. 0 = no watchdog.
+  std::chrono::milliseconds watchdog{0};
 };
 
 // The budget of one frame at `fps` (the source's nominal rate; 0 = unknown,
 // then 30 fps is assumed).
 [[nodiscard]] std::chrono::microseconds frame_budget_for(double fps) noexcept;
+
+// The watchdog limit for a frame budget: 30 frames' time, at least one second.
+std::chrono::milliseconds watchdog_for(std::chrono::microseconds frame_budget) noexcept;
 
 std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,
                                           const std::vector<std::unique_ptr<AgentInstance>>& agents,
