@@ -174,27 +174,4 @@ FloorScene floor_from_above(double pitch_deg, FloorStyle style, bool with_object
   return scene;
 }
 
-DefaultParams::DefaultParams(const monocle_agent_descriptor& descriptor) {
-  for (uint32_t i = 0; i < descriptor.param_count; ++i) {
-    const monocle_param_decl& decl = descriptor.params[i];
-    values_.push_back({decl.key, decl.type, decl.default_number, decl.default_text});
-  }
-}
-
-DefaultParams& DefaultParams::set(const std::string& key, double value) {
-  for (monocle_param_value& slot : values_) {
-    if (key == slot.key) {
-      slot.number = value;
-      return *this;
-    }
-  }
-  std::string message = "no declared parameter: ";
-  message += key;
-  throw std::invalid_argument(message);
-}
-
-sdk::Params DefaultParams::params() const {
-  return {values_.data(), static_cast<uint32_t>(values_.size())};
-}
-
 }  // namespace monocle::test

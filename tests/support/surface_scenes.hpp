@@ -7,6 +7,8 @@
 #include <monocle/agent_abi.h>
 #include <monocle/sdk/agent_plugin.hpp>
 
+#include "default_params.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <cstdint>
@@ -48,19 +50,6 @@ struct FloorScene {
 // `with_object`, a box lies on the floor ahead of the robot (above the image
 // centre, off the bottom reference strip).
 FloorScene floor_from_above(double pitch_deg, FloorStyle style, bool with_object, uint64_t seed);
-
-// One validated value per declared parameter (the descriptor's defaults),
-// with overrides; keeps the strings the values point at alive.
-class DefaultParams {
- public:
-  explicit DefaultParams(const monocle_agent_descriptor& descriptor);
-  // Overrides a declared numeric parameter; throws for an unknown key.
-  DefaultParams& set(const std::string& key, double value);
-  [[nodiscard]] sdk::Params params() const;
-
- private:
-  std::vector<monocle_param_value> values_;
-};
 
 }  // namespace monocle::test
 

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "result_values.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <chrono>
@@ -60,11 +62,9 @@ int runs_of(const std::vector<std::vector<AgentFrameReport>>& frames, size_t age
 }
 
 double value_of(const AgentFrameReport& report, const std::string& name) {
-  for (uint32_t i = 0; i < report.result.value_count; ++i) {
-    if (name == report.result.values[i].name) return report.result.values[i].value;
-  }
-  ADD_FAILURE() << "no value " << name;
-  return -1.0;
+  const std::optional<double> value = monocle::test::find_value(report.result, name);
+  if (!value.has_value()) ADD_FAILURE() << "no value " << name;
+  return value.value_or(-1.0);
 }
 
 monocle::SchedulerOptions replay() {

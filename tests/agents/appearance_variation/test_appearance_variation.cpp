@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "result_values.hpp"
+
 #include <optional>
 #include <string_view>
 
@@ -23,11 +25,9 @@ struct Outcome {
 };
 
 double value_of(const monocle_result& result, std::string_view name) {
-  for (uint32_t i = 0; i < result.value_count; ++i) {
-    if (name == result.values[i].name) return result.values[i].value;
-  }
-  ADD_FAILURE() << "no diagnostic value " << name;
-  return 0.0;
+  const std::optional<double> value = monocle::test::find_value(result, name);
+  if (!value.has_value()) ADD_FAILURE() << "no diagnostic value " << name;
+  return value.value_or(0.0);
 }
 
 Outcome run(const cv::Mat& image, std::optional<float> pitch = std::nullopt,

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "result_values.hpp"
+
 #include <opencv2/videoio.hpp>
 
 #include <cstdio>
@@ -30,10 +32,7 @@ struct FrameFigures {
 };
 
 double value_of(const monocle_result& result, const std::string& name) {
-  for (uint32_t i = 0; i < result.value_count; ++i) {
-    if (name == result.values[i].name) return result.values[i].value;
-  }
-  return 0.0;
+  return monocle::test::find_value(result, name).value_or(0.0);
 }
 
 std::vector<FrameFigures> run_cup_clip() {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "result_values.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -38,10 +40,7 @@ Outcome run(const cv::Mat& image, std::optional<float> pitch,
 }
 
 std::optional<double> value_of(const monocle_result& result, const char* name) {
-  for (uint32_t i = 0; i < result.value_count; ++i) {
-    if (std::strcmp(result.values[i].name, name) == 0) return result.values[i].value;
-  }
-  return std::nullopt;
+  return monocle::test::find_value(result, name);
 }
 
 cv::Rect region_of(const monocle_result& result) {

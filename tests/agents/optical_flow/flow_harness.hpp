@@ -6,7 +6,9 @@
 #include "descriptor.hpp"
 #include "optical_flow_agent.hpp"
 
+#include <default_params.hpp>
 #include <flow_scenes.hpp>
+#include <result_values.hpp>
 #include <test_frame.hpp>
 
 #include <monocle/sdk/agent_plugin.hpp>
@@ -23,30 +25,16 @@ namespace monocle::test {
 // Parameter values from the declared defaults, with some overridden.
 class FlowParams {
  public:
-  explicit FlowParams(std::map<std::string, double> numbers = {},
-                      std::map<std::string, std::string> texts = {})
-      : numbers_(std::move(numbers)), texts_(std::move(texts)) {
-    const monocle_agent_descriptor& descriptor = optical_flow::optical_flow_descriptor();
-    for (uint32_t i = 0; i < descriptor.param_count; ++i) {
-      const monocle_param_decl& decl = descriptor.params[i];
-      monocle_param_value value{decl.key, decl.type, decl.default_number, decl.default_text};
-      if (const auto number = numbers_.find(decl.key); number != numbers_.end()) {
-        value.number = number->second;
-      }
-      if (const auto text = texts_.find(decl.key); text != texts_.end()) {
-        value.text = text->second.c_str();
-      }
-      values_.push_back(value);
-    }
+  explicit FlowParams(const std::map<std::string, double>& numbers = {},
+                      const std::map<std::string, std::string>& texts = {})
+      : values_(optical_flow::optical_flow_descriptor()) {
+    for (const auto& [key, number] : numbers) values_.set(key, number);
+    for (const auto& [key, text] : texts) values_.set_text(key, text);
   }
-  [[nodiscard]] sdk::Params params() const {
-    return {values_.data(), static_cast<uint32_t>(values_.size())};
-  }
+  [[nodiscard]] sdk::Params params() const { return values_.params(); }
 
  private:
-  std::map<std::string, double> numbers_;
-  std::map<std::string, std::string> texts_;
-  std::vector<monocle_param_value> values_;
+  DefaultParams values_;
 };
 
 struct FlowStep {
@@ -57,10 +45,7 @@ struct FlowStep {
   double true_ttc_s = std::numeric_limits<double>::infinity();
 
   [[nodiscard]] double value(const char* name) const {
-    for (uint32_t i = 0; i < result.value_count; ++i) {
-      if (std::string(result.values[i].name) == name) return result.values[i].value;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
+    return find_value(result, name).value_or(std::numeric_limits<double>::quiet_NaN());
   }
 };
 
