@@ -132,13 +132,7 @@ void run_step(Lane& lane, const monocle_frame& frame,
 // The report of an agent that did nothing this frame: its last result and
 // scene judgement carried forward, this frame's figures zero.
 void mark_carried(AgentFrameReport& report, const AgentInstance& agent) noexcept {
-  report.agent = &agent;
-  report.evaluated = false;
-  report.ran = false;
-  report.confidence_cpu_ms = 0.0;
-  report.process_cpu_ms = 0.0;
-  report.error.clear();
-  report.quarantined = agent.quarantined();
+  (void)begin_agent_frame(agent, report);  // this frame's figures zero, the result kept
 }
 
 void hold_messages_for(Lane& lane, std::span<const Message* const> ordered) {

@@ -18,7 +18,7 @@ bool is_for(const AgentInstance& agent, const Message& message) noexcept {
   return message.sender != agent.id() && (message.is_broadcast() || message.receiver == agent.id());
 }
 
-bool begin_agent_frame(AgentInstance& agent, AgentFrameReport& report) {
+bool begin_agent_frame(const AgentInstance& agent, AgentFrameReport& report) noexcept {
   report.agent = &agent;
   report.evaluated = false;
   report.ran = false;

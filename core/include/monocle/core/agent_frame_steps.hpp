@@ -30,7 +30,7 @@ void order_for_delivery(const std::vector<Message>& messages, std::vector<const 
 
 // Starts `report` for a new frame: clears this frame's fields and keeps the
 // carried result. Returns false if the agent is quarantined (nothing to run).
-bool begin_agent_frame(AgentInstance& agent, AgentFrameReport& report);
+bool begin_agent_frame(const AgentInstance& agent, AgentFrameReport& report) noexcept;
 
 void deliver_messages(AgentInstance& agent, std::span<const Message* const> messages);
 
