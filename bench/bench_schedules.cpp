@@ -6,9 +6,9 @@
 //
 // Defaults suit a build folder inside the source tree: config/ontology.yaml,
 // /work/shared/data, the host's own plugin folder, 3 repetitions.
-#include <monocle/core/run_summary.hpp>
-#include <monocle/core/schedulers.hpp>
-#include <monocle/core/session.hpp>
+#include <monocle/output/run_summary.hpp>
+#include <monocle/schedule/scheduler_factory.hpp>
+#include <monocle/run/run_session.hpp>
 
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -67,7 +67,7 @@ Outcome run_once(const Clip& clip, monocle::ScheduleKind schedule, const fs::pat
   options.setup.config = config;
   options.setup.plugin_path = plugins;
   options.source = clip.source;
-  options.schedule = schedule;
+  options.session.schedule = schedule;
   options.out = out.string();
   const monocle::RunSummary summary = monocle::run_session(options);
 

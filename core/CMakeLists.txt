@@ -1,14 +1,63 @@
-# monocle_core: everything the host is made of, as a library so tests can use
-# each part; the monocle executable is a thin command-line layer over it.
-file(GLOB MONOCLE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(monocle_core STATIC ${MONOCLE_CORE_SOURCES})
-target_include_directories(monocle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(monocle_core PRIVATE ${MONOCLE_WARNINGS})
-target_link_libraries(monocle_core
-  PUBLIC monocle::sdk ${OpenCV_LIBS} yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
-         Boost::filesystem Boost::program_options Threads::Threads ${CMAKE_DL_LIBS})
+# The host, one folder and one static library per role of the paper's
+# architecture. Each role's public headers live in <role>/include/monocle/<role>/
+# and its sources in <role>/src/; a role sees only the headers of the roles it
+# links, so the compiler itself refuses an include that runs upward. The
+# layering, bottom to top (tools/check-layers.sh checks it too):
+#
+#   base                       diagnostics, CPU clock, JSON-lines files
+#   plugin                     loading agent shared libraries through the C ABI
+#   ontology                   the YAML file, parsed and bound to the plugins
+#   messages                   the message space and its sinks
+#   hardware                   the hardware agent: frame sources, orientation
+#   agent                      a live agent instance and its per-frame report
+#   schedule | decide          when and where agents run | the arbiter
+#   output                     decisions and the run summary as JSON
+#   run                        host setup and the session: frames in, decisions out
+#   app                        the monocle executable (links run and tools/eval)
+
+# monocle_add_role(<role> [DIR <folder>] [DEPENDS <role>...]
+#                  [PUBLIC_LIBS <lib>...] [PRIVATE_LIBS <lib>...])
+# Defines monocle_<role> (alias monocle::<role>) from <folder>/src/*.cpp with
+# <folder>/include as its public include folder. DEPENDS names lower roles.
+function(monocle_add_role role)
+  cmake_parse_arguments(ARG "" "DIR" "DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  if(NOT ARG_DIR)
+    set(ARG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/${role})
+  endif()
+  file(GLOB _sources CONFIGURE_DEPENDS ${ARG_DIR}/src/*.cpp)
+  add_library(monocle_${role} STATIC ${_sources})
+  add_library(monocle::${role} ALIAS monocle_${role})
+  target_include_directories(monocle_${role} PUBLIC ${ARG_DIR}/include PRIVATE ${ARG_DIR}/src)
+  target_compile_options(monocle_${role} PRIVATE ${MONOCLE_WARNINGS})
+  list(TRANSFORM ARG_DEPENDS PREPEND monocle_)
+  target_link_libraries(monocle_${role}
+    PUBLIC ${ARG_DEPENDS} ${ARG_PUBLIC_LIBS}
+    PRIVATE ${ARG_PRIVATE_LIBS})
+endfunction()
+
+# spdlog is public from the bottom up: every role logs through the one
+# process-wide registry of the compiled library, and anything that includes
+# spdlog's headers must see the same configuration (SPDLOG_COMPILED_LIB).
+monocle_add_role(base
+  PUBLIC_LIBS monocle::sdk spdlog::spdlog nlohmann_json::nlohmann_json)
+monocle_add_role(plugin DEPENDS base
+  PRIVATE_LIBS Boost::filesystem ${CMAKE_DL_LIBS})
+monocle_add_role(ontology DEPENDS base plugin
+  PRIVATE_LIBS yaml-cpp)
+monocle_add_role(messages DEPENDS base)
+monocle_add_role(hardware DEPENDS base
+  PUBLIC_LIBS opencv_core
+  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio)
+monocle_add_role(agent DEPENDS plugin ontology messages)
+monocle_add_role(schedule DEPENDS agent
+  PUBLIC_LIBS Threads::Threads
+  PRIVATE_LIBS Boost::headers opencv_core)
+monocle_add_role(decide DEPENDS agent)
+monocle_add_role(output DEPENDS decide)
+monocle_add_role(run DEPENDS hardware schedule decide output
+  PRIVATE_LIBS opencv_core)
 
 file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(monocle ${MONOCLE_APP_SOURCES})
 target_compile_options(monocle PRIVATE ${MONOCLE_WARNINGS})
-target_link_libraries(monocle PRIVATE monocle_core)
+target_link_libraries(monocle PRIVATE monocle_run monocle_eval Boost::program_options)

@@ -32,12 +32,20 @@ target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<T
 # Test plugins built through the real ABI (good and deliberately broken ones).
 add_subdirectory(plugins)
 
-# Host unit and end-to-end tests: link the host library.
+# Host unit and end-to-end tests: link the host library (test_eval_* the
+# evaluation library, test_scene_* the scene renderer).
 file(GLOB _real_plugin_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/plugins/*)
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(_src IN LISTS _unit_tests)
-  monocle_add_test(${_src} monocle_core monocle_test_support)
   get_filename_component(_name ${_src} NAME_WE)
+  if(_name MATCHES "^test_eval_")
+    set(_libraries monocle_eval)
+  elseif(_name MATCHES "^test_scene_")
+    set(_libraries monocle_scenegen)
+  else()
+    set(_libraries monocle_run)
+  endif()
+  monocle_add_test(${_src} ${_libraries} monocle_test_support)
   add_dependencies(${_name} monocle monocle_test_plugins)
   # End-to-end tests use the real agents from the default plugin folder.
   foreach(_plugin_dir IN LISTS _real_plugin_dirs)

@@ -1,7 +1,4 @@
-file(GLOB _tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(_src IN LISTS _tool_sources)
-  get_filename_component(_name ${_src} NAME_WE)
-  add_executable(${_name} ${_src})
-  target_compile_options(${_name} PRIVATE ${MONOCLE_WARNINGS})
-  target_link_libraries(${_name} PRIVATE monocle_core)
-endforeach()
+# Tools around the host: the evaluation library (`monocle eval` links it, the
+# host does not) and the synthetic scene renderer (its own executable).
+add_subdirectory(eval)
+add_subdirectory(scenegen)

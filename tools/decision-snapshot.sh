@@ -77,7 +77,7 @@ record() {
       local raw="$out/$name.$schedule.raw" rc=0
       # shellcheck disable=SC2086 # the options are words on purpose
       "$monocle" run --config config/ontology.yaml --source $args --schedule "$schedule" \
-        --log-level error --out "$raw" || rc=$?
+        --log-level error --out "$raw" 2>"$out/$name.$schedule.stderr" || rc=$?
       jq -c -S 'walk(if type == "object" then del(.cpu_ms) else . end)' "$raw" \
         >"$out/$name.$schedule.jsonl"
       echo "$rc" >"$out/$name.$schedule.rc"

@@ -1,7 +1,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include <monocle/core/host_setup.hpp>
+#include <monocle/run/host_setup.hpp>
 
 #include <iostream>
 

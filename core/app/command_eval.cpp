@@ -3,8 +3,8 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include <monocle/core/eval_report.hpp>
-#include <monocle/core/eval_runner.hpp>
+#include <monocle/eval/report.hpp>
+#include <monocle/eval/runner.hpp>
 
 #include <fmt/format.h>
 #include <boost/algorithm/string/classification.hpp>

@@ -1,7 +1,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include <monocle/core/plugin_catalog.hpp>
+#include <monocle/plugin/plugin_catalog.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,8 +1,8 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include <monocle/core/schedulers.hpp>
-#include <monocle/core/session.hpp>
+#include <monocle/schedule/scheduler_factory.hpp>
+#include <monocle/run/run_session.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -73,15 +73,15 @@ int run_command(const std::vector<std::string>& args) {
   options.source.realtime = values.count("realtime") > 0;
   options.out = values["out"].as<std::string>();
   if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
-  if (values.count("messages") > 0) options.messages = values["messages"].as<std::string>();
-  options.show_messages = values["show-messages"].as<std::string>();
-  if (options.show_messages != "off" && options.show_messages != "decisions" &&
-      options.show_messages != "all") {
-    throw po::error("--show-messages '" + options.show_messages + "': use off, decisions or all");
+  if (values.count("messages") > 0) options.session.messages = values["messages"].as<std::string>();
+  options.session.show_messages = values["show-messages"].as<std::string>();
+  if (options.session.show_messages != "off" && options.session.show_messages != "decisions" &&
+      options.session.show_messages != "all") {
+    throw po::error("--show-messages '" + options.session.show_messages + "': use off, decisions or all");
   }
   if (values.count("schedule") > 0)
-    options.schedule = parse_schedule(values["schedule"].as<std::string>());
-  if (values.count("max-frames") > 0) options.max_frames = values["max-frames"].as<uint64_t>();
+    options.session.schedule = parse_schedule(values["schedule"].as<std::string>());
+  if (values.count("max-frames") > 0) options.session.max_frames = values["max-frames"].as<uint64_t>();
 
   const RunSummary summary = run_session(options);
   std::cerr << to_text(summary);

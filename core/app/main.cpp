@@ -1,8 +1,8 @@
 // monocle: is something in my way, and how soon do I hit it?
 #include "commands.hpp"
 
-#include <monocle/core/diagnostics.hpp>
-#include <monocle/core/session.hpp>
+#include <monocle/base/diagnostics.hpp>
+#include <monocle/run/session.hpp>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>

@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 
-#include <monocle/core/diagnostics.hpp>
+#include <monocle/base/diagnostics.hpp>
 
 #include <spdlog/spdlog.h>
 

@@ -4,8 +4,8 @@
 #ifndef MONOCLE_TESTS_AGENT_SETTINGS_HPP
 #define MONOCLE_TESTS_AGENT_SETTINGS_HPP
 
-#include <monocle/core/agent_instance.hpp>
-#include <monocle/core/plugin_library.hpp>
+#include <monocle/agent/agent_instance.hpp>
+#include <monocle/plugin/plugin_library.hpp>
 
 #include <filesystem>
 #include <map>

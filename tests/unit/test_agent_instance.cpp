@@ -1,7 +1,7 @@
 // A live agent through the real ABI: calls, results, and containment of an
 // agent that fails, throws or gives up.
-#include <monocle/core/agent_instance.hpp>
-#include <monocle/core/plugin_library.hpp>
+#include <monocle/agent/agent_instance.hpp>
+#include <monocle/plugin/plugin_library.hpp>
 
 #include "agent_settings.hpp"
 #include "test_frame.hpp"

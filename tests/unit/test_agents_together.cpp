@@ -1,10 +1,12 @@
 // The three real agents, loaded through the ABI from the build's plugin
 // folder, on the paper's scenes: the agent meant for a scene must also be
 // the most confident there, so "most confident wins" picks the right one.
-#include <monocle/core/agent_instance.hpp>
-#include <monocle/core/arbiter.hpp>
-#include <monocle/core/plugin_catalog.hpp>
-#include <monocle/core/scheduler.hpp>
+#include <monocle/agent/agent_instance.hpp>
+#include <monocle/decide/arbiter.hpp>
+#include <monocle/ontology/ontology_bind.hpp>
+#include <monocle/ontology/ontology_parse.hpp>
+#include <monocle/plugin/plugin_catalog.hpp>
+#include <monocle/schedule/sequential_scheduler.hpp>
 
 #include "flow_scenes.hpp"
 #include "surface_scenes.hpp"
@@ -53,9 +55,9 @@ class AgentsTogether : public ::testing::Test {
       scheduler_->run_frame(frame.frame(), {}, reports);
       FrameOutcome outcome;
       for (const auto& report : reports) {
-        EXPECT_TRUE(report.error.empty()) << report.agent->id() << ": " << report.error;
-        outcome.confidence[report.agent->id()] = report.confidence();
-        outcome.obstacle[report.agent->id()] = report.result.obstacle != 0;
+        EXPECT_TRUE(report.error.empty()) << report.agent_id << ": " << report.error;
+        outcome.confidence[report.agent_id] = report.confidence();
+        outcome.obstacle[report.agent_id] = report.result.obstacle != 0;
       }
       outcome.decision = arbiter.decide(i, reports);
       outcomes.push_back(outcome);

@@ -1,35 +1,24 @@
 // The paper's policy (confidence x weight wins), with hysteresis.
-#include <monocle/core/agent_instance.hpp>
-#include <monocle/core/arbiter.hpp>
+#include <monocle/decide/arbiter.hpp>
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace {
 
-// Two real agents (the arbiter reads their id and weight), reports by hand.
+// The arbiter is a pure policy over reports: no plugin, no agent instance.
+struct Agent {
+  std::string id;
+  double weight = 1.0;
+};
+
 class ArbiterTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    plugin_ = monocle::PluginLibrary::load(std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / "good" /
-                                           "monocle_agent_test_good.so");
-    a_ = make("a", 1.0);
-    b_ = make("b", 1.0);
-    heavy_ = make("heavy", 2.0);
-  }
-  std::unique_ptr<monocle::AgentInstance> make(const std::string& id, double weight) {
-    monocle::AgentSettings settings;
-    settings.id = id;
-    settings.weight = weight;
-    for (const auto& spec : plugin_->schema().params) {
-      settings.params.push_back(
-          {spec.key, spec.type, spec.default_number, spec.default_text, true});
-    }
-    return std::make_unique<monocle::AgentInstance>(plugin_, settings, space_, 3);
-  }
-  static monocle::AgentFrameReport report(const monocle::AgentInstance& agent, float confidence,
-                                          bool obstacle) {
+  static monocle::AgentFrameReport report(const Agent& agent, float confidence, bool obstacle) {
     monocle::AgentFrameReport r;
-    r.agent = &agent;
+    r.agent_id = agent.id;
+    r.weight = agent.weight;
     r.evaluated = true;
     r.ran = true;
     r.has_result = true;
@@ -39,14 +28,14 @@ class ArbiterTest : public ::testing::Test {
     return r;
   }
 
-  monocle::MessageSpace space_;
-  std::shared_ptr<const monocle::PluginLibrary> plugin_;
-  std::unique_ptr<monocle::AgentInstance> a_, b_, heavy_;
+  const Agent a_{"a", 1.0};
+  const Agent b_{"b", 1.0};
+  const Agent heavy_{"heavy", 2.0};
 };
 
 TEST_F(ArbiterTest, MostConfidentWinsAndRunnerUpIsRecorded) {
   monocle::Arbiter arbiter(0.0);
-  const auto decision = arbiter.decide(0, {report(*a_, 0.4F, false), report(*b_, 0.9F, true)});
+  const auto decision = arbiter.decide(0, {report(a_, 0.4F, false), report(b_, 0.9F, true)});
   ASSERT_TRUE(decision.agent.has_value());
   EXPECT_EQ(*decision.agent, "b");
   EXPECT_TRUE(decision.obstacle);
@@ -57,7 +46,7 @@ TEST_F(ArbiterTest, MostConfidentWinsAndRunnerUpIsRecorded) {
 
 TEST_F(ArbiterTest, WeightMultipliesConfidence) {
   monocle::Arbiter arbiter(0.0);
-  const auto decision = arbiter.decide(0, {report(*b_, 0.9F, false), report(*heavy_, 0.5F, true)});
+  const auto decision = arbiter.decide(0, {report(b_, 0.9F, false), report(heavy_, 0.5F, true)});
   EXPECT_EQ(decision.agent.value_or(""), "heavy");
   EXPECT_NEAR(decision.score, 1.0, 1e-6);
 }
@@ -65,7 +54,7 @@ TEST_F(ArbiterTest, WeightMultipliesConfidence) {
 TEST_F(ArbiterTest, NoResultsMeansNoAgentAndNoObstacle) {
   monocle::Arbiter arbiter(0.0);
   monocle::AgentFrameReport pending;
-  pending.agent = a_.get();
+  pending.agent_id = a_.id;
   const auto decision = arbiter.decide(0, {pending});
   EXPECT_FALSE(decision.agent.has_value());
   EXPECT_FALSE(decision.obstacle);
@@ -73,9 +62,9 @@ TEST_F(ArbiterTest, NoResultsMeansNoAgentAndNoObstacle) {
 
 TEST_F(ArbiterTest, QuarantinedAgentsDoNotTakePart) {
   monocle::Arbiter arbiter(0.0);
-  auto sick = report(*b_, 0.99F, true);
+  auto sick = report(b_, 0.99F, true);
   sick.quarantined = true;
-  const auto decision = arbiter.decide(0, {report(*a_, 0.3F, false), sick});
+  const auto decision = arbiter.decide(0, {report(a_, 0.3F, false), sick});
   EXPECT_EQ(decision.agent.value_or(""), "a");
 }
 
@@ -85,7 +74,7 @@ TEST_F(ArbiterTest, HysteresisHoldsUnderAlternatingCloseConfidences) {
   for (uint64_t frame = 0; frame < 20; ++frame) {
     const bool even = frame % 2 == 0;
     const auto decision = arbiter.decide(
-        frame, {report(*a_, even ? 0.60F : 0.55F, false), report(*b_, even ? 0.55F : 0.62F, true)});
+        frame, {report(a_, even ? 0.60F : 0.55F, false), report(b_, even ? 0.55F : 0.62F, true)});
     chosen.push_back(decision.agent.value_or(""));
   }
   // "a" leads on frame 0 and is never beaten by the 0.1 margin.
@@ -99,7 +88,7 @@ TEST_F(ArbiterTest, WithoutHysteresisTheSameInputFlickers) {
   for (uint64_t frame = 0; frame < 20; ++frame) {
     const bool even = frame % 2 == 0;
     const auto decision = arbiter.decide(
-        frame, {report(*a_, even ? 0.60F : 0.55F, false), report(*b_, even ? 0.55F : 0.62F, true)});
+        frame, {report(a_, even ? 0.60F : 0.55F, false), report(b_, even ? 0.55F : 0.62F, true)});
     if (!last.empty() && decision.agent.value_or("") != last) ++switches;
     last = decision.agent.value_or("");
   }
@@ -108,8 +97,8 @@ TEST_F(ArbiterTest, WithoutHysteresisTheSameInputFlickers) {
 
 TEST_F(ArbiterTest, ClearChallengerTakesOverDespiteHysteresis) {
   monocle::Arbiter arbiter(0.1);
-  (void)arbiter.decide(0, {report(*a_, 0.6F, false), report(*b_, 0.3F, true)});
-  const auto decision = arbiter.decide(1, {report(*a_, 0.6F, false), report(*b_, 0.75F, true)});
+  (void)arbiter.decide(0, {report(a_, 0.6F, false), report(b_, 0.3F, true)});
+  const auto decision = arbiter.decide(1, {report(a_, 0.6F, false), report(b_, 0.75F, true)});
   EXPECT_EQ(decision.agent.value_or(""), "b");
   EXPECT_FALSE(decision.held_by_hysteresis);
 }

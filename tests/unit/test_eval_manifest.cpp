@@ -1,9 +1,9 @@
 // Manifest and labels files: good ones read, bad ones rejected with file:line.
 #include "host_process.hpp"
 
-#include <monocle/core/diagnostics.hpp>
-#include <monocle/core/eval_labels.hpp>
-#include <monocle/core/eval_manifest.hpp>
+#include <monocle/base/diagnostics.hpp>
+#include <monocle/eval/labels.hpp>
+#include <monocle/eval/manifest.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The evaluation's arithmetic: confusion counts, ratios, the paper's
 // per-scenario success, TTC error and the improvement formula.
-#include <monocle/core/eval_metrics.hpp>
+#include <monocle/eval/metrics.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The execution-rate rule: confidence -> frames between full estimations,
 // smoothed so it follows a change within a few frames without flickering.
-#include <monocle/core/execution_rate.hpp>
+#include <monocle/schedule/execution_rate.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Frame sources: video files the test writes itself, image folders, live
 // sources stood in for by pipelines and file:// URLs, real clips when present.
-#include "monocle/core/diagnostics.hpp"
-#include "monocle/core/frame_source.hpp"
+#include "monocle/base/diagnostics.hpp"
+#include "monocle/hardware/frame_source.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>

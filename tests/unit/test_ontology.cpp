@@ -1,7 +1,8 @@
 // The ontology loader: valid files land in the right structs; every kind of
 // mistake is reported with its exact message and 1-based line:column, all at
 // once; bind_agents checks parameters against hand-built plugin schemas.
-#include "monocle/core/ontology.hpp"
+#include "monocle/ontology/ontology_bind.hpp"
+#include "monocle/ontology/ontology_parse.hpp"
 
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>

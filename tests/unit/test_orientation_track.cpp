@@ -1,7 +1,7 @@
 // OrientationTrack: interpolation, clamping, and every malformed-CSV case
 // reported with its file:line and a hint.
-#include "monocle/core/diagnostics.hpp"
-#include "monocle/core/orientation_track.hpp"
+#include "monocle/base/diagnostics.hpp"
+#include "monocle/hardware/orientation_track.hpp"
 
 #include <gtest/gtest.h>
 

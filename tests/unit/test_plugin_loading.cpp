@@ -1,7 +1,7 @@
 // ABI negotiation and discovery through the real loader, on plugins the test
 // suite builds: a good one and one for each way a plugin can be wrong.
-#include <monocle/core/diagnostics.hpp>
-#include <monocle/core/plugin_catalog.hpp>
+#include <monocle/base/diagnostics.hpp>
+#include <monocle/plugin/plugin_catalog.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The synthetic suite's ground truth agrees with its geometry, and the
 // renderer is deterministic for a seed.
-#include <monocle/core/scene_scenarios.hpp>
-#include <monocle/core/scene_sequence.hpp>
+#include <monocle/scenegen/scenarios.hpp>
+#include <monocle/scenegen/sequence.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The all-threads baseline: every agent, full estimation, every frame, each
 // on its own thread, joined per frame.
-#include <monocle/core/agent_instance.hpp>
-#include <monocle/core/all_threads_scheduler.hpp>
-#include <monocle/core/plugin_library.hpp>
-#include <monocle/core/scheduler.hpp>
+#include <monocle/agent/agent_instance.hpp>
+#include <monocle/schedule/all_threads_scheduler.hpp>
+#include <monocle/plugin/plugin_library.hpp>
+#include <monocle/schedule/sequential_scheduler.hpp>
 
 #include "agent_settings.hpp"
 #include "test_frame.hpp"
@@ -55,7 +55,7 @@ TEST(AllThreadsScheduler, EveryAgentEstimatesEveryFrameLikeTheSequentialSchedule
       EXPECT_TRUE(report.ran) << "frame " << f << " agent " << a;  // even at confidence 0.05
       EXPECT_EQ(report.period, 1);
       EXPECT_EQ(report.result_frame, f);
-      EXPECT_EQ(report.agent, agents[a].get());
+      EXPECT_EQ(report.agent_id, agents[a]->id());
       EXPECT_EQ(report.result.obstacle, sequential[f][a].result.obstacle);
       EXPECT_FLOAT_EQ(report.result.confidence, sequential[f][a].result.confidence);
       EXPECT_EQ(report.result.obstacle, f % 2 == 0 ? 1 : 0);

@@ -1,9 +1,9 @@
 // The decision must not rest on a stale answer: the agent the host chose last
 // frame, and any agent whose scene judgement could now beat that choice, run
 // their full estimation this frame whatever their execution rate says.
-#include <monocle/core/agent_instance.hpp>
-#include <monocle/core/plugin_library.hpp>
-#include <monocle/core/schedulers.hpp>
+#include <monocle/agent/agent_instance.hpp>
+#include <monocle/plugin/plugin_library.hpp>
+#include <monocle/schedule/scheduler_factory.hpp>
 
 #include "agent_settings.hpp"
 #include "test_frame.hpp"

@@ -1,7 +1,7 @@
 // The watchdog: under a live source, an agent stuck inside one call is
 // quarantined and never handed another frame, while the others carry on.
-#include <monocle/core/adaptive_scheduler.hpp>
-#include <monocle/core/schedulers.hpp>
+#include <monocle/schedule/adaptive_scheduler.hpp>
+#include <monocle/schedule/scheduler_factory.hpp>
 
 #include "agent_settings.hpp"
 #include "test_frame.hpp"

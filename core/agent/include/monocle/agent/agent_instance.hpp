@@ -1,0 +1,92 @@
+// One live agent: RAII over the plugin's monocle_agent handle, the host
+// services table handed to it, and the fault bookkeeping that contains a
+// misbehaving agent (errors skip its result for the frame; a fatal status or
+// too many failures in a row quarantine it for the rest of the run).
+#ifndef MONOCLE_AGENT_AGENT_INSTANCE_HPP
+#define MONOCLE_AGENT_AGENT_INSTANCE_HPP
+
+#include "monocle/messages/message_space.hpp"
+#include "monocle/ontology/ontology.hpp"
+#include "monocle/plugin/plugin_library.hpp"
+
+#include <monocle/agent_abi.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace monocle {
+
+struct CallOutcome {
+  bool ok = false;
+  double cpu_ms = 0.0;
+  std::string error;  // empty when ok
+};
+
+class AgentInstance {
+ public:
+  // [host-main] Creates the agent through the plugin with the validated
+  // parameters of `settings`. Throws std::runtime_error naming the agent and
+  // plugin when create() fails.
+  AgentInstance(std::shared_ptr<const PluginLibrary> plugin, const AgentSettings& settings,
+                MessageSpace& messages, int quarantine_after);
+  AgentInstance(const AgentInstance&) = delete;
+  AgentInstance& operator=(const AgentInstance&) = delete;
+  AgentInstance(AgentInstance&&) = delete;
+  AgentInstance& operator=(AgentInstance&&) = delete;
+  ~AgentInstance();  // [host-main] destroy(); the plugin stays loaded
+
+  // [agent strand] The cheap confidence check. On failure `confidence` is 0.
+  CallOutcome evaluate_confidence(const monocle_frame& frame, float& confidence) noexcept;
+  // [agent strand] The full estimation into `result` (zero-filled here first).
+  CallOutcome process(const monocle_frame& frame, monocle_result& result) noexcept;
+  // [agent strand] Delivers one message if the agent listens to messages.
+  void deliver(const Message& message) noexcept;
+
+  [[nodiscard]] const std::string& id() const noexcept { return id_; }
+  [[nodiscard]] double weight() const noexcept { return weight_; }
+  [[nodiscard]] int min_period() const noexcept { return min_period_; }
+  [[nodiscard]] int max_period() const noexcept { return max_period_; }
+  [[nodiscard]] bool quarantined() const noexcept { return quarantined_; }
+  [[nodiscard]] std::string quarantine_reason() const;
+  // [host-main or agent strand] Stops the agent being called for the rest of
+  // the run (e.g. the watchdog found it overrunning), telling the message
+  // space why. Only the first quarantine counts; returns whether this was it.
+  bool quarantine(const std::string& reason, uint64_t frame) noexcept;
+  [[nodiscard]] uint64_t failures() const noexcept { return failures_; }
+
+ private:
+  // Bookkeeping after a call into the plugin; returns the outcome to report.
+  // `consecutive` is the failure streak of that kind of call: a working
+  // confidence check must not hide a process() that fails every frame.
+  CallOutcome account(monocle_status status, double cpu_ms, const char* call, uint64_t frame,
+                      int& consecutive) noexcept;
+  [[nodiscard]] std::string plugin_error_text() const noexcept;
+
+  static void host_log(const monocle_host* self, int32_t level, const char* message);
+  static monocle_status host_post(const monocle_host* self, const monocle_message* message);
+  static int64_t host_now_ns(const monocle_host* self);
+
+  std::shared_ptr<const PluginLibrary> plugin_;  // keeps the code loaded
+  std::string id_;
+  double weight_;
+  int min_period_;
+  int max_period_;
+  MessageSpace& messages_;
+  int quarantine_after_;
+  monocle_host host_{};
+  monocle_agent* handle_ = nullptr;  // owned through plugin_->api().destroy
+  int consecutive_evaluate_failures_ = 0;
+  int consecutive_process_failures_ = 0;
+  uint64_t failures_ = 0;
+  std::atomic<bool> quarantined_ = false;
+  mutable std::mutex quarantine_mutex_;  // the reason may be set from two threads
+  std::string quarantine_reason_;
+  std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace monocle
+
+#endif

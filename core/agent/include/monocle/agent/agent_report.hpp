@@ -1,0 +1,40 @@
+// What happened to one agent on one frame: the scheduler fills it, the
+// arbiter reads it, the decision writer prints it. It names the agent and
+// carries its weight, so readers need nothing of the live agent itself.
+#ifndef MONOCLE_AGENT_AGENT_REPORT_HPP
+#define MONOCLE_AGENT_AGENT_REPORT_HPP
+
+#include <monocle/agent_abi.h>
+
+#include <cstdint>
+#include <string>
+
+namespace monocle {
+
+struct AgentFrameReport {
+  std::string agent_id;          // the agent the report is about
+  double weight = 1.0;           // its ontology weight (multiplies confidence in the arbiter)
+  bool evaluated = false;        // evaluate_confidence() ran and succeeded this frame
+  float gate_confidence = 0.0F;  // its answer (the scene judgement)
+  bool ran = false;              // process() ran and succeeded this frame
+  bool has_result = false;       // a result exists: fresh, or carried forward
+  uint64_t result_frame = 0;     // the frame the result was computed on
+  monocle_result result{};       // the latest result
+  int period = 1;                // frames between full estimations at this moment
+  double confidence_cpu_ms = 0.0;
+  double process_cpu_ms = 0.0;
+  std::string error;  // this frame's failure, if any
+  bool quarantined = false;
+
+  [[nodiscard]] uint64_t age(uint64_t frame) const noexcept { return frame - result_frame; }
+  // The confidence the arbiter uses: the fresh result's when it ran, otherwise
+  // this frame's scene judgement (a carried result is only as good as the
+  // agent's current view of the scene).
+  [[nodiscard]] float confidence() const noexcept {
+    return ran ? result.confidence : gate_confidence;
+  }
+};
+
+}  // namespace monocle
+
+#endif

@@ -1,0 +1,229 @@
+#include "monocle/agent/agent_instance.hpp"
+
+#include "monocle/base/cpu_clock.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cstring>
+#include <stdexcept>
+
+namespace monocle {
+namespace {
+
+AgentInstance& instance_of(const monocle_host* self) {
+  return *static_cast<AgentInstance*>(self->host_data);
+}
+
+spdlog::level::level_enum to_spdlog(int32_t level) {
+  switch (level) {
+    case MONOCLE_LOG_TRACE:
+      return spdlog::level::trace;
+    case MONOCLE_LOG_DEBUG:
+      return spdlog::level::debug;
+    case MONOCLE_LOG_INFO:
+      return spdlog::level::info;
+    case MONOCLE_LOG_WARN:
+      return spdlog::level::warn;
+    default:
+      return spdlog::level::err;
+  }
+}
+
+}  // namespace
+
+AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
+                             const AgentSettings& settings, MessageSpace& messages,
+                             int quarantine_after)
+    : plugin_(std::move(plugin)),
+      id_(settings.id),
+      weight_(settings.weight),
+      min_period_(settings.min_period),
+      max_period_(settings.max_period),
+      messages_(messages),
+      quarantine_after_(quarantine_after) {
+  host_.struct_size = sizeof(host_);
+  host_.abi_version = plugin_->schema().abi_version;
+  host_.host_data = this;
+  host_.log = &AgentInstance::host_log;
+  host_.post_message = &AgentInstance::host_post;
+  host_.now_ns = &AgentInstance::host_now_ns;
+
+  std::vector<monocle_param_value> values;
+  values.reserve(settings.params.size());
+  for (const ParamValue& param : settings.params) {
+    values.push_back(
+        monocle_param_value{param.key.c_str(), param.type, param.number,
+                            param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str() : nullptr});
+  }
+  monocle_status status = MONOCLE_ERROR;
+  try {
+    status = plugin_->api().create(&host_, values.data(), static_cast<uint32_t>(values.size()),
+                                   &handle_);
+  } catch (...) {
+    status = MONOCLE_ERROR;
+    handle_ = nullptr;
+  }
+  if (status != MONOCLE_OK || handle_ == nullptr) {
+    throw std::runtime_error("agent '" + id_ + "' (" + plugin_->file().string() +
+                             "): create() failed with status " + std::to_string(status) +
+                             "; see the agent's log lines above");
+  }
+  spdlog::debug("agent '{}': created from {}", id_, plugin_->file().string());
+}
+
+AgentInstance::~AgentInstance() {
+  try {
+    plugin_->api().destroy(handle_);
+  } catch (...) {
+    spdlog::error("agent '{}': destroy() threw; ignored", id_);
+  }
+}
+
+std::string AgentInstance::plugin_error_text() const noexcept {
+  try {
+    const char* text = plugin_->api().last_error(handle_);
+    return (text != nullptr && *text != '\0') ? std::string(text) : std::string("(no error text)");
+  } catch (...) {
+    return "(last_error() threw)";
+  }
+}
+
+CallOutcome AgentInstance::account(monocle_status status, double cpu_ms, const char* call,
+                                   uint64_t frame, int& consecutive) noexcept {
+  CallOutcome outcome;
+  outcome.cpu_ms = cpu_ms;
+  if (status == MONOCLE_OK) {
+    consecutive = 0;
+    outcome.ok = true;
+    return outcome;
+  }
+  ++failures_;
+  ++consecutive;
+  try {
+    outcome.error = std::string(call) + " failed (status " + std::to_string(status) +
+                    "): " + plugin_error_text();
+    spdlog::warn("agent '{}': frame {}: {}", id_, frame, outcome.error);
+    const bool fatal = status == MONOCLE_ERROR_FATAL;
+    if (fatal || consecutive >= quarantine_after_) {
+      (void)quarantine(
+          fatal ? "fatal error: " + outcome.error
+                : std::to_string(consecutive) + " consecutive failures, last: " + outcome.error,
+          frame);
+    }
+  } catch (...) {
+    // Out of memory while describing a failure: the status already says enough.
+  }
+  return outcome;
+}
+
+CallOutcome AgentInstance::evaluate_confidence(const monocle_frame& frame,
+                                               float& confidence) noexcept {
+  confidence = 0.0F;
+  const ThreadCpuStopwatch watch;
+  monocle_status status = MONOCLE_ERROR;
+  try {
+    status = plugin_->api().evaluate_confidence(handle_, &frame, &confidence);
+  } catch (...) {
+    status = MONOCLE_ERROR;
+  }
+  if (status != MONOCLE_OK || !(confidence >= 0.0F && confidence <= 1.0F)) {
+    if (status == MONOCLE_OK) status = MONOCLE_ERROR_INVALID_ARGUMENT;
+    confidence = 0.0F;
+  }
+  return account(status, watch.elapsed_ms(), "evaluate_confidence", frame.sequence,
+                 consecutive_evaluate_failures_);
+}
+
+CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& result) noexcept {
+  std::memset(&result, 0, sizeof(result));
+  result.struct_size = sizeof(result);
+  const ThreadCpuStopwatch watch;
+  monocle_status status = MONOCLE_ERROR;
+  try {
+    status = plugin_->api().process(handle_, &frame, &result);
+  } catch (...) {
+    status = MONOCLE_ERROR;
+  }
+  if (status == MONOCLE_OK) {
+    // Contain a sloppy agent: keep the result inside its documented ranges.
+    if (!(result.confidence >= 0.0F && result.confidence <= 1.0F)) result.confidence = 0.0F;
+    if (result.value_count > MONOCLE_MAX_VALUES) result.value_count = MONOCLE_MAX_VALUES;
+    for (uint32_t i = 0; i < result.value_count; ++i) {
+      result.values[i].name[MONOCLE_VALUE_NAME_SIZE - 1] = '\0';
+    }
+  }
+  return account(status, watch.elapsed_ms(), "process", frame.sequence,
+                 consecutive_process_failures_);
+}
+
+std::string AgentInstance::quarantine_reason() const {
+  const std::lock_guard lock(quarantine_mutex_);
+  return quarantine_reason_;
+}
+
+bool AgentInstance::quarantine(const std::string& reason, uint64_t frame) noexcept {
+  try {
+    {
+      const std::lock_guard lock(quarantine_mutex_);
+      if (quarantined_) return false;
+      quarantine_reason_ = reason;
+      quarantined_ = true;
+    }
+    spdlog::error("agent '{}': quarantined for the rest of the run ({})", id_, reason);
+    messages_.post(Message{"host", "", MONOCLE_FAILURE, "quarantine", reason, 0.0, frame});
+    return true;
+  } catch (...) {
+    quarantined_ = true;  // even without the words, stop calling it
+    return true;
+  }
+}
+
+void AgentInstance::deliver(const Message& message) noexcept {
+  if (plugin_->api().on_message == nullptr || quarantined_) return;
+  try {
+    const monocle_message view = to_abi(message);
+    const monocle_status status = plugin_->api().on_message(handle_, &view);
+    if (status != MONOCLE_OK) {
+      spdlog::debug("agent '{}': on_message({}) returned {}: {}", id_, message.concept_name,
+                    static_cast<int>(status), plugin_error_text());
+    }
+  } catch (...) {
+    spdlog::warn("agent '{}': on_message threw; ignored", id_);
+  }
+}
+
+void AgentInstance::host_log(const monocle_host* self, int32_t level, const char* message) {
+  // The logger never throws into its caller, least of all across the ABI.
+  try {
+    if (self == nullptr || message == nullptr) return;
+    spdlog::log(to_spdlog(level), "[{}] {}", instance_of(self).id_, message);
+  } catch (...) {
+  }
+}
+
+monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_message* message) {
+  try {
+    if (self == nullptr || message == nullptr || message->concept_name == nullptr) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    if (message->performative < MONOCLE_INFORM || message->performative > MONOCLE_FAILURE) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    AgentInstance& agent = instance_of(self);
+    agent.messages_.post(Message{
+        agent.id_, message->receiver != nullptr ? message->receiver : "",
+        static_cast<monocle_performative>(message->performative), message->concept_name,
+        message->content != nullptr ? message->content : "", message->value, message->frame});
+    return MONOCLE_OK;
+  } catch (...) {
+    return MONOCLE_ERROR;
+  }
+}
+
+int64_t AgentInstance::host_now_ns(const monocle_host* self) {
+  if (self == nullptr) return 0;
+  const auto elapsed = std::chrono::steady_clock::now() - instance_of(self).epoch_;
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count();
+}
+
+}  // namespace monocle

@@ -1,0 +1,44 @@
+// Errors found in user input, each pinned to file:line:column, collected so
+// the user sees every problem at once instead of one per run.
+#ifndef MONOCLE_BASE_DIAGNOSTICS_HPP
+#define MONOCLE_BASE_DIAGNOSTICS_HPP
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace monocle {
+
+struct SourceMark {
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based; 0 = unknown
+};
+
+struct Diagnostic {
+  std::filesystem::path file;
+  SourceMark mark;
+  std::string message;  // what is wrong and what would be valid
+
+  // "file:line:column: error: message" (line/column omitted when unknown).
+  [[nodiscard]] std::string to_string() const;
+};
+
+using Diagnostics = std::vector<Diagnostic>;
+
+// Thrown by loaders that found one or more problems; what() lists them all.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(Diagnostics diagnostics);
+  [[nodiscard]] const Diagnostics& diagnostics() const noexcept { return diagnostics_; }
+
+ private:
+  Diagnostics diagnostics_;
+};
+
+// Joins diagnostics one per line.
+std::string format_diagnostics(const Diagnostics& diagnostics);
+
+}  // namespace monocle
+
+#endif

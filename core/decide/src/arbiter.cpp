@@ -1,0 +1,53 @@
+#include "monocle/decide/arbiter.hpp"
+
+#include <cmath>
+
+namespace monocle {
+
+Decision Arbiter::decide(uint64_t frame, const std::vector<AgentFrameReport>& reports) {
+  const AgentFrameReport* best = nullptr;
+  const AgentFrameReport* second = nullptr;
+  const AgentFrameReport* current_leader = nullptr;
+  const auto score_of = [](const AgentFrameReport& report) {
+    return static_cast<double>(report.confidence()) * report.weight;
+  };
+  for (const AgentFrameReport& report : reports) {
+    if (!report.has_result || report.quarantined) continue;
+    if (leader_.has_value() && report.agent_id == *leader_) current_leader = &report;
+    if (best == nullptr || score_of(report) > score_of(*best)) {
+      second = best;
+      best = &report;
+    } else if (second == nullptr || score_of(report) > score_of(*second)) {
+      second = &report;
+    }
+  }
+  Decision decision;
+  if (best == nullptr) {
+    leader_.reset();
+    return decision;
+  }
+  const AgentFrameReport* chosen = best;
+  const AgentFrameReport* other = second;
+  if (current_leader != nullptr && current_leader != best &&
+      score_of(*best) < score_of(*current_leader) + hysteresis_) {
+    chosen = current_leader;
+    other = best;
+    decision.held_by_hysteresis = true;
+  }
+  leader_ = chosen->agent_id;
+  decision.agent = chosen->agent_id;
+  decision.obstacle = chosen->result.obstacle != 0;
+  decision.confidence = chosen->confidence();
+  decision.score = score_of(*chosen);
+  decision.result_age = chosen->age(frame);
+  if (chosen->result.has_ttc != 0 && std::isfinite(chosen->result.ttc_s)) {
+    decision.ttc_s = chosen->result.ttc_s;
+  }
+  if (other != nullptr) {
+    decision.runner_up = other->agent_id;
+    decision.runner_up_score = score_of(*other);
+  }
+  return decision;
+}
+
+}  // namespace monocle

@@ -1,0 +1,79 @@
+// The hardware agent: delivers frames from a video file, a folder of images,
+// a camera, a GStreamer pipeline or a network stream, with timestamps and
+// camera orientation, into buffers that are reused from frame to frame.
+#ifndef MONOCLE_HARDWARE_FRAME_SOURCE_HPP
+#define MONOCLE_HARDWARE_FRAME_SOURCE_HPP
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace monocle {
+
+struct Orientation {
+  float pitch_deg = 0.0F;  // 0 = level, -90 = straight down
+  float roll_deg = 0.0F;
+};
+
+// One captured frame. The images are owned by the source and overwritten by
+// the next call to FrameSource::next(); copy what must outlive it.
+struct CapturedFrame {
+  uint64_t sequence = 0;   // 0-based
+  double timestamp_s = 0;  // from the container for files, the clock for live sources
+  cv::Mat image;           // BGR8 or GRAY8 as decoded
+  cv::Mat gray;            // GRAY8, same size
+  std::optional<Orientation> orientation;
+};
+
+enum class SourceKind { video_file, image_folder, camera, pipeline_or_url };
+
+struct SourceOptions {
+  std::string source;                        // path, folder, index, /dev/videoN, pipeline, URL
+  std::optional<double> fps;                 // required for image folders; overrides files
+  std::optional<std::filesystem::path> imu;  // sidecar CSV t,pitch_deg,roll_deg
+  std::optional<float> fixed_pitch_deg;      // --pitch
+  bool realtime = false;                     // pace files at their frame rate
+};
+
+class FrameSource {
+ public:
+  FrameSource() = default;
+  FrameSource(const FrameSource&) = delete;
+  FrameSource& operator=(const FrameSource&) = delete;
+  FrameSource(FrameSource&&) = delete;
+  FrameSource& operator=(FrameSource&&) = delete;
+  virtual ~FrameSource() = default;
+
+  // Fills `frame` with the next frame; false at the end of the input or when a
+  // live source disappears (the reason is logged). Never throws for end of input.
+  virtual bool next(CapturedFrame& frame) = 0;
+  [[nodiscard]] virtual SourceKind kind() const noexcept = 0;
+  [[nodiscard]] virtual std::string describe() const = 0;         // for logs and summaries
+  [[nodiscard]] virtual double nominal_fps() const noexcept = 0;  // 0 if unknown
+
+  // Why the stream stopped early, once next() has returned false: empty at a
+  // clean end of input, otherwise the logged reason (a camera that vanished, a
+  // file cut short, an image that does not decode). Lets the caller tell a run
+  // that saw all of its input from one that did not, without exceptions.
+  [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
+};
+
+// How open_frame_source reads a --source string. Decided from the text first
+// so the rule is predictable: digits only or /dev/videoN -> camera; contains
+// '!' -> GStreamer pipeline; scheme:// -> network stream (both
+// pipeline_or_url); anything else is a path: an existing directory is an
+// image folder, everything else a video file. A file named "0" needs "./0".
+[[nodiscard]] SourceKind classify_source(std::string_view source);
+
+// Opens the source the options name. Throws InputError (file, reason, what to
+// do) when it cannot be opened, or when the IMU file is malformed.
+std::unique_ptr<FrameSource> open_frame_source(const SourceOptions& options);
+
+}  // namespace monocle
+
+#endif

@@ -1,0 +1,68 @@
+#include "monocle/messages/message_sinks.hpp"
+
+#include "monocle/base/json_lines_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+namespace monocle {
+
+nlohmann::json to_json(const Message& message) {
+  return {{"frame", message.frame},
+          {"sender", message.sender},
+          {"receiver",
+           message.is_broadcast() ? nlohmann::json(nullptr) : nlohmann::json(message.receiver)},
+          {"performative", performative_name(message.performative)},
+          {"concept", message.concept_name},
+          {"value", message.value},
+          {"content", message.content}};
+}
+
+namespace {
+
+class TerminalSink final : public MessageSink {
+ public:
+  explicit TerminalSink(bool everything) : everything_(everything) {}
+  void on_message(const Message& message) noexcept override {
+    if (!everything_ && message.sender != "host") return;
+    try {
+      const std::string line =
+          fmt::format("[msg {:>5}] {:<20} -> {:<20} {:<8} {:<10} {:6.3f} {}\n", message.frame,
+                      message.sender, message.is_broadcast() ? std::string("*") : message.receiver,
+                      performative_name(message.performative), message.concept_name, message.value,
+                      message.content);
+      std::fputs(line.c_str(), stderr);
+    } catch (...) {
+    }
+  }
+
+ private:
+  bool everything_;
+};
+
+class RecordingSink final : public MessageSink {
+ public:
+  explicit RecordingSink(const std::string& path) : writer_(path) {}
+  void on_message(const Message& message) noexcept override {
+    try {
+      writer_.write(to_json(message));
+    } catch (...) {
+    }
+  }
+
+ private:
+  JsonLinesWriter writer_;
+};
+
+}  // namespace
+
+std::shared_ptr<MessageSink> make_terminal_sink(const std::string& verbosity) {
+  return std::make_shared<TerminalSink>(verbosity == "all");
+}
+
+std::shared_ptr<MessageSink> make_recording_sink(const std::string& path) {
+  return std::make_shared<RecordingSink>(path);
+}
+
+}  // namespace monocle

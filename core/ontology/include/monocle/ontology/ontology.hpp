@@ -1,0 +1,71 @@
+// The ontology: the YAML file that says which agents run, with which weights,
+// execution periods and parameters, and how the host behaves, as the typed
+// structs it is parsed into once (ontology_parse.hpp) and then checked against
+// the plugins' declarations (ontology_bind.hpp). See docs/ontology.md.
+#ifndef MONOCLE_ONTOLOGY_ONTOLOGY_HPP
+#define MONOCLE_ONTOLOGY_ONTOLOGY_HPP
+
+#include "monocle/base/diagnostics.hpp"
+
+#include <monocle/agent_abi.h>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace monocle {
+
+enum class ScheduleKind { adaptive, all_threads };
+enum class ArbiterKind { most_confident };
+
+struct HostSettings {
+  std::optional<std::filesystem::path> plugin_path;  // resolved against the YAML's folder
+  ScheduleKind schedule = ScheduleKind::adaptive;
+  ArbiterKind arbiter = ArbiterKind::most_confident;
+  double hysteresis = 0.05;  // 0..1: margin a challenger needs to take over
+  int threads = 2;           // worker threads for agents, 1..64
+  int quarantine_after = 5;  // consecutive failures before an agent is quarantined
+  std::string log_level = "info";
+};
+
+struct ParamValue {
+  std::string key;
+  monocle_param_type type = MONOCLE_PARAM_DOUBLE;
+  double number = 0.0;  // BOOL (0 or 1), INT, DOUBLE
+  // CHOICE: the chosen text. In AgentSettings::given_params (before binding,
+  // when the declared type is not known yet) every value keeps the scalar as
+  // written, and `type` says how it reads: BOOL for true/false, DOUBLE for a
+  // plain number, CHOICE for anything else (including quoted numbers).
+  std::string text;
+  bool defaulted = false;  // true when the YAML did not set it
+};
+
+struct AgentSettings {
+  std::string id;
+  bool enabled = true;
+  double weight = 1.0;             // >= 0; multiplies confidence in the arbiter
+  int min_period = 1;              // full estimation at least every max_period frames,
+  int max_period = 10;             // at most every min_period frames (1 = every frame)
+  std::vector<ParamValue> params;  // after bind_agents: one per declared param, in order
+  SourceMark mark;                 // where the agent's entry starts in the YAML
+  std::map<std::string, SourceMark> param_marks;        // where each given param was (its key)
+  std::map<std::string, SourceMark> param_value_marks;  // where each given param's value was
+  std::map<std::string, ParamValue> given_params;       // as read, before binding
+};
+
+struct Ontology {
+  std::filesystem::path file;
+  HostSettings host;
+  std::vector<AgentSettings> agents;  // in file order
+
+  [[nodiscard]] std::vector<const AgentSettings*> enabled_agents() const;
+  // The agent listed under `id`, or nullptr.
+  [[nodiscard]] const AgentSettings* find_agent(std::string_view id) const;
+};
+
+}  // namespace monocle
+
+#endif

@@ -1,0 +1,47 @@
+// The end-of-run account: how much was done and what it cost.
+#ifndef MONOCLE_OUTPUT_RUN_SUMMARY_HPP
+#define MONOCLE_OUTPUT_RUN_SUMMARY_HPP
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace monocle {
+
+struct AgentRunStats {
+  std::string id;
+  uint64_t evaluations = 0;  // confidence checks that succeeded
+  uint64_t runs = 0;         // full estimations that succeeded
+  uint64_t skipped = 0;      // frames without a full estimation
+  uint64_t failures = 0;
+  double confidence_cpu_ms = 0.0;
+  double process_cpu_ms = 0.0;
+  bool quarantined = false;
+  std::string quarantine_reason;
+};
+
+struct RunSummary {
+  std::string source;
+  std::string schedule;
+  std::string output;
+  uint64_t frames = 0;
+  uint64_t obstacle_frames = 0;
+  uint64_t messages = 0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  // whole process, user + system
+  double fps = 0.0;
+  long peak_rss_kib = 0;
+  std::string end_reason;     // "end of input", "interrupted", "--max-frames", "input failed: ..."
+  bool input_failed = false;  // the source broke off (truncated file, camera gone)
+  std::vector<AgentRunStats> agents;
+};
+
+nlohmann::json to_json(const RunSummary& summary);
+// Several human-readable lines for stderr.
+std::string to_text(const RunSummary& summary);
+
+}  // namespace monocle
+
+#endif

@@ -1,0 +1,72 @@
+#include "monocle/output/decision_json.hpp"
+
+
+#include <cmath>
+
+namespace monocle {
+namespace {
+
+// JSON has no infinity: a TTC that is unknown or infinite ("not approaching") is null.
+nlohmann::json ttc_json(const monocle_result& result) {
+  if (result.has_ttc != 0 && std::isfinite(result.ttc_s)) return result.ttc_s;
+  return nullptr;
+}
+
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json agent_json(const AgentFrameReport& report, uint64_t frame) {
+  nlohmann::json agent;
+  agent["ran"] = report.ran;
+  agent["confidence"] = report.confidence();
+  agent["gate_confidence"] = report.gate_confidence;
+  agent["obstacle"] = report.has_result ? nlohmann::json(report.result.obstacle != 0) : nullptr;
+  agent["ttc_s"] = report.has_result ? ttc_json(report.result) : nullptr;
+  agent["age"] = report.has_result ? nlohmann::json(report.age(frame)) : nullptr;
+  agent["period"] = report.period;
+  agent["cpu_ms"] = report.confidence_cpu_ms + report.process_cpu_ms;
+  if (report.has_result && report.result.has_region != 0) {
+    const monocle_rect& r = report.result.region;
+    agent["region"] = {r.x, r.y, r.width, r.height};
+  }
+  if (report.has_result && report.result.value_count > 0) {
+    nlohmann::json values = nlohmann::json::object();
+    for (uint32_t i = 0; i < report.result.value_count; ++i) {
+      values[static_cast<const char*>(report.result.values[i].name)] =
+          finite_or_null(report.result.values[i].value);
+    }
+    agent["values"] = std::move(values);
+  }
+  if (!report.error.empty()) agent["error"] = report.error;
+  if (report.quarantined) agent["quarantined"] = true;
+  return agent;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const FrameRecord& record) {
+  const Decision& decision = record.decision;
+  nlohmann::json line;
+  line["frame"] = record.frame;
+  line["t"] = record.t;
+  line["obstacle"] = decision.obstacle;
+  line["agent"] = decision.agent.has_value() ? nlohmann::json(*decision.agent) : nullptr;
+  line["confidence"] = decision.confidence;
+  line["ttc_s"] = decision.ttc_s.has_value() ? nlohmann::json(*decision.ttc_s) : nullptr;
+  line["age"] = decision.result_age;
+  nlohmann::json why;
+  why["score"] = decision.score;
+  why["runner_up"] = decision.runner_up.has_value() ? nlohmann::json(*decision.runner_up) : nullptr;
+  why["runner_up_score"] = decision.runner_up_score;
+  why["held_by_hysteresis"] = decision.held_by_hysteresis;
+  line["why"] = std::move(why);
+  nlohmann::json agents = nlohmann::json::object();
+  for (const AgentFrameReport& report : record.agents) {
+    agents[report.agent_id] = agent_json(report, record.frame);
+  }
+  line["agents"] = std::move(agents);
+  return line;
+}
+
+}  // namespace monocle

@@ -1,0 +1,60 @@
+#include "monocle/output/run_summary.hpp"
+
+#include <fmt/format.h>
+
+namespace monocle {
+
+nlohmann::json to_json(const RunSummary& summary) {
+  nlohmann::json agents = nlohmann::json::array();
+  for (const AgentRunStats& agent : summary.agents) {
+    agents.push_back({{"id", agent.id},
+                      {"evaluations", agent.evaluations},
+                      {"runs", agent.runs},
+                      {"skipped", agent.skipped},
+                      {"failures", agent.failures},
+                      {"confidence_cpu_ms", agent.confidence_cpu_ms},
+                      {"process_cpu_ms", agent.process_cpu_ms},
+                      {"cpu_ms_per_frame", summary.frames > 0
+                                               ? (agent.confidence_cpu_ms + agent.process_cpu_ms) /
+                                                     static_cast<double>(summary.frames)
+                                               : 0.0},
+                      {"quarantined", agent.quarantined},
+                      {"quarantine_reason", agent.quarantine_reason}});
+  }
+  return {{"source", summary.source},
+          {"schedule", summary.schedule},
+          {"output", summary.output},
+          {"frames", summary.frames},
+          {"obstacle_frames", summary.obstacle_frames},
+          {"messages", summary.messages},
+          {"wall_s", summary.wall_s},
+          {"cpu_s", summary.cpu_s},
+          {"fps", summary.fps},
+          {"cpu_ms_per_frame",
+           summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0},
+          {"peak_rss_kib", summary.peak_rss_kib},
+          {"end_reason", summary.end_reason},
+          {"input_failed", summary.input_failed},
+          {"agents", agents}};
+}
+
+std::string to_text(const RunSummary& summary) {
+  std::string text = fmt::format(
+      "monocle: {} frames from {} ({}), {} with an obstacle; {:.2f} s wall, {:.1f} fps, "
+      "{:.2f} s CPU ({:.2f} ms/frame), peak memory {} MiB; schedule {}; decisions in {}\n",
+      summary.frames, summary.source, summary.end_reason, summary.obstacle_frames, summary.wall_s,
+      summary.fps, summary.cpu_s,
+      summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0,
+      summary.peak_rss_kib / 1024, summary.schedule, summary.output);
+  for (const AgentRunStats& agent : summary.agents) {
+    text += fmt::format(
+        "  {:<22} runs {:>6}  skipped {:>6}  failures {:>3}  cpu {:8.1f} ms "
+        "(check {:.1f}, estimate {:.1f}){}\n",
+        agent.id, agent.runs, agent.skipped, agent.failures,
+        agent.confidence_cpu_ms + agent.process_cpu_ms, agent.confidence_cpu_ms,
+        agent.process_cpu_ms, agent.quarantined ? "  QUARANTINED: " + agent.quarantine_reason : "");
+  }
+  return text;
+}
+
+}  // namespace monocle

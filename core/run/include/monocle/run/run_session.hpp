@@ -1,0 +1,32 @@
+// `monocle run`: a whole session from a config file to a decisions file
+// (one flushed JSON line per frame) and an optional summary file.
+#ifndef MONOCLE_RUN_RUN_SESSION_HPP
+#define MONOCLE_RUN_RUN_SESSION_HPP
+
+#include "monocle/hardware/frame_source.hpp"
+#include "monocle/output/run_summary.hpp"
+#include "monocle/run/host_setup.hpp"
+#include "monocle/run/session.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace monocle {
+
+struct RunOptions {
+  HostSetupOptions setup;
+  SourceOptions source;
+  SessionOptions session;                         // `realtime` follows source.realtime
+  std::string out = "-";                          // JSONL decisions, "-" = stdout
+  std::optional<std::filesystem::path> summary;   // JSON summary file
+};
+
+// Runs to the end of the input (or a stop request). Throws InputError for
+// bad configuration or sources before the first frame; after that, problems
+// end the run cleanly with everything written so far kept.
+RunSummary run_session(const RunOptions& options);
+
+}  // namespace monocle
+
+#endif

@@ -1,0 +1,71 @@
+// One run of the host over one source: frames in from the hardware agent,
+// the agents scheduled on each, the arbiter's decision out, a summary at the
+// end. Built from a prepared host (host_setup.hpp), so several sessions (the
+// evaluation's modes, say) can share one validated ontology and one set of
+// loaded plugins. The caller drives it frame by frame and decides what to do
+// with each record (run_session.hpp writes them as JSON lines; `monocle eval`
+// scores them in memory).
+#ifndef MONOCLE_RUN_SESSION_HPP
+#define MONOCLE_RUN_SESSION_HPP
+
+#include "monocle/decide/decision.hpp"
+#include "monocle/hardware/frame_source.hpp"
+#include "monocle/output/run_summary.hpp"
+#include "monocle/run/host_setup.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace monocle {
+
+struct SessionOptions {
+  std::optional<std::string> only;                // one of the host's active agents, alone
+  std::optional<ScheduleKind> schedule;           // overrides the ontology's
+  bool realtime = false;                          // pace like a camera (--realtime)
+  std::optional<uint64_t> max_frames;             // stop after this many frames
+  std::string show_messages = "off";              // off | decisions | all (stderr)
+  std::optional<std::filesystem::path> messages;  // JSONL message recording
+};
+
+// Set from a signal handler to end every session after its current frame.
+std::atomic<bool>& stop_requested() noexcept;
+
+class Session {
+ public:
+  // [host-main] Creates the agents of `host` (or `options.only` alone), the
+  // scheduler and the arbiter, and takes over `source`. `host` is read here
+  // only; the session keeps the plugins it uses loaded by itself. Throws
+  // InputError for an `only` that is not an active agent or a message
+  // recording that cannot be written, std::runtime_error when an agent's
+  // create() fails.
+  Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
+          const SessionOptions& options);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  Session(Session&&) = delete;
+  Session& operator=(Session&&) = delete;
+  ~Session();
+
+  // [host-main] Runs the next frame through every agent and the arbiter.
+  // Returns its record, valid until the next call, or nullptr once the run
+  // is over (end of input, the source breaking off, --max-frames, a stop
+  // request): the reason is in finish()'s summary.
+  const FrameRecord* step();
+
+  // [host-main] Shows and records the last messages and returns the run's
+  // account. Call once, after step() returned nullptr or to end early.
+  RunSummary finish();
+
+  [[nodiscard]] const std::vector<std::string>& agent_ids() const noexcept;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace monocle
+
+#endif

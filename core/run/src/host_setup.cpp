@@ -1,0 +1,118 @@
+#include "monocle/run/host_setup.hpp"
+
+#include "monocle/ontology/ontology_bind.hpp"
+#include "monocle/ontology/ontology_parse.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+namespace monocle {
+namespace {
+
+std::filesystem::path choose_plugin_folder(const HostSetupOptions& options,
+                                           const Ontology& ontology) {
+  if (options.plugin_path.has_value()) return *options.plugin_path;
+  if (ontology.host.plugin_path.has_value()) return *ontology.host.plugin_path;
+  return default_plugin_folder();
+}
+
+// The file has structural errors, but part of it could be read: check what
+// was read against the plugins too, so the user sees every problem in one
+// go (a misspelt host key and a parameter out of range, say), then fail.
+[[noreturn]] void fail_with_every_problem(const OntologyError& error,
+                                          const HostSetupOptions& options) {
+  Diagnostics all = error.diagnostics();
+  try {
+    Ontology partial = error.partial();
+    const std::filesystem::path folder =
+        options.plugin_path.value_or(partial.host.plugin_path.value_or(default_plugin_folder()));
+    std::vector<std::string> wanted;
+    for (const AgentSettings* agent : partial.enabled_agents()) wanted.push_back(agent->id);
+    const PluginCatalog catalog = PluginCatalog::scan(folder, wanted);
+    bind_agents(partial, catalog.schemas());
+  } catch (const InputError& more) {
+    for (const Diagnostic& diagnostic : more.diagnostics()) {
+      const bool already = std::any_of(all.begin(), all.end(), [&](const Diagnostic& known) {
+        return known.file == diagnostic.file && known.mark.line == diagnostic.mark.line &&
+               known.mark.column == diagnostic.mark.column;
+      });
+      if (!already) all.push_back(diagnostic);
+    }
+  } catch (const std::exception& other) {
+    spdlog::debug("ontology: could not check parameters after structural errors: {}", other.what());
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.mark.line != b.mark.line ? a.mark.line < b.mark.line : a.mark.column < b.mark.column;
+  });
+  throw InputError(std::move(all));
+}
+
+Ontology load_checked_ontology(const HostSetupOptions& options) {
+  try {
+    return load_ontology(options.config);
+  } catch (const OntologyError& error) {
+    fail_with_every_problem(error, options);
+  }
+}
+
+}  // namespace
+
+PreparedHost prepare_host(const HostSetupOptions& options) {
+  Ontology ontology = load_checked_ontology(options);
+  if (!options.log_level_from_command_line) {
+    spdlog::set_level(spdlog::level::from_str(ontology.host.log_level));
+  }
+
+  std::vector<std::string> active;
+  if (options.only.has_value()) {
+    const auto it = std::find_if(ontology.agents.begin(), ontology.agents.end(),
+                                 [&](const AgentSettings& a) { return a.id == *options.only; });
+    if (it == ontology.agents.end()) {
+      std::string known;
+      for (const AgentSettings& agent : ontology.agents)
+        known += (known.empty() ? "" : ", ") + agent.id;
+      throw InputError({Diagnostic{options.config,
+                                   {},
+                                   "--only " + *options.only +
+                                       ": no such agent in the ontology; "
+                                       "agents listed there: " +
+                                       known}});
+    }
+    // --only runs the agent alone even if the ontology disables it.
+    for (AgentSettings& agent : ontology.agents) agent.enabled = agent.id == *options.only;
+    active.push_back(*options.only);
+  } else {
+    for (const AgentSettings* agent : ontology.enabled_agents()) active.push_back(agent->id);
+  }
+
+  const std::filesystem::path folder = choose_plugin_folder(options, ontology);
+  spdlog::info("plugins: using folder {}", folder.string());
+  PluginCatalog catalog = PluginCatalog::scan(folder, active);
+  const bool all_found = std::all_of(active.begin(), active.end(), [&](const std::string& id) {
+    return catalog.find(id) != nullptr;
+  });
+  if (!all_found) {
+    // Only on the error path: open every plugin so the error can list all the
+    // agents that are really there, not just the ones the filter let through.
+    catalog = PluginCatalog::scan(folder);
+  }
+
+  try {
+    bind_agents(ontology, catalog.schemas());
+  } catch (const InputError& error) {
+    Diagnostics all = error.diagnostics();
+    // A missing agent is often a broken plugin: say which files failed and why.
+    for (const PluginProblem& problem : catalog.problems()) {
+      all.push_back(Diagnostic{problem.file, {}, problem.reason});
+    }
+    throw InputError(std::move(all));
+  }
+  if (active.empty()) {
+    throw InputError({Diagnostic{
+        options.config, {}, "no agent is enabled; set enabled: true on at least one agent"}});
+  }
+  return PreparedHost{std::move(ontology), std::move(catalog), std::move(active)};
+}
+
+}  // namespace monocle

@@ -1,0 +1,238 @@
+#include "monocle/run/session.hpp"
+
+#include "monocle/agent/agent_instance.hpp"
+#include "monocle/base/cpu_clock.hpp"
+#include "monocle/base/diagnostics.hpp"
+#include "monocle/decide/arbiter.hpp"
+#include "monocle/messages/message_sinks.hpp"
+#include "monocle/messages/message_space.hpp"
+#include "monocle/schedule/scheduler.hpp"
+#include "monocle/schedule/scheduler_factory.hpp"
+
+#include <monocle/sdk/opencv.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <algorithm>
+
+namespace monocle {
+namespace {
+
+monocle_frame to_abi(const CapturedFrame& captured) {
+  monocle_frame frame{};
+  frame.struct_size = sizeof(frame);
+  frame.sequence = captured.sequence;
+  frame.timestamp_s = captured.timestamp_s;
+  frame.image = sdk::image_view_of(captured.image);
+  frame.gray = sdk::image_view_of(captured.gray);
+  frame.orientation_known = captured.orientation.has_value() ? 1 : 0;
+  if (captured.orientation.has_value()) {
+    frame.pitch_deg = captured.orientation->pitch_deg;
+    frame.roll_deg = captured.orientation->roll_deg;
+  }
+  return frame;
+}
+
+long peak_rss_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // NOLINT(cppcoreguidelines-pro-type-union-access): glibc declares
+                           // ru_maxrss inside a union in struct rusage
+}
+
+// "2.35s", "inf" (not approaching) or "none" (the agent has no TTC).
+std::string ttc_text(const monocle_result& result) {
+  if (result.has_ttc == 0 || std::isnan(result.ttc_s)) return "none";
+  if (!std::isfinite(result.ttc_s)) return "inf";
+  return fmt::format("{:.2f}s", result.ttc_s);
+}
+
+// The agents' results and the host's decision, as messages on the space:
+// what the paper's message space agent displays.
+void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
+  for (const AgentFrameReport& report : record.agents) {
+    if (report.ran) {
+      space.post(Message{
+          report.agent_id, "", MONOCLE_INFORM, "obstacle",
+          fmt::format("obstacle={} ttc={}", report.result.obstacle != 0, ttc_text(report.result)),
+          report.result.confidence, record.frame});
+    } else if (report.evaluated) {
+      space.post(Message{report.agent_id, "", MONOCLE_INFORM, "confidence", "",
+                         report.gate_confidence, record.frame});
+    }
+  }
+  const Decision& decision = record.decision;
+  if (decision.agent.has_value()) {
+    space.post(Message{"host", *decision.agent, MONOCLE_INFORM, kLeaderConcept,
+                       "your result was taken", decision.score, record.frame});
+  }
+  space.post(
+      Message{"host", "", MONOCLE_INFORM, kDecisionConcept,
+              fmt::format("obstacle={} agent={} runner_up={}{}", decision.obstacle,
+                          decision.agent.value_or("none"), decision.runner_up.value_or("none"),
+                          decision.held_by_hysteresis ? " (held)" : ""),
+              decision.score, record.frame});
+}
+
+void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameReport>& reports) {
+  for (size_t i = 0; i < reports.size(); ++i) {
+    const AgentFrameReport& report = reports[i];
+    AgentRunStats& agent = stats[i];
+    if (report.evaluated) ++agent.evaluations;
+    if (report.ran)
+      ++agent.runs;
+    else
+      ++agent.skipped;
+    agent.confidence_cpu_ms += report.confidence_cpu_ms;
+    agent.process_cpu_ms += report.process_cpu_ms;
+  }
+}
+
+}  // namespace
+
+std::atomic<bool>& stop_requested() noexcept {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+struct Session::State {
+  // Declaration order is destruction order reversed: the scheduler (whose
+  // threads call into the agents) goes before the agents, the agents before
+  // the message space they post to, and the source last.
+  std::unique_ptr<FrameSource> source;
+  MessageSpace space;
+  std::vector<std::string> active_ids;
+  std::vector<std::unique_ptr<AgentInstance>> agents;
+  std::unique_ptr<Scheduler> scheduler;
+  std::optional<Arbiter> arbiter;
+  std::optional<uint64_t> max_frames;
+  CapturedFrame captured;
+  FrameRecord record;
+  RunSummary summary;
+  std::chrono::steady_clock::time_point wall_start;
+  double cpu_start = 0.0;
+  bool over = false;
+};
+
+Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
+                 const SessionOptions& options)
+    : state_(std::make_unique<State>()) {
+  State& state = *state_;
+  state.source = std::move(source);
+  state.max_frames = options.max_frames;
+  if (options.only.has_value()) {
+    if (std::find(host.active_ids.begin(), host.active_ids.end(), *options.only) ==
+        host.active_ids.end()) {
+      throw InputError({Diagnostic{host.ontology.file, {},
+                                   "--only " + *options.only + ": not an active agent"}});
+    }
+    state.active_ids = {*options.only};
+  } else {
+    state.active_ids = host.active_ids;
+  }
+  if (options.show_messages != "off") {
+    state.space.add_sink(make_terminal_sink(options.show_messages));
+  }
+  if (options.messages.has_value()) {
+    state.space.add_sink(make_recording_sink(options.messages->string()));
+  }
+
+  for (const std::string& id : state.active_ids) {
+    const AgentSettings* settings = host.ontology.find_agent(id);
+    state.agents.push_back(std::make_unique<AgentInstance>(
+        host.catalog.find(id), *settings, state.space, host.ontology.host.quarantine_after));
+  }
+  SchedulerOptions scheduling;
+  scheduling.realtime = options.realtime || state.source->kind() == SourceKind::camera ||
+                        state.source->kind() == SourceKind::pipeline_or_url;
+  scheduling.frame_budget = frame_budget_for(state.source->nominal_fps());
+  scheduling.watchdog = watchdog_for(scheduling.frame_budget);
+  state.scheduler =
+      make_scheduler(options.schedule.value_or(host.ontology.host.schedule), state.agents,
+                     host.ontology.host, scheduling);
+  state.arbiter.emplace(host.ontology.host.hysteresis);
+
+  state.summary.source = state.source->describe();
+  state.summary.schedule = state.scheduler->name();
+  for (const auto& agent : state.agents) {
+    AgentRunStats stats;
+    stats.id = agent->id();
+    state.summary.agents.push_back(std::move(stats));
+  }
+  spdlog::info("run: {} agent(s) [{}], schedule {}, source {}", state.agents.size(),
+               fmt::join(state.active_ids, ", "), state.summary.schedule, state.summary.source);
+  state.summary.end_reason = "end of input";
+  state.wall_start = std::chrono::steady_clock::now();
+  state.cpu_start = process_cpu_s();
+}
+
+Session::~Session() = default;
+
+const std::vector<std::string>& Session::agent_ids() const noexcept {
+  return state_->active_ids;
+}
+
+const FrameRecord* Session::step() {
+  State& state = *state_;
+  RunSummary& summary = state.summary;
+  if (state.over) return nullptr;
+  if (stop_requested().load()) {
+    summary.end_reason = "interrupted";
+    state.over = true;
+    return nullptr;
+  }
+  if (state.max_frames.has_value() && summary.frames >= *state.max_frames) {
+    summary.end_reason = "--max-frames";
+    state.over = true;
+    return nullptr;
+  }
+  if (!state.source->next(state.captured)) {
+    if (const std::optional<std::string> failure = state.source->failure(); failure.has_value()) {
+      summary.end_reason = "input failed: " + *failure;
+      summary.input_failed = true;
+    }
+    state.over = true;
+    return nullptr;
+  }
+  const CapturedFrame& captured = state.captured;
+  FrameRecord& record = state.record;
+  const monocle_frame frame = to_abi(captured);
+  const std::vector<Message> inbox = state.space.drain();
+  state.scheduler->run_frame(frame, inbox, record.agents);
+  record.frame = captured.sequence;
+  record.t = captured.timestamp_s;
+  record.decision = state.arbiter->decide(captured.sequence, record.agents);
+  post_frame_messages(state.space, record);
+  accumulate(summary.agents, record.agents);
+  ++summary.frames;
+  if (record.decision.obstacle) ++summary.obstacle_frames;
+  return &record;
+}
+
+RunSummary Session::finish() {
+  State& state = *state_;
+  state.over = true;
+  state.space.drain();  // show and record the last frame's messages
+  state.space.flush_sinks();
+
+  RunSummary& summary = state.summary;
+  summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - state.wall_start).count();
+  summary.cpu_s = process_cpu_s() - state.cpu_start;
+  summary.fps = summary.wall_s > 0 ? static_cast<double>(summary.frames) / summary.wall_s : 0.0;
+  summary.peak_rss_kib = peak_rss_kib();
+  summary.messages = state.space.posted_count();
+  for (size_t i = 0; i < state.agents.size(); ++i) {
+    summary.agents[i].failures = state.agents[i]->failures();
+    summary.agents[i].quarantined = state.agents[i]->quarantined();
+    summary.agents[i].quarantine_reason = state.agents[i]->quarantine_reason();
+  }
+  return summary;
+}
+
+}  // namespace monocle

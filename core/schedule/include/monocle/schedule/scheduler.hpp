@@ -1,0 +1,38 @@
+// Runs the agents on each frame. Implementations decide which agents run
+// their full estimation and on which threads; every one of them runs an
+// agent's part of a frame through the same step (agent_step.hpp), fills one
+// report per agent and returns only when the frame's work is done (or, on
+// live sources, its time is up), so file replays give the same decisions
+// for the same input and config.
+#ifndef MONOCLE_SCHEDULE_SCHEDULER_HPP
+#define MONOCLE_SCHEDULE_SCHEDULER_HPP
+
+#include "monocle/agent/agent_report.hpp"
+#include "monocle/messages/message_space.hpp"
+
+#include <monocle/agent_abi.h>
+
+#include <vector>
+
+namespace monocle {
+
+class Scheduler {
+ public:
+  Scheduler() = default;
+  Scheduler(const Scheduler&) = delete;
+  Scheduler& operator=(const Scheduler&) = delete;
+  Scheduler(Scheduler&&) = delete;
+  Scheduler& operator=(Scheduler&&) = delete;
+  virtual ~Scheduler() = default;
+
+  // [host-main] Runs every agent on `frame`, delivering `messages` first, and
+  // updates `reports` (one per agent, same order as the agents given at
+  // construction; results not refreshed this frame are carried forward).
+  virtual void run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
+                         std::vector<AgentFrameReport>& reports) = 0;
+  [[nodiscard]] virtual const char* name() const noexcept = 0;
+};
+
+}  // namespace monocle
+
+#endif

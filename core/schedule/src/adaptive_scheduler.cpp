@@ -1,0 +1,319 @@
+#include "monocle/schedule/adaptive_scheduler.hpp"
+
+#include "monocle/schedule/agent_step.hpp"
+#include "monocle/schedule/execution_rate.hpp"
+#include "monocle/schedule/scheduler_options.hpp"
+
+#include <spdlog/spdlog.h>
+#include <boost/asio/post.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <condition_variable>
+#include <latch>
+#include <mutex>
+#include <span>
+
+namespace monocle {
+namespace {
+
+using Strand = boost::asio::strand<boost::asio::thread_pool::executor_type>;
+
+// Most messages kept for a busy agent until its next frame: an agent stuck
+// in a long call must not make the host's memory grow.
+constexpr size_t kMaxHeldMessages = 256;
+
+// A frame's pixels, copied into buffers reused from frame to frame (realtime
+// only: the source overwrites its own buffers while a slow agent still works).
+class FrameCopy {
+ public:
+  const monocle_frame& assign(const monocle_frame& source) {
+    frame_ = source;
+    frame_.image = copy_plane(source.image, image_);
+    frame_.gray = copy_plane(source.gray, gray_);
+    return frame_;
+  }
+  [[nodiscard]] const monocle_frame& frame() const noexcept { return frame_; }
+
+ private:
+  static monocle_image_view copy_plane(const monocle_image_view& view, cv::Mat& buffer) {
+    if (view.data == nullptr || view.width <= 0 || view.height <= 0) return view;
+    const int type = view.format == MONOCLE_PIXEL_BGR8 ? CV_8UC3 : CV_8UC1;
+    // cv::Mat has no read-only header; the borrowed pixels are only read.
+    const cv::Mat borrowed(
+        view.height, view.width, type,
+        const_cast<uint8_t*>(view.data),  // NOLINT(cppcoreguidelines-pro-type-const-cast): cv::Mat
+                                          // cannot wrap a const C buffer; only read
+        static_cast<size_t>(view.stride_bytes));
+    borrowed.copyTo(buffer);  // reuses `buffer` while the size stays the same
+    monocle_image_view copy = view;
+    copy.data = buffer.data;
+    copy.stride_bytes = static_cast<int32_t>(buffer.step[0]);
+    return copy;
+  }
+
+  cv::Mat image_;
+  cv::Mat gray_;
+  monocle_frame frame_{};
+};
+
+// True when the host told `agent` that its result was the one taken.
+bool leads(const AgentInstance& agent, std::span<const Message* const> messages) noexcept {
+  return std::any_of(messages.begin(), messages.end(), [&](const Message* message) {
+    return message->sender == "host" && message->concept_name == kLeaderConcept &&
+           message->receiver == agent.id();
+  });
+}
+
+// True when the agent's scene judgement now beats the score of the last
+// decision: it may win this frame, so its answer must be fresh, not carried.
+bool challenges(const AgentInstance& agent, float confidence,
+                std::span<const Message* const> messages) noexcept {
+  return std::any_of(messages.begin(), messages.end(), [&](const Message* message) {
+    return message->sender == "host" && message->concept_name == kDecisionConcept &&
+           static_cast<double>(confidence) * agent.weight() >= message->value;
+  });
+}
+
+// The paper's execution rate plus the freshness rule: the agent whose answer
+// the host took last frame, and any agent whose judgement of the scene could
+// now beat it, keep their answer fresh. A carried result is fine for an agent
+// nobody listens to, not for one the decision may rest on.
+class AdaptiveRule final : public EstimationRule {
+ public:
+  AdaptiveRule(int min_period, int max_period) noexcept : rate_(min_period, max_period) {}
+
+  [[nodiscard]] bool due(const AgentInstance& agent, const AgentFrameReport& report,
+                         std::span<const Message* const> messages) override {
+    const bool scheduled = rate_.observe(report.gate_confidence);
+    return scheduled || leads(agent, messages) ||
+           challenges(agent, report.gate_confidence, messages);
+  }
+  void estimated() noexcept override { rate_.ran(); }
+  [[nodiscard]] int period() const noexcept override { return rate_.period(); }
+
+ private:
+  ExecutionRate rate_;
+};
+
+// Everything the scheduler keeps for one agent.
+struct Lane {
+  Lane(AgentInstance& instance, boost::asio::thread_pool& pool)
+      : agent(instance),
+        strand(boost::asio::make_strand(pool)),
+        rule(instance.min_period(), instance.max_period()) {
+    work.period = rule.period();
+  }
+
+  AgentInstance& agent;
+  Strand strand;          // serialises every call into the agent
+  AdaptiveRule rule;      // [agent strand]
+  AgentFrameReport work;  // [agent strand while busy, host-main otherwise]
+
+  // Realtime only: what the agent works on, owned so it outlives the frame.
+  FrameCopy frame;                                   // [as work]
+  std::vector<Message> held;                         // [as work] messages handed over
+  std::vector<const Message*> held_order;            // [as work] views of `held`
+  std::vector<Message> waiting;                      // [host-main] arrived since the last hand-over
+  bool busy = false;                                 // [State::mutex] a frame is in its hands
+  std::chrono::steady_clock::time_point busy_since;  // [State::mutex] when it got it
+  uint64_t busy_frame = 0;                           // [State::mutex] the frame it got
+  bool fresh = false;  // [State::mutex] `work` is finished, not yet reported
+  int in_flight = 0;   // [State::mutex] frames handed over, not finished
+};
+
+// One agent's part of one frame, on its strand.
+void run_step(Lane& lane, const monocle_frame& frame,
+              std::span<const Message* const> messages) noexcept {
+  run_agent_step(lane.agent, frame, messages, lane.rule, lane.work);
+}
+
+void hold_messages_for(Lane& lane, std::span<const Message* const> ordered) {
+  for (const Message* message : ordered) {
+    if (lane.waiting.size() >= kMaxHeldMessages) break;
+    if (is_for(lane.agent, *message)) lane.waiting.push_back(*message);
+  }
+}
+
+}  // namespace
+
+struct AdaptiveScheduler::State {
+  State(const std::vector<std::unique_ptr<AgentInstance>>& agents, int threads,
+        const SchedulerOptions& scheduler_options)
+      : options(scheduler_options),
+        pool(static_cast<size_t>(
+            std::clamp(threads, 1, std::max(1, static_cast<int>(agents.size()))))) {
+    for (const auto& agent : agents) lanes.push_back(std::make_unique<Lane>(*agent, pool));
+    dispatched.resize(lanes.size(), false);
+  }
+
+  void run_replay_frame(const monocle_frame& frame, std::vector<AgentFrameReport>& reports);
+  void run_realtime_frame(const monocle_frame& frame, std::vector<AgentFrameReport>& reports);
+  void finish(Lane& lane) noexcept;
+
+  SchedulerOptions options;
+  boost::asio::thread_pool pool;
+  std::vector<std::unique_ptr<Lane>> lanes;  // after `pool`: strands go before it
+  std::vector<const Message*> ordered;       // [host-main] this frame's messages, in delivery order
+  std::vector<bool> dispatched;              // [host-main] realtime: handed this frame
+  mutable std::mutex mutex;
+  std::condition_variable finished;
+  AdaptiveSchedulerStats stats;  // [mutex]
+};
+
+void AdaptiveScheduler::State::run_replay_frame(const monocle_frame& frame,
+                                                std::vector<AgentFrameReport>& reports) {
+  const std::span<const Message* const> messages(ordered);
+  std::latch done(static_cast<std::ptrdiff_t>(lanes.size()));
+  for (const auto& lane : lanes) {
+    Lane& target = *lane;
+    try {
+      boost::asio::post(target.strand, [&target, &frame, messages, &done]() noexcept {
+        run_step(target, frame, messages);
+        done.count_down();
+      });
+    } catch (...) {
+      // Could not queue (out of memory): nothing else runs this agent while
+      // the host waits, so run its part here instead.
+      run_step(target, frame, messages);
+      done.count_down();
+    }
+  }
+  // Replays wait for every agent: the same input gives the same decisions.
+  done.wait();
+  for (size_t i = 0; i < lanes.size(); ++i) reports[i] = lanes[i]->work;
+  const std::lock_guard lock(mutex);
+  ++stats.frames;
+  stats.max_pending_per_agent = std::max(stats.max_pending_per_agent, lanes.empty() ? 0 : 1);
+}
+
+void AdaptiveScheduler::State::finish(Lane& lane) noexcept {
+  {
+    const std::lock_guard lock(mutex);
+    lane.busy = false;
+    lane.fresh = true;
+    --lane.in_flight;
+  }
+  finished.notify_all();
+}
+
+void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
+                                                  std::vector<AgentFrameReport>& reports) {
+  const auto deadline = std::chrono::steady_clock::now() + options.frame_budget;
+  for (const auto& lane : lanes) hold_messages_for(*lane, ordered);
+
+  // Latest frame wins: an agent still busy with an older frame (or holding
+  // a finished one not yet reported) skips this one; nothing ever queues.
+  std::unique_lock lock(mutex);
+  ++stats.frames;
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    Lane& lane = *lanes[i];
+    dispatched[i] = false;
+    if (lane.busy) {
+      ++stats.busy_skips;
+      const auto busy_for = std::chrono::steady_clock::now() - lane.busy_since;
+      if (options.watchdog.count() > 0 && busy_for > options.watchdog) {
+        // The call cannot be interrupted in-process; what the watchdog can do
+        // is stop scheduling the agent so the others carry on.
+        (void)lane.agent.quarantine(
+            "watchdog: still in one call after " +
+                std::to_string(
+                    std::chrono::duration_cast<std::chrono::milliseconds>(busy_for).count()) +
+                " ms (limit " + std::to_string(options.watchdog.count()) + " ms), handed frame " +
+                std::to_string(lane.busy_frame),
+            frame.sequence);
+      }
+      carry_forward(lane.agent, reports[i]);
+      continue;
+    }
+    if (lane.fresh) {  // finished after the last frame's deadline: late, but news
+      reports[i] = lane.work;
+      lane.fresh = false;
+      ++stats.busy_skips;
+      continue;
+    }
+    if (lane.agent.quarantined()) {
+      carry_forward(lane.agent, reports[i]);
+      continue;
+    }
+    lane.busy = true;
+    lane.busy_since = std::chrono::steady_clock::now();
+    lane.busy_frame = frame.sequence;
+    ++lane.in_flight;
+    stats.max_pending_per_agent = std::max(stats.max_pending_per_agent, lane.in_flight);
+    dispatched[i] = true;
+  }
+  lock.unlock();
+
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    if (!dispatched[i]) continue;
+    Lane& lane = *lanes[i];
+    // The lane is busy and not yet posted: the host owns its buffers.
+    lane.frame.assign(frame);
+    lane.held.swap(lane.waiting);
+    lane.waiting.clear();
+    lane.held_order.clear();
+    for (const Message& message : lane.held) lane.held_order.push_back(&message);
+    try {
+      boost::asio::post(lane.strand, [this, &lane]() noexcept {
+        run_step(lane, lane.frame.frame(), lane.held_order);
+        finish(lane);
+      });
+    } catch (...) {
+      run_step(lane, lane.frame.frame(), lane.held_order);
+      finish(lane);
+    }
+  }
+
+  lock.lock();
+  finished.wait_until(lock, deadline, [&] {
+    for (size_t i = 0; i < lanes.size(); ++i) {
+      if (dispatched[i] && lanes[i]->busy) return false;
+    }
+    return true;
+  });
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    if (!dispatched[i]) continue;
+    Lane& lane = *lanes[i];
+    if (lane.fresh) {
+      reports[i] = lane.work;
+      lane.fresh = false;
+    } else {
+      carry_forward(lane.agent, reports[i]);  // still working: reported when it finishes
+    }
+  }
+}
+
+AdaptiveScheduler::AdaptiveScheduler(const std::vector<std::unique_ptr<AgentInstance>>& agents,
+                                     int threads, const SchedulerOptions& options)
+    : state_(std::make_unique<State>(agents, threads, options)) {}
+
+AdaptiveScheduler::~AdaptiveScheduler() {
+  // Handlers in flight use the lanes and the agents: let them finish first.
+  state_->pool.join();
+}
+
+void AdaptiveScheduler::run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
+                                  std::vector<AgentFrameReport>& reports) {
+  State& state = *state_;
+  reports.resize(state.lanes.size());
+  order_for_delivery(messages, state.ordered);
+  if (state.options.realtime) {
+    state.run_realtime_frame(frame, reports);
+  } else {
+    state.run_replay_frame(frame, reports);
+  }
+}
+
+const char* AdaptiveScheduler::name() const noexcept {
+  return "adaptive";
+}
+
+AdaptiveSchedulerStats AdaptiveScheduler::stats() const {
+  const std::lock_guard lock(state_->mutex);
+  return state_->stats;
+}
+
+}  // namespace monocle

@@ -1,0 +1,24 @@
+// Ground truth of one clip: labels.csv (frame,obstacle,distance_m,ttc_s).
+#ifndef MONOCLE_EVAL_LABELS_HPP
+#define MONOCLE_EVAL_LABELS_HPP
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace monocle {
+
+struct FrameLabel {
+  std::optional<bool> obstacle;      // empty = the clip defines no answer for this frame
+  std::optional<double> distance_m;  // nearest obstacle in the central region
+  std::optional<double> ttc_s;       // +inf = not approaching; empty = unknown
+};
+
+// Labels indexed by frame number (rows may come in any order; missing frames
+// stay unlabelled). Throws InputError naming file:line for a bad header, a
+// malformed number, a negative or repeated frame.
+std::vector<FrameLabel> read_labels(const std::filesystem::path& file);
+
+}  // namespace monocle
+
+#endif

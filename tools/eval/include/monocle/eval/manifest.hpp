@@ -1,0 +1,36 @@
+// The list of clips an evaluation runs on (eval/*.yaml).
+#ifndef MONOCLE_EVAL_MANIFEST_HPP
+#define MONOCLE_EVAL_MANIFEST_HPP
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace monocle {
+
+struct EvalClip {
+  std::string name;
+  std::filesystem::path source;  // video file or folder of frames
+  std::optional<double> fps;
+  std::optional<std::filesystem::path> labels;
+  std::optional<std::filesystem::path> imu;
+  std::optional<float> pitch_deg;
+  int line = 0;  // where the clip starts in the manifest
+};
+
+struct EvalManifest {
+  std::filesystem::path file;
+  std::vector<EvalClip> clips;
+};
+
+// Reads `file`. Relative paths resolve against the manifest's folder. Throws
+// InputError listing every problem with file:line:column (unknown keys,
+// missing name/source, duplicate names, bad fps or pitch, imu and pitch both).
+// Paths are not checked for existence here: a missing source is a skipped
+// clip, not a broken manifest.
+EvalManifest read_manifest(const std::filesystem::path& file);
+
+}  // namespace monocle
+
+#endif

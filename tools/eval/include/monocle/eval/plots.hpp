@@ -1,0 +1,35 @@
+// Pictures of a run, drawn with OpenCV: each agent's confidence over time
+// (the paper's figures 8-13) and a contact sheet of decided frames.
+#ifndef MONOCLE_EVAL_PLOTS_HPP
+#define MONOCLE_EVAL_PLOTS_HPP
+
+#include "monocle/eval/labels.hpp"
+#include "monocle/eval/trace.hpp"
+#include "monocle/hardware/frame_source.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace monocle {
+
+// White canvas: one line per agent (confidence 0..1 against frame), the
+// ground-truth obstacle frames shaded, and strips below for the chosen
+// agent, the system's obstacle answer and the truth.
+cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTrace>& trace,
+                             const std::vector<FrameLabel>& labels,
+                             const std::vector<std::string>& agent_ids);
+
+// About `count` frames spread over the clip, each with the decision written
+// on it (agent, obstacle yes/no, confidence, truth) and the chosen agent's
+// region. Reads the source again; throws InputError if it cannot be opened.
+cv::Mat draw_contact_sheet(const SourceOptions& source, const std::vector<FrameTrace>& trace,
+                           const std::vector<FrameLabel>& labels, int count = 12);
+
+// The colour an agent gets in every picture, by its position in the ontology.
+cv::Scalar agent_colour(size_t index);
+
+}  // namespace monocle
+
+#endif

@@ -1,0 +1,39 @@
+// `monocle eval`: runs the system, each agent alone and the all-threads
+// baseline on every clip of a manifest, scores them against the labels and
+// writes the report, the decisions and the pictures into one folder.
+#ifndef MONOCLE_EVAL_RUNNER_HPP
+#define MONOCLE_EVAL_RUNNER_HPP
+
+#include "monocle/eval/results.hpp"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace monocle {
+
+struct EvalOptions {
+  std::filesystem::path manifest;
+  std::filesystem::path out_dir;
+  std::filesystem::path config;
+  std::optional<std::filesystem::path> plugin_path;
+  // adaptive, all-threads, single (= only:<id> for every agent), only:<id>.
+  std::vector<std::string> modes{"adaptive", "single", "all-threads"};
+  bool pictures = true;
+};
+
+// Expands the --modes words against the ontology's agents. Throws InputError
+// for an unknown word or agent.
+std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
+                                   const std::vector<std::string>& agent_ids);
+
+// Runs everything; report.json and report.md are rewritten after each clip so
+// an interrupted evaluation leaves valid files. Throws InputError for a bad
+// manifest, labels file, ontology or plugins.
+EvalReport run_evaluation(const EvalOptions& options);
+
+}  // namespace monocle
+
+#endif
