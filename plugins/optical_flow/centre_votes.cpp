@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 CentreVotes CentreVoter::vote(const std::vector<cv::Point2f>& from,
                               const std::vector<cv::Point2f>& to, const cv::Point2f& centre,
@@ -34,4 +34,4 @@ CentreVotes CentreVoter::vote(const std::vector<cv::Point2f>& from,
   return votes;
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 struct CentreVotes {
   int counted = 0;            // vectors far enough from the centre to vote
@@ -34,6 +34,6 @@ class CentreVoter {
   std::vector<double> ttcs_;
 };
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

@@ -4,7 +4,7 @@
 
 #include <array>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 namespace {
 
 using sdk::choice_param;
@@ -84,4 +84,4 @@ const monocle_agent_descriptor& optical_flow_descriptor() noexcept {
   return kDescriptor;
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

@@ -6,10 +6,10 @@
 
 #include <monocle/agent_abi.h>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 const monocle_agent_descriptor& optical_flow_descriptor() noexcept;
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

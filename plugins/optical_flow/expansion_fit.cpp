@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 namespace {
 
 constexpr int kRansacIterations = 2000;
@@ -57,4 +57,4 @@ double ttc_from_scale(double scale, double dt_s, double max_ttc_s) {
   return ttc;
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 struct ExpansionFit {
   bool valid = false;  // enough inliers for a trustworthy fit
@@ -44,6 +44,6 @@ class ExpansionFitter {
 // times beyond `max_ttc_s`, which tracking noise cannot tell from no motion.
 double ttc_from_scale(double scale, double dt_s, double max_ttc_s);
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <utility>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 namespace {
 
 constexpr int kFastThresholdMin = 5;
@@ -144,4 +144,4 @@ void FeatureTracker::adapt_fast_threshold(std::size_t raw_detections, std::size_
   }
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 class FeatureTracker {
  public:
@@ -68,6 +68,6 @@ class FeatureTracker {
   std::vector<std::uint8_t> occupied_cells_;
 };
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 namespace {
 
 double unit_clamp(double value) {
@@ -41,4 +41,4 @@ double result_confidence(double texture_q, double tracking_q, const ConfidenceSe
          (settings.ceiling - settings.floor) * unit_clamp(texture_q) * unit_clamp(tracking_q);
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

@@ -21,7 +21,7 @@
 
 #include <monocle/agent_abi.h>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 double texture_quality(double textured_share, const ConfidenceSettings& settings);
 // 1 for a level (or unknown) camera, falling to 0 as it pitches down to the
@@ -31,6 +31,6 @@ double tracking_quality(int attempted, int inliers, const ConfidenceSettings& se
 double scene_confidence(double texture_q, const ConfidenceSettings& settings);
 double result_confidence(double texture_q, double tracking_q, const ConfidenceSettings& settings);
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

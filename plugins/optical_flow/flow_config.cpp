@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 FlowConfig read_flow_config(const sdk::Params& params) {
   FlowConfig config;
@@ -52,4 +52,4 @@ FlowConfig read_flow_config(const sdk::Params& params) {
   return config;
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

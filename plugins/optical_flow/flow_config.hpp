@@ -5,7 +5,7 @@
 
 #include <monocle/sdk/agent_plugin.hpp>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 enum class TtcMethod { kRobustFit, kPerVectorCentre };
 
@@ -53,6 +53,6 @@ struct FlowConfig {
 // express (e.g. a floor above the ceiling).
 FlowConfig read_flow_config(const sdk::Params& params);
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

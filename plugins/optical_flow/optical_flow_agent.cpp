@@ -10,7 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 namespace {
 
 constexpr double kNoTtc = std::numeric_limits<double>::quiet_NaN();
@@ -141,4 +141,4 @@ void OpticalFlowAgent::report_region(const ExpansionFit& fit, const cv::Size& im
   if (clipped.area() > 0) result.set_region(clipped.x, clipped.y, clipped.width, clipped.height);
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

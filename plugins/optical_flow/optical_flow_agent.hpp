@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <optional>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 class OpticalFlowAgent final : public sdk::Agent {
  public:
@@ -52,6 +52,6 @@ class OpticalFlowAgent final : public sdk::Agent {
   double measured_share_ = 0.0;
 };
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

@@ -4,5 +4,5 @@
 
 #include <monocle/sdk/agent_plugin.hpp>
 
-MONOCLE_AGENT_PLUGIN(monocle::optical_flow::OpticalFlowAgent,
-                     monocle::optical_flow::optical_flow_descriptor())
+MONOCLE_AGENT_PLUGIN(monocle::agents::optical_flow::OpticalFlowAgent,
+                     monocle::agents::optical_flow::optical_flow_descriptor())

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 double TextureMeter::textured_share(const cv::Mat& gray) {
   if (gray.empty()) return 0.0;
@@ -25,4 +25,4 @@ double TextureMeter::textured_share(const cv::Mat& gray) {
   return static_cast<double>(cv::countNonZero(textured_)) / static_cast<double>(textured_.total());
 }
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow

@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 class TextureMeter {
  public:
@@ -31,6 +31,6 @@ class TextureMeter {
   cv::Mat textured_;
 };
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

@@ -27,7 +27,7 @@ class FlowParams {
  public:
   explicit FlowParams(const std::map<std::string, double>& numbers = {},
                       const std::map<std::string, std::string>& texts = {})
-      : values_(optical_flow::optical_flow_descriptor()) {
+      : values_(agents::optical_flow::optical_flow_descriptor()) {
     for (const auto& [key, number] : numbers) values_.set(key, number);
     for (const auto& [key, text] : texts) values_.set_text(key, text);
   }
@@ -53,7 +53,7 @@ inline std::vector<FlowStep> run_flow(const std::vector<SceneFrame>& frames,
                                       const FlowParams& params = FlowParams{},
                                       std::size_t process_every = 1) {
   const sdk::Host host(nullptr);
-  optical_flow::OpticalFlowAgent agent(host, params.params());
+  agents::optical_flow::OpticalFlowAgent agent(host, params.params());
   std::vector<FlowStep> steps;
   steps.reserve(frames.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {

@@ -12,8 +12,10 @@
 namespace monocle::test {
 namespace {
 
+namespace flow = agents::optical_flow;
+
 TEST(OpticalFlowDescriptor, DeclaresEveryParameterWithHelpAndValidDefault) {
-  const monocle_agent_descriptor& descriptor = optical_flow::optical_flow_descriptor();
+  const monocle_agent_descriptor& descriptor = flow::optical_flow_descriptor();
   EXPECT_STREQ(descriptor.id, "optical_flow");
   ASSERT_GT(descriptor.param_count, 10U);
   std::set<std::string> keys;
@@ -42,7 +44,7 @@ TEST(OpticalFlowDescriptor, DeclaresEveryParameterWithHelpAndValidDefault) {
 }
 
 TEST(OpticalFlowDescriptor, TtcMethodOffersTheRobustFitByDefaultAndThePapersMethod) {
-  const monocle_agent_descriptor& descriptor = optical_flow::optical_flow_descriptor();
+  const monocle_agent_descriptor& descriptor = flow::optical_flow_descriptor();
   const monocle_param_decl* method = nullptr;
   for (uint32_t i = 0; i < descriptor.param_count; ++i) {
     if (std::string(descriptor.params[i].key) == "ttc_method") method = &descriptor.params[i];
@@ -60,15 +62,15 @@ TEST(OpticalFlowDescriptor, TtcMethodOffersTheRobustFitByDefaultAndThePapersMeth
 TEST(OpticalFlowDescriptor, RejectsInconsistentSettings) {
   const sdk::Host host(nullptr);
   const FlowParams inverted({{"confidence_floor", 0.9}, {"confidence_ceiling", 0.2}});
-  EXPECT_THROW(optical_flow::OpticalFlowAgent(host, inverted.params()), std::invalid_argument);
+  EXPECT_THROW(flow::OpticalFlowAgent(host, inverted.params()), std::invalid_argument);
   const FlowParams unknown({}, {{"ttc_method", "guess"}});
-  EXPECT_THROW(optical_flow::OpticalFlowAgent(host, unknown.params()), std::invalid_argument);
+  EXPECT_THROW(flow::OpticalFlowAgent(host, unknown.params()), std::invalid_argument);
 }
 
 TEST(OpticalFlowDescriptor, ProcessRejectsAFrameWithoutGrayPlane) {
   const sdk::Host host(nullptr);
   const FlowParams defaults;
-  optical_flow::OpticalFlowAgent agent(host, defaults.params());
+  flow::OpticalFlowAgent agent(host, defaults.params());
   monocle_frame frame{};
   frame.struct_size = sizeof(frame);
   monocle_result raw{};
@@ -89,7 +91,7 @@ TEST(OpticalFlowDescriptor, PluginExportsTheEntryPointWithThisDescriptor) {
   ASSERT_EQ(entry(1, 1, &api), MONOCLE_OK);
   ASSERT_NE(api, nullptr);
   EXPECT_STREQ(api->descriptor->id, "optical_flow");
-  EXPECT_EQ(api->descriptor->param_count, optical_flow::optical_flow_descriptor().param_count);
+  EXPECT_EQ(api->descriptor->param_count, flow::optical_flow_descriptor().param_count);
   // Plugins stay resident (never dlclose during a run); the test follows suit.
 }
 

@@ -10,7 +10,7 @@ float confidence_at_pitch(std::optional<float> pitch_deg) {
   const auto frames = monocle::test::pan_sequence({320, 240}, 4, 30.0, 2.0, 5);
   const monocle::sdk::Host host(nullptr);
   const monocle::test::FlowParams params;
-  monocle::optical_flow::OpticalFlowAgent agent(host, params.params());
+  monocle::agents::optical_flow::OpticalFlowAgent agent(host, params.params());
   const monocle::test::TestFrame frame(frames[0].image, 0, 0.0, pitch_deg);
   return agent.evaluate_confidence(frame.frame());
 }
