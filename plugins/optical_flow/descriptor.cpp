@@ -11,57 +11,59 @@ using sdk::choice_param;
 using sdk::double_param;
 using sdk::int_param;
 
-constexpr std::array<const char*, 3> kTtcMethods{"robust_fit", "per_vector_centre", nullptr};
+constexpr std::array<const char*, 3> kTtcMethods{ttc_methods::kRobustFit,
+                                                 ttc_methods::kPerVectorCentre, nullptr};
 
 constexpr std::array kParams{
-    choice_param("ttc_method", "robust_fit", kTtcMethods.data(),
+    choice_param(keys::kTtcMethod, ttc_methods::kRobustFit, kTtcMethods.data(),
                  "robust_fit: RANSAC similarity fit of the whole flow field (finds the focus of "
                  "expansion, ignores pans and rotations); per_vector_centre: the paper's TTC per "
                  "vector with the image centre as focus of expansion"),
-    double_param("ttc_threshold_s", 2.0, 0.05, 120.0, "s",
+    double_param(keys::kTtcThreshold, 2.0, 0.05, 120.0, "s",
                  "an obstacle is declared when the time to contact falls below this"),
-    double_param("obstacle_vector_share", 0.3, 0.01, 1.0, "share",
+    double_param(keys::kObstacleVectorShare, 0.3, 0.01, 1.0, "share",
                  "per_vector_centre only: share of tracked vectors whose TTC must be below "
                  "the threshold to declare an obstacle"),
-    double_param("min_centre_radius_px", 10.0, 0.0, 1000.0, "px",
+    double_param(keys::kMinCentreRadius, 10.0, 0.0, 1000.0, "px",
                  "per_vector_centre only: vectors this close to the image centre carry no "
                  "usable radial expansion and are ignored"),
-    int_param("max_corners", 150, 16, 2000, "points", "cap on the number of tracked FAST corners"),
-    double_param("redetect_below", 0.6, 0.0, 1.0, "share of max_corners",
+    int_param(keys::kMaxCorners, 150, 16, 2000, "points",
+              "cap on the number of tracked FAST corners"),
+    double_param(keys::kRedetectBelow, 0.6, 0.0, 1.0, "share of max_corners",
                  "FAST runs again to top up the points when fewer than this share survive"),
-    int_param("fast_threshold", 20, 5, 120, "gray levels",
+    int_param(keys::kFastThreshold, 20, 5, 120, "gray levels",
               "initial FAST threshold; adapted between detections to yield enough corners"),
-    int_param("lk_window_px", 21, 5, 61, "px", "Lucas-Kanade search window side"),
-    int_param("lk_levels", 3, 0, 6, "levels", "pyramid levels above the full image"),
-    double_param("fb_max_error_px", 1.0, 0.0, 20.0, "px",
+    int_param(keys::kLkWindow, 21, 5, 61, "px", "Lucas-Kanade search window side"),
+    int_param(keys::kLkLevels, 3, 0, 6, "levels", "pyramid levels above the full image"),
+    double_param(keys::kFbMaxError, 1.0, 0.0, 20.0, "px",
                  "forward-backward tracking check: a point whose back-tracked position misses "
                  "its start by more than this is dropped (0 disables the check)"),
-    double_param("ransac_threshold_px", 2.0, 0.05, 20.0, "px",
+    double_param(keys::kRansacThreshold, 2.0, 0.05, 20.0, "px",
                  "robust fit: largest reprojection error of an inlier"),
-    int_param("min_inliers", 12, 4, 1000, "points",
+    int_param(keys::kMinInliers, 12, 4, 1000, "points",
               "fewer fit inliers than this means no estimate for the frame"),
-    int_param("full_support_points", 60, 4, 2000, "points",
+    int_param(keys::kFullSupportPoints, 60, 4, 2000, "points",
               "inlier count at which point support no longer limits confidence"),
-    double_param("max_ttc_s", 100.0, 1.0, 100000.0, "s",
+    double_param(keys::kMaxTtc, 100.0, 1.0, 100000.0, "s",
                  "longer times to contact are reported as infinite (not approaching): the "
                  "expansion is then below what tracking noise can resolve"),
-    double_param("max_gap_s", 1.0, 0.01, 60.0, "s",
+    double_param(keys::kMaxGap, 1.0, 0.01, 60.0, "s",
                  "a processed frame further than this from the previous one restarts tracking "
                  "instead of matching across the gap"),
-    int_param("analysis_width_px", 160, 32, 1920, "px",
+    int_param(keys::kAnalysisWidth, 160, 32, 1920, "px",
               "evaluate_confidence measures texture on the gray image downscaled to this width"),
-    double_param("gradient_threshold", 4.0, 0.5, 255.0, "gray levels/px",
+    double_param(keys::kGradientThreshold, 4.0, 0.5, 255.0, "gray levels/px",
                  "a downscaled pixel counts as textured when |dI/dx|+|dI/dy| exceeds this"),
-    double_param("texture_share_full", 0.15, 0.005, 1.0, "share",
+    double_param(keys::kTextureShareFull, 0.15, 0.005, 1.0, "share",
                  "share of textured pixels at which texture no longer limits confidence"),
-    double_param("confidence_floor", 0.1, 0.0, 1.0, "probability",
+    double_param(keys::kConfidenceFloor, 0.1, 0.0, 1.0, "probability",
                  "confidence reported when the scene gives flow nothing to work with"),
-    double_param("confidence_ceiling", 0.95, 0.0, 1.0, "probability",
+    double_param(keys::kConfidenceCeiling, 0.95, 0.0, 1.0, "probability",
                  "confidence reported with ideal texture and tracking"),
-    double_param("floor_pitch_start_deg", 20.0, 0.0, 90.0, "deg",
+    double_param(keys::kFloorPitchStart, 20.0, 0.0, 90.0, "deg",
                  "downward camera pitch (when known) from which confidence starts to fall: "
                  "looking at the floor, flow sees the floor pass by, not an obstacle ahead"),
-    double_param("floor_pitch_full_deg", 45.0, 0.0, 90.0, "deg",
+    double_param(keys::kFloorPitchFull, 45.0, 0.0, 90.0, "deg",
                  "downward camera pitch at which confidence reaches confidence_floor"),
 };
 
