@@ -1,6 +1,7 @@
 add_library(monocle_agent_appearance_variation_impl STATIC
   appearance_variation_agent.cpp
   descriptor.cpp
+  settings.cpp
   low_variation_region.cpp)
 target_include_directories(monocle_agent_appearance_variation_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(monocle_agent_appearance_variation_impl PRIVATE ${MONOCLE_WARNINGS})

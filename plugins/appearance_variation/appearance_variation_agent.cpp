@@ -1,12 +1,9 @@
 #include "appearance_variation_agent.hpp"
 
-#include "descriptor.hpp"
-
 #include <monocle/plugins/common/orientation.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace monocle::agents::appearance_variation {
@@ -27,15 +24,6 @@ constexpr double kFloorViewConfidence = 0.1;
 constexpr double kShareSoftness = 0.08;
 
 }  // namespace
-
-Settings Settings::from(const sdk::Params& params) {
-  return Settings{params.number(keys::kThreshold),       params.integer(keys::kBins),
-                  params.number(keys::kCentralFraction), params.integer(keys::kWorkingWidth),
-                  params.number(keys::kBlurSigma),       params.number(keys::kPlainShare),
-                  params.integer(keys::kGridColumns),    params.integer(keys::kGridRows),
-                  params.number(keys::kSurfaceStep),     params.number(keys::kSoftness),
-                  params.number(keys::kFloorPitchStart), params.number(keys::kFloorPitchFull)};
-}
 
 double plain_surface_support(const Settings& settings, double central_bits, double central_share) {
   using plugins::common::logistic;
@@ -60,13 +48,10 @@ float appearance_confidence(const Settings& settings, double support,
 
 AppearanceVariationAgent::AppearanceVariationAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
-      settings_(Settings::from(params)),
+      settings_(read_settings(params)),
       working_(settings_.working_width, settings_.blur_sigma),
       entropy_(settings_.bins),
       region_finder_(settings_.grid_columns, settings_.grid_rows, settings_.surface_step_gray) {
-  if (settings_.floor_pitch_full_deg < settings_.floor_pitch_start_deg) {
-    throw std::invalid_argument("floor_pitch_full_deg must not be below floor_pitch_start_deg");
-  }
   host_.debug("appearance_variation: threshold " + std::to_string(settings_.threshold_bits) +
               " bits, " + std::to_string(settings_.bins) + " bins, central fraction " +
               std::to_string(settings_.central_fraction));

@@ -6,6 +6,7 @@
 #define MONOCLE_APPEARANCE_VARIATION_AGENT_HPP
 
 #include "low_variation_region.hpp"
+#include "settings.hpp"
 
 #include <monocle/plugins/common/entropy.hpp>
 #include <monocle/plugins/common/working_image.hpp>
@@ -15,24 +16,6 @@
 #include <optional>
 
 namespace monocle::agents::appearance_variation {
-
-// The agent's settings, read once from the declared parameters.
-struct Settings {
-  double threshold_bits;
-  int bins;
-  double central_fraction;
-  int working_width;
-  double blur_sigma;
-  double plain_share;
-  int grid_columns;
-  int grid_rows;
-  double surface_step_gray;
-  double softness_bits;
-  double floor_pitch_start_deg;
-  double floor_pitch_full_deg;
-
-  static Settings from(const sdk::Params& params);
-};
 
 // What one frame looks like to the agent.
 struct Analysis {

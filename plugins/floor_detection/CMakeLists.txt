@@ -1,5 +1,6 @@
 add_library(monocle_agent_floor_detection_impl STATIC
   descriptor.cpp
+  settings.cpp
   cell_descriptors.cpp
   floor_exemplar_model.cpp
   floor_detection_agent.cpp)

@@ -1,7 +1,5 @@
 #include "floor_detection_agent.hpp"
 
-#include "descriptor.hpp"
-
 #include <monocle/plugins/common/orientation.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -20,25 +18,6 @@ namespace {
 constexpr double kMostSure = 0.95;
 
 }  // namespace
-
-Settings Settings::from(const sdk::Params& params) {
-  return Settings{
-      params.number(keys::kActivePitch),
-      params.integer(keys::kWorkingWidth),
-      params.number(keys::kReferenceWidth),
-      params.number(keys::kReferenceHeight),
-      DescriptorSettings{params.integer(keys::kCellSize), params.integer(keys::kGrayBins),
-                         params.integer(keys::kGradientBins), params.number(keys::kFlatGradient),
-                         params.number(keys::kShadingScale), params.flag(keys::kPooling)},
-      ExemplarModelSettings{params.integer(keys::kExemplarMemory),
-                            params.number(keys::kMinNoveltySpread),
-                            params.number(keys::kNoveltyThreshold)},
-      params.number(keys::kNoveltyThreshold),
-      params.number(keys::kMinObstacleShare),
-      params.number(keys::kCameraHeight),
-      params.number(keys::kVerticalFov),
-      params.number(keys::kDangerDistance)};
-}
 
 double floor_view_confidence(const Settings& settings, std::optional<double> downward_pitch_deg) {
   if (!downward_pitch_deg.has_value()) return 0.0;
@@ -71,7 +50,7 @@ double floor_distance_m(double row, double image_height, double downward_pitch_d
 
 FloorDetectionAgent::FloorDetectionAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
-      settings_(Settings::from(params)),
+      settings_(read_settings(params)),
       working_(settings_.working_width, 0.0),
       descriptors_(settings_.descriptors),
       model_(settings_.exemplars) {}

@@ -8,6 +8,7 @@
 
 #include "cell_descriptors.hpp"
 #include "floor_exemplar_model.hpp"
+#include "settings.hpp"
 
 #include <monocle/plugins/common/working_image.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
@@ -16,22 +17,6 @@
 #include <vector>
 
 namespace monocle::agents::floor_detection {
-
-struct Settings {
-  double active_pitch_deg;
-  int working_width;
-  double reference_width_share;
-  double reference_height_share;
-  DescriptorSettings descriptors;
-  ExemplarModelSettings exemplars;
-  double novelty_threshold;
-  double min_obstacle_share;
-  double camera_height_m;
-  double vertical_fov_deg;
-  double danger_distance_m;  // 0 = no distance gate
-
-  static Settings from(const sdk::Params& params);
-};
 
 // Probability that the camera sees the floor the way the agent needs, from
 // the downward pitch alone; 0 when the orientation is unknown.

@@ -2,7 +2,7 @@
 # contact from the expansion of the flow field (docs/agents-optical-flow.md).
 add_library(monocle_agent_optical_flow_impl STATIC
   descriptor.cpp
-  flow_config.cpp
+  settings.cpp
   texture_meter.cpp
   feature_tracker.cpp
   expansion_fit.cpp

@@ -4,7 +4,7 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_FEATURE_TRACKER_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_FEATURE_TRACKER_HPP
 
-#include "flow_config.hpp"
+#include "settings.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/types.hpp>

@@ -17,7 +17,7 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_FLOW_CONFIDENCE_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_FLOW_CONFIDENCE_HPP
 
-#include "flow_config.hpp"
+#include "settings.hpp"
 
 #include <monocle/agent_abi.h>
 

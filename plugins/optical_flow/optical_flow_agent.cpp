@@ -25,11 +25,12 @@ cv::Mat checked_gray(const monocle_frame& frame) {
 
 OpticalFlowAgent::OpticalFlowAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
-      config_(read_flow_config(params)),
-      texture_meter_(config_.texture),
-      tracker_(config_.tracker),
-      fitter_(config_.ransac_threshold_px, config_.min_inliers),
-      centre_voter_(config_.ttc_threshold_s, config_.min_centre_radius_px, config_.max_ttc_s) {}
+      settings_(read_settings(params)),
+      texture_meter_(settings_.texture),
+      tracker_(settings_.tracker),
+      fitter_(settings_.ransac_threshold_px, settings_.min_inliers),
+      centre_voter_(settings_.ttc_threshold_s, settings_.min_centre_radius_px,
+                    settings_.max_ttc_s) {}
 
 double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv::Mat& gray) {
   if (measured_sequence_ != frame.sequence) {
@@ -41,19 +42,19 @@ double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv:
 
 float OpticalFlowAgent::evaluate_confidence(const monocle_frame& frame) {
   const double share = textured_share_of(frame, checked_gray(frame));
-  const double texture_q =
-      texture_quality(share, config_.confidence) * forward_view_quality(frame, config_.confidence);
-  return static_cast<float>(scene_confidence(texture_q, config_.confidence));
+  const double texture_q = texture_quality(share, settings_.confidence) *
+                           forward_view_quality(frame, settings_.confidence);
+  return static_cast<float>(scene_confidence(texture_q, settings_.confidence));
 }
 
 void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) {
   const cv::Mat gray = checked_gray(frame);
   const double share = textured_share_of(frame, gray);
-  const double texture_q =
-      texture_quality(share, config_.confidence) * forward_view_quality(frame, config_.confidence);
+  const double texture_q = texture_quality(share, settings_.confidence) *
+                           forward_view_quality(frame, settings_.confidence);
   const double dt_s = frame.timestamp_s - reference_time_s_;
 
-  const bool can_track = tracker_.has_reference() && dt_s > 0.0 && dt_s <= config_.max_gap_s;
+  const bool can_track = tracker_.has_reference() && dt_s > 0.0 && dt_s <= settings_.max_gap_s;
   if (!can_track) {
     if (tracker_.has_reference()) {
       host_.debug("optical_flow: restarting tracking after a gap of " + std::to_string(dt_s) +
@@ -64,7 +65,7 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
     tracker_.start(gray);
     reference_time_s_ = frame.timestamp_s;
     result.set_obstacle(false);
-    result.set_confidence(static_cast<float>(config_.confidence.floor));
+    result.set_confidence(static_cast<float>(settings_.confidence.floor));
     result.set_ttc(kNoTtc);
     result.add_value("gradient_score", share);
     result.add_value("tracked", 0.0);
@@ -75,7 +76,7 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
   reference_time_s_ = frame.timestamp_s;
   const ExpansionFit fit = fitter_.fit(tracker_.matched_from(), tracker_.matched_to());
   const int inliers = fit.valid ? fit.inliers : 0;
-  const double tracking_q = tracking_quality(tracker_.attempted(), inliers, config_.confidence);
+  const double tracking_q = tracking_quality(tracker_.attempted(), inliers, settings_.confidence);
 
   result.add_value("gradient_score", share);
   result.add_value("tracked", static_cast<double>(tracker_.matched_to().size()));
@@ -89,7 +90,7 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
   result.set_obstacle(estimate.known && estimate.obstacle);
   result.set_ttc(estimate.known ? estimate.ttc_s : kNoTtc);
   result.set_confidence(
-      static_cast<float>(result_confidence(texture_q, tracking_q, config_.confidence)));
+      static_cast<float>(result_confidence(texture_q, tracking_q, settings_.confidence)));
   result.add_value("fast_threshold", static_cast<double>(tracker_.fast_threshold()));
 }
 
@@ -98,7 +99,7 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::decide(const ExpansionFit& fit, dou
                                                     sdk::Result& result) {
   Estimate estimate;
   if (fit.valid) {
-    const double fit_ttc = ttc_from_scale(fit.scale, dt_s, config_.max_ttc_s);
+    const double fit_ttc = ttc_from_scale(fit.scale, dt_s, settings_.max_ttc_s);
     result.add_value("scale", fit.scale);
     result.add_value("divergence_per_s", (fit.scale - 1.0) / dt_s);
     result.add_value("rotation_deg", fit.rotation_rad * 180.0 / std::numbers::pi);
@@ -108,18 +109,18 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::decide(const ExpansionFit& fit, dou
       result.add_value("foe_y", fit.focus_of_expansion->y);
     }
     if (std::isfinite(fit_ttc)) report_region(fit, image_size, result);
-    if (config_.method == TtcMethod::kRobustFit) {
-      estimate = {true, fit_ttc < config_.ttc_threshold_s, fit_ttc};
+    if (settings_.method == TtcMethod::kRobustFit) {
+      estimate = {true, fit_ttc < settings_.ttc_threshold_s, fit_ttc};
     }
   }
-  if (config_.method == TtcMethod::kPerVectorCentre) {
+  if (settings_.method == TtcMethod::kPerVectorCentre) {
     const cv::Point2f centre(static_cast<float>(image_size.width) * 0.5F,
                              static_cast<float>(image_size.height) * 0.5F);
     const CentreVotes votes =
         centre_voter_.vote(tracker_.matched_from(), tracker_.matched_to(), centre, dt_s);
     result.add_value("vector_share_below", votes.share_below);
-    if (votes.counted >= config_.min_inliers) {
-      estimate = {true, votes.share_below >= config_.obstacle_vector_share, votes.median_ttc_s};
+    if (votes.counted >= settings_.min_inliers) {
+      estimate = {true, votes.share_below >= settings_.obstacle_vector_share, votes.median_ttc_s};
     }
   }
   return estimate;

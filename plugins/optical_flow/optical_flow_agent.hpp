@@ -6,7 +6,7 @@
 #include "centre_votes.hpp"
 #include "expansion_fit.hpp"
 #include "feature_tracker.hpp"
-#include "flow_config.hpp"
+#include "settings.hpp"
 #include "texture_meter.hpp"
 
 #include <monocle/sdk/agent_plugin.hpp>
@@ -42,7 +42,7 @@ class OpticalFlowAgent final : public sdk::Agent {
                             sdk::Result& result);
 
   sdk::Host host_;
-  FlowConfig config_;
+  Settings settings_;
   TextureMeter texture_meter_;
   FeatureTracker tracker_;
   ExpansionFitter fitter_;

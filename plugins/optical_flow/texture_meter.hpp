@@ -3,7 +3,7 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_TEXTURE_METER_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_TEXTURE_METER_HPP
 
-#include "flow_config.hpp"
+#include "settings.hpp"
 
 #include <opencv2/core.hpp>
 

@@ -102,7 +102,7 @@ TEST(AppearanceVariation, LevelCameraKeepsFullConfidence) {
 }
 
 TEST(AppearanceVariation, ConfidenceFallsAsCentralEntropyRises) {
-  const auto settings = monocle::agents::appearance_variation::Settings::from(
+  const auto settings = monocle::agents::appearance_variation::read_settings(
       DefaultParams(appearance_variation_descriptor()).params());
   namespace av = monocle::agents::appearance_variation;
   float previous = 1.0F;

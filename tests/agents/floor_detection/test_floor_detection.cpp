@@ -93,7 +93,7 @@ TEST(FloorDetection, LevelOrUnknownPitchIsNotConfident) {
 }
 
 TEST(FloorDetection, ConfidenceRisesWithDownwardPitch) {
-  const auto settings = monocle::agents::floor_detection::Settings::from(
+  const auto settings = monocle::agents::floor_detection::read_settings(
       DefaultParams(floor_detection_descriptor()).params());
   double previous = -1.0;
   for (double down = 20.0; down <= 90.0; down += 5.0) {
