@@ -1,11 +1,5 @@
-add_library(monocle_agent_appearance_variation_impl STATIC
-  appearance_variation_agent.cpp
-  descriptor.cpp
-  settings.cpp
-  low_variation_region.cpp)
-target_include_directories(monocle_agent_appearance_variation_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(monocle_agent_appearance_variation_impl PRIVATE ${MONOCLE_WARNINGS})
-target_link_libraries(monocle_agent_appearance_variation_impl
-  PUBLIC monocle::sdk monocle_plugin_common opencv_core opencv_imgproc)
-monocle_add_agent(monocle_agent_appearance_variation SOURCES plugin.cpp
-  LIBRARIES monocle_agent_appearance_variation_impl)
+# appearance_variation agent: low gray-level entropy ahead means a close,
+# feature-poor obstacle (docs/agents-appearance-variation.md).
+monocle_add_builtin_agent(appearance_variation
+  SOURCES appearance_variation_agent.cpp descriptor.cpp settings.cpp low_variation_region.cpp
+  OPENCV core imgproc)
