@@ -4,11 +4,11 @@
 
 #include <array>
 
+namespace monocle::agents::appearance_variation {
 namespace {
 
-namespace keys = monocle::agents::appearance_variation::keys;
-using monocle::sdk::double_param;
-using monocle::sdk::int_param;
+using sdk::double_param;
+using sdk::int_param;
 
 constexpr std::array kParams{
     double_param(keys::kThreshold, 3.0, 0.5, 8.0, "bits",
@@ -54,6 +54,8 @@ constexpr monocle_agent_descriptor kDescriptor{
 
 }  // namespace
 
-const monocle_agent_descriptor& appearance_variation_descriptor() {
+const monocle_agent_descriptor& appearance_variation_descriptor() noexcept {
   return kDescriptor;
 }
+
+}  // namespace monocle::agents::appearance_variation

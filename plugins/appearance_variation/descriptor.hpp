@@ -20,6 +20,10 @@ inline constexpr const char* kFloorPitchStart = "floor_pitch_start_deg";
 inline constexpr const char* kFloorPitchFull = "floor_pitch_full_deg";
 }  // namespace monocle::agents::appearance_variation::keys
 
-const monocle_agent_descriptor& appearance_variation_descriptor();
+namespace monocle::agents::appearance_variation {
+
+const monocle_agent_descriptor& appearance_variation_descriptor() noexcept;
+
+}  // namespace monocle::agents::appearance_variation
 
 #endif

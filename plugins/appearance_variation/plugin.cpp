@@ -3,4 +3,4 @@
 #include "descriptor.hpp"
 
 MONOCLE_AGENT_PLUGIN(monocle::agents::appearance_variation::AppearanceVariationAgent,
-                     appearance_variation_descriptor())
+                     monocle::agents::appearance_variation::appearance_variation_descriptor())

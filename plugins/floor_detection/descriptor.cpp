@@ -4,11 +4,12 @@
 
 #include <array>
 
+namespace monocle::agents::floor_detection {
 namespace {
 
-namespace keys = monocle::agents::floor_detection::keys;
-using monocle::sdk::double_param;
-using monocle::sdk::int_param;
+using sdk::bool_param;
+using sdk::double_param;
+using sdk::int_param;
 
 constexpr std::array kParams{
     double_param(keys::kActivePitch, 15.0, 0.0, 80.0, "deg",
@@ -35,7 +36,7 @@ constexpr std::array kParams{
         keys::kShadingScale, 0.2, 0.0, 1.0, nullptr,
         "Sigma of the Gaussian that estimates shading (light falloff), share of the width; "
         "gray levels are divided by it before binning. 0 = off."),
-    monocle::sdk::bool_param(
+    bool_param(
         keys::kPooling, true,
         "Average each cell's histograms with its 3x3 neighbours, so patterns coarser than a cell "
         "(tile grout) describe every cell alike."),
@@ -77,6 +78,8 @@ constexpr monocle_agent_descriptor kDescriptor{
 
 }  // namespace
 
-const monocle_agent_descriptor& floor_detection_descriptor() {
+const monocle_agent_descriptor& floor_detection_descriptor() noexcept {
   return kDescriptor;
 }
+
+}  // namespace monocle::agents::floor_detection

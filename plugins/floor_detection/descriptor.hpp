@@ -24,6 +24,10 @@ inline constexpr const char* kVerticalFov = "vertical_fov_deg";
 inline constexpr const char* kDangerDistance = "danger_distance_m";
 }  // namespace monocle::agents::floor_detection::keys
 
-const monocle_agent_descriptor& floor_detection_descriptor();
+namespace monocle::agents::floor_detection {
+
+const monocle_agent_descriptor& floor_detection_descriptor() noexcept;
+
+}  // namespace monocle::agents::floor_detection
 
 #endif

@@ -3,4 +3,4 @@
 #include "floor_detection_agent.hpp"
 
 MONOCLE_AGENT_PLUGIN(monocle::agents::floor_detection::FloorDetectionAgent,
-                     floor_detection_descriptor())
+                     monocle::agents::floor_detection::floor_detection_descriptor())

@@ -15,6 +15,7 @@
 
 namespace {
 
+using monocle::agents::appearance_variation::appearance_variation_descriptor;
 using monocle::agents::appearance_variation::AppearanceVariationAgent;
 using monocle::test::DefaultParams;
 using monocle::test::TestFrame;

@@ -21,6 +21,7 @@
 
 namespace {
 
+using monocle::agents::appearance_variation::appearance_variation_descriptor;
 using monocle::agents::appearance_variation::AppearanceVariationAgent;
 
 struct FrameFigures {

@@ -17,6 +17,7 @@
 
 namespace {
 
+using monocle::agents::floor_detection::floor_detection_descriptor;
 using monocle::agents::floor_detection::FloorDetectionAgent;
 using monocle::test::DefaultParams;
 using monocle::test::FloorStyle;

@@ -18,6 +18,7 @@
 
 namespace {
 
+using monocle::agents::floor_detection::floor_detection_descriptor;
 using monocle::agents::floor_detection::FloorDetectionAgent;
 
 // The cube's box drawn by hand on a few frames (looked at, not computed).
