@@ -1,5 +1,6 @@
 #include "descriptor.hpp"
 
+#include <monocle/plugins/common/descriptor.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <array>
@@ -41,16 +42,12 @@ constexpr std::array kParams{
         "Downward pitch at which the view is a floor and confidence is at its floor value."),
 };
 
-constexpr monocle_agent_descriptor kDescriptor{
-    sizeof(monocle_agent_descriptor),
-    "appearance_variation",
-    "Appearance variation",
-    "1.0.0",
+constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
+    "appearance_variation", "Appearance variation", "1.0.0",
     "Low gray-level entropy in the central region ahead means a close, feature-poor "
     "obstacle (a wall). Reports where the low-variation area is, and lowers its "
     "confidence when the camera is known to look down at the floor.",
-    kParams.data(),
-    static_cast<uint32_t>(kParams.size())};
+    kParams);
 
 }  // namespace
 

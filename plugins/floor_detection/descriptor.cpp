@@ -1,5 +1,6 @@
 #include "descriptor.hpp"
 
+#include <monocle/plugins/common/descriptor.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <array>
@@ -63,18 +64,14 @@ constexpr std::array kParams{
         "(every blob is an obstacle, whatever its distance); so does a very large value."),
 };
 
-constexpr monocle_agent_descriptor kDescriptor{
-    sizeof(monocle_agent_descriptor),
-    "floor_detection",
-    "Floor detection",
-    "2.1.0",
+constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
+    "floor_detection", "Floor detection", "2.1.0",
     "Active when the camera looks down at the floor: learns the floor's appearance "
     "(per-cell gray-level and gradient-strength histograms) from a strip just ahead of the "
     "robot and reports the blob of cells unlike any floor exemplar that lies most in the "
     "robot's path as an obstacle lying on the floor when its nearest point, by flat-floor "
     "geometry from the pitch, camera height and field of view, is within the danger distance.",
-    kParams.data(),
-    static_cast<uint32_t>(kParams.size())};
+    kParams);
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "descriptor.hpp"
 
+#include <monocle/plugins/common/descriptor.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <array>
@@ -67,18 +68,13 @@ constexpr std::array kParams{
                  "downward camera pitch at which confidence reaches confidence_floor"),
 };
 
-const monocle_agent_descriptor kDescriptor{
-    sizeof(monocle_agent_descriptor),
-    "optical_flow",
-    "Optical flow time to contact",
-    "1.0.0",
+constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
+    "optical_flow", "Optical flow time to contact", "1.0.0",
     "Tracks FAST corners with pyramidal Lucas-Kanade between processed frames and estimates "
     "time to contact from the expansion of the flow field (robust similarity fit with its "
     "focus of expansion, or the paper's per-vector TTC about the image centre). Confident "
     "in well-textured scenes where tracking succeeds; not on plain walls.",
-    kParams.data(),
-    static_cast<uint32_t>(kParams.size()),
-};
+    kParams);
 
 }  // namespace
 
