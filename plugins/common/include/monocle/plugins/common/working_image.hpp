@@ -27,15 +27,14 @@ class WorkingImage {
   bool update(const monocle_frame& frame);
 
   [[nodiscard]] const cv::Mat& gray() const noexcept { return reduced_; }
-  // Source pixels per working pixel, to map working rectangles back.
-  [[nodiscard]] double scale_x() const noexcept { return scale_x_; }
-  [[nodiscard]] double scale_y() const noexcept { return scale_y_; }
+  // Maps a rectangle in working pixels back to source pixels (covering it).
   [[nodiscard]] cv::Rect to_source(const cv::Rect& working) const;
 
  private:
   int width_;
   double blur_sigma_;
   cv::Mat reduced_;
+  // Source pixels per working pixel, for to_source().
   double scale_x_ = 1.0;
   double scale_y_ = 1.0;
   bool has_frame_ = false;
