@@ -1,14 +1,15 @@
 #include "descriptor.hpp"
 
+#include <monocle/plugins/common/descriptor.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <array>
 
+namespace monocle::agents::appearance_variation {
 namespace {
 
-namespace keys = monocle::agents::appearance_variation::keys;
-using monocle::sdk::double_param;
-using monocle::sdk::int_param;
+using sdk::double_param;
+using sdk::int_param;
 
 constexpr std::array kParams{
     double_param(keys::kThreshold, 3.0, 0.5, 8.0, "bits",
@@ -41,19 +42,17 @@ constexpr std::array kParams{
         "Downward pitch at which the view is a floor and confidence is at its floor value."),
 };
 
-constexpr monocle_agent_descriptor kDescriptor{
-    sizeof(monocle_agent_descriptor),
-    "appearance_variation",
-    "Appearance variation",
-    "1.0.0",
+constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
+    "appearance_variation", "Appearance variation", "1.0.0",
     "Low gray-level entropy in the central region ahead means a close, feature-poor "
     "obstacle (a wall). Reports where the low-variation area is, and lowers its "
     "confidence when the camera is known to look down at the floor.",
-    kParams.data(),
-    static_cast<uint32_t>(kParams.size())};
+    kParams);
 
 }  // namespace
 
-const monocle_agent_descriptor& appearance_variation_descriptor() {
+const monocle_agent_descriptor& appearance_variation_descriptor() noexcept {
   return kDescriptor;
 }
+
+}  // namespace monocle::agents::appearance_variation

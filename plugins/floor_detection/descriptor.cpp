@@ -1,14 +1,16 @@
 #include "descriptor.hpp"
 
+#include <monocle/plugins/common/descriptor.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <array>
 
+namespace monocle::agents::floor_detection {
 namespace {
 
-namespace keys = monocle::agents::floor_detection::keys;
-using monocle::sdk::double_param;
-using monocle::sdk::int_param;
+using sdk::bool_param;
+using sdk::double_param;
+using sdk::int_param;
 
 constexpr std::array kParams{
     double_param(keys::kActivePitch, 15.0, 0.0, 80.0, "deg",
@@ -35,7 +37,7 @@ constexpr std::array kParams{
         keys::kShadingScale, 0.2, 0.0, 1.0, nullptr,
         "Sigma of the Gaussian that estimates shading (light falloff), share of the width; "
         "gray levels are divided by it before binning. 0 = off."),
-    monocle::sdk::bool_param(
+    bool_param(
         keys::kPooling, true,
         "Average each cell's histograms with its 3x3 neighbours, so patterns coarser than a cell "
         "(tile grout) describe every cell alike."),
@@ -62,21 +64,19 @@ constexpr std::array kParams{
         "(every blob is an obstacle, whatever its distance); so does a very large value."),
 };
 
-constexpr monocle_agent_descriptor kDescriptor{
-    sizeof(monocle_agent_descriptor),
-    "floor_detection",
-    "Floor detection",
-    "2.1.0",
+constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
+    "floor_detection", "Floor detection", "2.1.0",
     "Active when the camera looks down at the floor: learns the floor's appearance "
     "(per-cell gray-level and gradient-strength histograms) from a strip just ahead of the "
     "robot and reports the blob of cells unlike any floor exemplar that lies most in the "
     "robot's path as an obstacle lying on the floor when its nearest point, by flat-floor "
     "geometry from the pitch, camera height and field of view, is within the danger distance.",
-    kParams.data(),
-    static_cast<uint32_t>(kParams.size())};
+    kParams);
 
 }  // namespace
 
-const monocle_agent_descriptor& floor_detection_descriptor() {
+const monocle_agent_descriptor& floor_detection_descriptor() noexcept {
   return kDescriptor;
 }
+
+}  // namespace monocle::agents::floor_detection

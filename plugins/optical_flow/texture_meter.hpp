@@ -3,11 +3,11 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_TEXTURE_METER_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_TEXTURE_METER_HPP
 
-#include "flow_config.hpp"
+#include "settings.hpp"
 
 #include <opencv2/core.hpp>
 
-namespace monocle::optical_flow {
+namespace monocle::agents::optical_flow {
 
 class TextureMeter {
  public:
@@ -31,6 +31,6 @@ class TextureMeter {
   cv::Mat textured_;
 };
 
-}  // namespace monocle::optical_flow
+}  // namespace monocle::agents::optical_flow
 
 #endif

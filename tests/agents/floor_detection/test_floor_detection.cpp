@@ -17,6 +17,7 @@
 
 namespace {
 
+using monocle::agents::floor_detection::floor_detection_descriptor;
 using monocle::agents::floor_detection::FloorDetectionAgent;
 using monocle::test::DefaultParams;
 using monocle::test::FloorStyle;
@@ -93,7 +94,7 @@ TEST(FloorDetection, LevelOrUnknownPitchIsNotConfident) {
 }
 
 TEST(FloorDetection, ConfidenceRisesWithDownwardPitch) {
-  const auto settings = monocle::agents::floor_detection::Settings::from(
+  const auto settings = monocle::agents::floor_detection::read_settings(
       DefaultParams(floor_detection_descriptor()).params());
   double previous = -1.0;
   for (double down = 20.0; down <= 90.0; down += 5.0) {
