@@ -83,3 +83,10 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR}
           ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)
+
+# The architecture's layering (core/CMakeLists.txt): no include runs upward,
+# sdk/ knows nothing of the host, plugins see only sdk/, plugins/common and
+# OpenCV. The second test proves the check fails when a rule is broken.
+add_test(NAME Layering.NoUpwardIncludes COMMAND ${CMAKE_SOURCE_DIR}/tools/check-layers.sh)
+add_test(NAME Layering.CheckCatchesEveryKindOfViolation
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_catches_violations.sh ${CMAKE_SOURCE_DIR})
