@@ -128,8 +128,10 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   if (options.only.has_value()) {
     if (std::find(host.active_ids.begin(), host.active_ids.end(), *options.only) ==
         host.active_ids.end()) {
-      throw InputError({Diagnostic{host.ontology.file, {},
-                                   "--only " + *options.only + ": not an active agent"}});
+      throw InputError({Diagnostic{host.ontology.file,
+                                   {},
+                                   fmt::format("--only {}: not an active agent; active agents: {}",
+                                               *options.only, fmt::join(host.active_ids, ", "))}});
     }
     state.active_ids = {*options.only};
   } else {
