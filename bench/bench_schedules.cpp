@@ -7,8 +7,8 @@
 // Defaults suit a build folder inside the source tree: config/ontology.yaml,
 // /work/shared/data, the host's own plugin folder, 3 repetitions.
 #include <monocle/output/run_summary.hpp>
-#include <monocle/schedule/scheduler_factory.hpp>
 #include <monocle/run/run_session.hpp>
+#include <monocle/schedule/scheduler_factory.hpp>
 
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>

@@ -1,8 +1,8 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include <monocle/schedule/scheduler_factory.hpp>
 #include <monocle/run/run_session.hpp>
+#include <monocle/schedule/scheduler_factory.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -77,11 +77,13 @@ int run_command(const std::vector<std::string>& args) {
   options.session.show_messages = values["show-messages"].as<std::string>();
   if (options.session.show_messages != "off" && options.session.show_messages != "decisions" &&
       options.session.show_messages != "all") {
-    throw po::error("--show-messages '" + options.session.show_messages + "': use off, decisions or all");
+    throw po::error("--show-messages '" + options.session.show_messages +
+                    "': use off, decisions or all");
   }
   if (values.count("schedule") > 0)
     options.session.schedule = parse_schedule(values["schedule"].as<std::string>());
-  if (values.count("max-frames") > 0) options.session.max_frames = values["max-frames"].as<uint64_t>();
+  if (values.count("max-frames") > 0)
+    options.session.max_frames = values["max-frames"].as<uint64_t>();
 
   const RunSummary summary = run_session(options);
   std::cerr << to_text(summary);

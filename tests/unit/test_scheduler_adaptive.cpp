@@ -1,9 +1,9 @@
 // The adaptive scheduler with real plugins: execution rates that follow the
 // agents' confidence, strands that never let two threads into one agent,
 // latest-frame-wins under --realtime, and faulty agents contained.
-#include <monocle/schedule/adaptive_scheduler.hpp>
 #include <monocle/agent/agent_instance.hpp>
 #include <monocle/plugin/plugin_library.hpp>
+#include <monocle/schedule/adaptive_scheduler.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
 
 #include "agent_settings.hpp"

@@ -1,8 +1,8 @@
 // The all-threads baseline: every agent, full estimation, every frame, each
 // on its own thread, joined per frame.
 #include <monocle/agent/agent_instance.hpp>
-#include <monocle/schedule/all_threads_scheduler.hpp>
 #include <monocle/plugin/plugin_library.hpp>
+#include <monocle/schedule/all_threads_scheduler.hpp>
 #include <monocle/schedule/sequential_scheduler.hpp>
 
 #include "agent_settings.hpp"

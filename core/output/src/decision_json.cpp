@@ -1,6 +1,5 @@
 #include "monocle/output/decision_json.hpp"
 
-
 #include <cmath>
 
 namespace monocle {

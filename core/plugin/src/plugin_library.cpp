@@ -1,7 +1,7 @@
 #include "monocle/plugin/plugin_library.hpp"
 
-#include <boost/dll/shared_library.hpp>
 #include <spdlog/spdlog.h>
+#include <boost/dll/shared_library.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -202,9 +202,8 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
   AgentSchema schema = schema_from_descriptor(*api->descriptor, api->abi_version, path);
   spdlog::info("plugin {}: agent '{}' {} (ABI {}, {} parameters)", path.string(), schema.id,
                schema.version, schema.abi_version, schema.params.size());
-  return std::shared_ptr<const PluginLibrary>(
-      new PluginLibrary(std::make_unique<LoadedObject>(LoadedObject{std::move(library)}), api,
-                        std::move(schema)));
+  return std::shared_ptr<const PluginLibrary>(new PluginLibrary(
+      std::make_unique<LoadedObject>(LoadedObject{std::move(library)}), api, std::move(schema)));
 }
 
 }  // namespace monocle

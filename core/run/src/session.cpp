@@ -16,9 +16,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 
 namespace monocle {
 namespace {
@@ -154,9 +154,8 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
                         state.source->kind() == SourceKind::pipeline_or_url;
   scheduling.frame_budget = frame_budget_for(state.source->nominal_fps());
   scheduling.watchdog = watchdog_for(scheduling.frame_budget);
-  state.scheduler =
-      make_scheduler(options.schedule.value_or(host.ontology.host.schedule), state.agents,
-                     host.ontology.host, scheduling);
+  state.scheduler = make_scheduler(options.schedule.value_or(host.ontology.host.schedule),
+                                   state.agents, host.ontology.host, scheduling);
   state.arbiter.emplace(host.ontology.host.hysteresis);
 
   state.summary.source = state.source->describe();

@@ -1,14 +1,14 @@
 #include "monocle/eval/runner.hpp"
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/base/json_lines_writer.hpp"
 #include "monocle/eval/labels.hpp"
 #include "monocle/eval/plots.hpp"
 #include "monocle/eval/report.hpp"
 #include "monocle/eval/trace.hpp"
+#include "monocle/output/decision_json.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
-#include "monocle/base/json_lines_writer.hpp"
-#include "monocle/output/decision_json.hpp"
 
 #include <spdlog/spdlog.h>
 #include <opencv2/imgcodecs.hpp>
@@ -198,8 +198,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
         for (const EvalMode& mode : report.modes) {
           if (stop_requested().load()) break;
           spdlog::info("eval: {} / {}", clip.clip.name, mode.name);
-          clip.modes.push_back(run_mode(options, host, clip.clip, mode, labels[i],
-                                        traces.emplace_back()));
+          clip.modes.push_back(
+              run_mode(options, host, clip.clip, mode, labels[i], traces.emplace_back()));
         }
         if (options.pictures) draw_pictures(options, report.agent_ids, clip, labels[i], traces);
       } catch (const InputError& failure) {

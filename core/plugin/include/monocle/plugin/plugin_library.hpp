@@ -72,7 +72,7 @@ class PluginLibrary {
                 AgentSchema schema);
 
   std::unique_ptr<LoadedObject> library_;  // declared first: destroyed last
-  const monocle_agent_api* api_;        // static inside the library
+  const monocle_agent_api* api_;           // static inside the library
   AgentSchema schema_;
 };
 

@@ -17,9 +17,9 @@ namespace monocle {
 struct RunOptions {
   HostSetupOptions setup;
   SourceOptions source;
-  SessionOptions session;                         // `realtime` follows source.realtime
-  std::string out = "-";                          // JSONL decisions, "-" = stdout
-  std::optional<std::filesystem::path> summary;   // JSON summary file
+  SessionOptions session;                        // `realtime` follows source.realtime
+  std::string out = "-";                         // JSONL decisions, "-" = stdout
+  std::optional<std::filesystem::path> summary;  // JSON summary file
 };
 
 // Runs to the end of the input (or a stop request). Throws InputError for

@@ -25,7 +25,8 @@ struct SchedulerOptions {
 [[nodiscard]] std::chrono::microseconds frame_budget_for(double fps) noexcept;
 
 // The watchdog limit for a frame budget: 30 frames' time, at least one second.
-[[nodiscard]] std::chrono::milliseconds watchdog_for(std::chrono::microseconds frame_budget) noexcept;
+[[nodiscard]] std::chrono::milliseconds watchdog_for(
+    std::chrono::microseconds frame_budget) noexcept;
 
 }  // namespace monocle
 
