@@ -242,7 +242,7 @@ TEST(OntologyParse, LiteralsAreReadStrictly) {
 TEST(OntologyErrors, UnknownTopLevelKey) {
   EXPECT_EQ(parse_errors("version: 1\nhosts: {}\nagents: {a: {}}\n"),
             "onto.yaml:2:1: error: unknown key 'hosts' at the top level; "
-            "valid keys: version, host, agents");
+            "valid keys: version, host, camera, danger, agents");
 }
 
 TEST(OntologyErrors, UnknownHostKey) {
@@ -304,7 +304,7 @@ TEST(OntologyErrors, SectionsThatAreNotMappings) {
             "remove the line to use the default");
   EXPECT_EQ(parse_errors("- version: 1\n"),
             "onto.yaml:1:1: error: an ontology must be a mapping with keys version, host, "
-            "agents; got a list");
+            "camera, danger, agents; got a list");
   EXPECT_EQ(parse_errors(""),
             "onto.yaml: error: the ontology file is empty; it needs at least 'version: 1' "
             "and 'agents'");

@@ -2,6 +2,7 @@
 // knowledge of plugins (that is bind_agents' job, in ontology_bind.cpp).
 #include "monocle/ontology/ontology_parse.hpp"
 
+#include "ontology_geometry.hpp"
 #include "ontology_text.hpp"
 #include "ontology_yaml.hpp"
 
@@ -28,7 +29,8 @@ constexpr int kMaxQuarantineAfter = 1000;
 constexpr int kMaxPeriod = 1000;
 constexpr double kMaxWeight = 100.0;
 
-constexpr std::array<std::string_view, 3> kTopLevelKeys{"version", "host", "agents"};
+constexpr std::array<std::string_view, 5> kTopLevelKeys{"version", "host", "camera", "danger",
+                                                        "agents"};
 constexpr std::array<std::string_view, 7> kHostKeys{
     "plugin_path", "schedule", "arbiter", "hysteresis", "threads", "quarantine_after", "log_level"};
 constexpr std::array<std::string_view, 4> kAgentKeys{"enabled", "weight", "period", "params"};
@@ -248,6 +250,12 @@ Ontology read_document(const YAML::Node& root, const std::filesystem::path& file
     } else {
       log_host_defaults({});
     }
+    if (const auto camera = find("camera"); camera != entries.end()) {
+      ontology.camera = ontology_geometry::read_camera(*camera, reader);
+    }
+    if (const auto danger = find("danger"); danger != entries.end()) {
+      ontology.danger = ontology_geometry::read_danger(*danger, ontology.danger, reader);
+    }
     if (const auto agents = find("agents"); agents != entries.end()) {
       ontology.agents = read_agents(*agents, reader);
     } else {
@@ -261,6 +269,21 @@ Ontology read_document(const YAML::Node& root, const std::filesystem::path& file
     throw InputError(reader.take_diagnostics());
   }
   return ontology;
+}
+
+// The file's text; `what` names it in errors ("ontology", "camera").
+std::string read_whole_file(const std::filesystem::path& file, const std::string& what) {
+  const auto fail = [&](const std::string& message) {
+    throw InputError({Diagnostic{file, {}, message}});
+  };
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) fail(what + " file not found");
+  if (std::filesystem::is_directory(file, error)) fail(std::string("is a directory, not ") + (what == "ontology" ? "an " : "a ") + what + " file");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) fail("cannot read the " + what + " file");
+  return text.str();
 }
 
 }  // namespace
@@ -277,20 +300,39 @@ Ontology parse_ontology(const std::string& text, const std::filesystem::path& fi
 }
 
 Ontology load_ontology(const std::filesystem::path& file) {
-  const auto fail = [&](std::string message) {
-    throw InputError({Diagnostic{file, {}, std::move(message)}});
-  };
-  std::error_code error;
-  if (!std::filesystem::exists(file, error)) fail("ontology file not found");
-  if (std::filesystem::is_directory(file, error)) fail("is a directory, not an ontology file");
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) fail("cannot read the ontology file");
-  Ontology ontology = parse_ontology(text.str(), file);
+  Ontology ontology = parse_ontology(read_whole_file(file, "ontology"), file);
   spdlog::info("ontology: read {} ({} agents, {} enabled)", file.string(), ontology.agents.size(),
                ontology.enabled_agents().size());
   return ontology;
+}
+
+CameraFile load_camera_file(const std::filesystem::path& file) {
+  const std::string text = read_whole_file(file, "camera");
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw InputError({Diagnostic{file, ontology_yaml::to_source_mark(error.mark),
+                                 "YAML syntax error: " + error.msg}});
+  }
+  Reader reader(file);
+  CameraFile camera_file;
+  if (!root.IsMap()) {
+    reader.error(ontology_yaml::to_source_mark(root.Mark()),
+                 "a camera file must be a mapping with keys 'camera' and/or 'danger'; got " +
+                     ontology_yaml::describe(root));
+  } else {
+    constexpr std::array<std::string_view, 2> kKeys{"camera", "danger"};
+    for (const Entry& entry : reader.entries(root, Scope{}, kKeys)) {
+      if (entry.key == "camera") {
+        camera_file.camera = ontology_geometry::read_camera(entry, reader);
+      } else {
+        camera_file.danger = ontology_geometry::read_danger(entry, DangerSettings{}, reader);
+      }
+    }
+  }
+  if (reader.has_errors()) throw InputError(reader.take_diagnostics());
+  return camera_file;
 }
 
 }  // namespace monocle

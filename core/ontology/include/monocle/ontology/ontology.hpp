@@ -31,6 +31,29 @@ struct HostSettings {
   std::string log_level = "info";
 };
 
+// The camera as geometry needs it: where it sits above the floor and how it
+// projects. With it an agent can turn an image row into metres along the
+// floor (docs/ontology.md, section 'camera').
+struct CameraSettings {
+  double height_m = 0.0;                 // optical centre above the floor
+  std::optional<double> hfov_deg;        // horizontal field of view: square pixels, centred
+  std::optional<double> fx;              // or the intrinsics, pixels at the source's size;
+  std::optional<double> fy;              //   fy defaults to fx,
+  std::optional<double> cx;              //   cx, cy to the image centre
+  std::optional<double> cy;
+  double k1 = 0.0;                       // radial distortion (Brown's model), 0 = none
+  double k2 = 0.0;
+  std::optional<double> pitch_deg;       // mounting pitch, used when --imu/--pitch give none
+  double roll_deg = 0.0;                 // mounting roll, with pitch_deg
+};
+
+// When something is in the way: nearer than `distance_m`, or reached sooner
+// than `ttc_s`. One definition for every agent and for the evaluation.
+struct DangerSettings {
+  double distance_m = 1.0;
+  double ttc_s = 2.0;
+};
+
 struct ParamValue {
   std::string key;
   monocle_param_type type = MONOCLE_PARAM_DOUBLE;
@@ -59,6 +82,8 @@ struct AgentSettings {
 struct Ontology {
   std::filesystem::path file;
   HostSettings host;
+  std::optional<CameraSettings> camera;  // absent: agents cannot measure in metres
+  DangerSettings danger;
   std::vector<AgentSettings> agents;  // in file order
 
   [[nodiscard]] std::vector<const AgentSettings*> enabled_agents() const;

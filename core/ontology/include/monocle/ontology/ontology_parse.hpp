@@ -8,6 +8,7 @@
 #include "monocle/ontology/ontology.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace monocle {
@@ -33,6 +34,17 @@ Ontology load_ontology(const std::filesystem::path& file);
 
 // Same, from text (for tests); `file` names it in diagnostics.
 Ontology parse_ontology(const std::string& text, const std::filesystem::path& file);
+
+// A clip's camera sidecar (camera.yaml beside an evaluation clip): the same
+// 'camera' and 'danger' sections as the ontology, checked the same way, and
+// nothing else.
+struct CameraFile {
+  std::optional<CameraSettings> camera;
+  std::optional<DangerSettings> danger;
+};
+
+// Throws InputError listing every problem with file:line:column.
+CameraFile load_camera_file(const std::filesystem::path& file);
 
 }  // namespace monocle
 
