@@ -33,6 +33,8 @@ int run_command(const std::vector<std::string>& args) {
     ("out,o", po::value<std::string>()->default_value("-"), "decisions as JSON lines; - = stdout")
     ("imu", po::value<std::string>(), "camera orientation CSV (t,pitch_deg,roll_deg)")
     ("pitch", po::value<float>(), "fixed camera pitch in degrees (0 level, -90 down)")
+    ("odometry", po::value<std::string>(), "forward speed CSV (t,speed_mps)")
+    ("speed", po::value<double>(), "fixed forward speed in m/s")
     ("fps", po::value<double>(), "frame rate of an image folder (overrides a file's)")
     ("only", po::value<std::string>(), "run this agent alone")
     ("schedule", po::value<std::string>(), "adaptive | all-threads (overrides the ontology)")
@@ -61,6 +63,18 @@ int run_command(const std::vector<std::string>& args) {
     const float pitch = values["pitch"].as<float>();
     if (pitch < -90.0F || pitch > 90.0F) throw po::error("--pitch must be within -90..90 degrees");
     options.source.fixed_pitch_deg = pitch;
+  }
+  if (values.count("odometry") > 0) options.source.odometry = values["odometry"].as<std::string>();
+  if (values.count("speed") > 0) {
+    const double speed = values["speed"].as<double>();
+    // NaN fails both comparisons, so it is refused too.
+    if (!(speed >= -100.0 && speed <= 100.0)) {
+      throw po::error("--speed must be within -100..100 m/s");
+    }
+    options.source.fixed_speed_mps = speed;
+  }
+  if (values.count("odometry") > 0 && values.count("speed") > 0) {
+    throw po::error("--odometry and --speed both give the speed; pass only one");
   }
   if (values.count("imu") > 0 && values.count("pitch") > 0) {
     throw po::error("--imu and --pitch both give the camera orientation; pass only one");

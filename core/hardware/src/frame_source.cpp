@@ -4,6 +4,7 @@
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/hardware/orientation_track.hpp"
+#include "monocle/hardware/speed_track.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -50,6 +51,32 @@ class OrientationSource {
   std::optional<Orientation> fixed_;
 };
 
+// Forward speed for each frame: the odometry track, else the fixed speed, else none.
+class SpeedSource {
+ public:
+  explicit SpeedSource(const SourceOptions& options) {
+    if (options.odometry) {
+      if (options.fixed_speed_mps) {
+        throw InputError({Diagnostic{*options.odometry,
+                                     {},
+                                     "--odometry and --speed both give the speed; pass only one"}});
+      }
+      track_.emplace(SpeedTrack::load(*options.odometry));
+    } else if (options.fixed_speed_mps) {
+      fixed_ = *options.fixed_speed_mps;
+    }
+  }
+
+  [[nodiscard]] std::optional<double> at(double t) const {
+    if (track_) return track_->at(t);
+    return fixed_;
+  }
+
+ private:
+  std::optional<SpeedTrack> track_;
+  std::optional<double> fixed_;
+};
+
 // Holds frames from recorded sources back until their timestamp, measured
 // from when the first frame came out, so a file plays like a camera.
 class RealtimePacer {
@@ -73,15 +100,17 @@ class RealtimePacer {
 class ConfiguredSource final : public FrameSource {
  public:
   ConfiguredSource(std::unique_ptr<FrameSource> inner, OrientationSource orientation,
-                   const SourceOptions& options)
+                   SpeedSource speed, const SourceOptions& options)
       : inner_(std::move(inner)),
         orientation_(std::move(orientation)),
+        speed_(std::move(speed)),
         pace_(options.realtime && inner_->kind() != SourceKind::camera &&
               inner_->kind() != SourceKind::pipeline_or_url) {}
 
   bool next(CapturedFrame& frame) override {
     if (!inner_->next(frame)) return false;
     frame.orientation = orientation_.at(frame.timestamp_s);
+    frame.speed_mps = speed_.at(frame.timestamp_s);
     if (pace_) pacer_.wait_for(frame.timestamp_s);
     return true;
   }
@@ -94,6 +123,7 @@ class ConfiguredSource final : public FrameSource {
  private:
   std::unique_ptr<FrameSource> inner_;
   OrientationSource orientation_;
+  SpeedSource speed_;
   bool pace_;
   RealtimePacer pacer_;
 };
@@ -132,9 +162,10 @@ std::unique_ptr<FrameSource> open_frame_source(const SourceOptions& options) {
                                  "camera index or /dev/videoN, a GStreamer pipeline or a URL"}});
   }
   check_fps(options);
-  // The IMU file is checked before the video is opened: a malformed sidecar
-  // is reported even when the video is fine, and before a camera starts.
+  // The sidecars are checked before the video is opened: a malformed one is
+  // reported even when the video is fine, and before a camera starts.
   OrientationSource orientation(options);
+  SpeedSource speed(options);
 
   std::unique_ptr<FrameSource> source;
   switch (classify_source(options.source)) {
@@ -150,7 +181,8 @@ std::unique_ptr<FrameSource> open_frame_source(const SourceOptions& options) {
       break;
   }
   spdlog::info("source: {}", source->describe());
-  return std::make_unique<ConfiguredSource>(std::move(source), std::move(orientation), options);
+  return std::make_unique<ConfiguredSource>(std::move(source), std::move(orientation),
+                                            std::move(speed), options);
 }
 
 }  // namespace monocle

@@ -1,173 +1,33 @@
-// IMU sidecar CSV: parsing with every problem reported at once, and linear
-// interpolation between samples.
+// IMU sidecar CSV (t,pitch_deg,roll_deg) and linear interpolation between
+// samples.
 #include "monocle/hardware/orientation_track.hpp"
 
-#include "monocle/base/diagnostics.hpp"
+#include "time_series_csv.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
+#include <array>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <stdexcept>
-#include <string_view>
 
 namespace monocle {
 namespace {
 
-constexpr std::string_view expected_header = "t,pitch_deg,roll_deg";
-// Enough to show a pattern without burying the first problem.
-constexpr size_t max_reported_problems = 20;
-
-std::string_view trim(std::string_view text) {
-  constexpr std::string_view blanks = " \t\r\n\v\f";
-  const size_t first = text.find_first_not_of(blanks);
-  if (first == std::string_view::npos) return {};
-  return text.substr(first, text.find_last_not_of(blanks) - first + 1);
-}
-
-struct Field {
-  std::string_view text;  // trimmed
-  int column = 0;         // 1-based column of the field's first character
-};
-
-std::vector<Field> split_fields(std::string_view line) {
-  std::vector<Field> fields;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    const std::string_view raw = line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    const size_t leading = raw.find_first_not_of(" \t");
-    const size_t offset = start + (leading == std::string_view::npos ? 0 : leading);
-    fields.push_back({trim(raw), static_cast<int>(offset) + 1});
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-class CsvParser {
- public:
-  explicit CsvParser(std::filesystem::path file) : file_(std::move(file)) {}
-
-  void problem(int line, int column, std::string message) {
-    if (problems_.size() < max_reported_problems) {
-      problems_.push_back({file_, {line, column}, std::move(message)});
-    }
-  }
-
-  void header(std::string_view line, int line_number) {
-    std::string normalized;
-    for (const Field& field : split_fields(line)) {
-      if (!normalized.empty()) normalized += ',';
-      normalized += field.text;
-    }
-    if (normalized != expected_header) {
-      problem(line_number, 1,
-              "expected the header '" + std::string(expected_header) + "', found '" +
-                  std::string(trim(line)) +
-                  "'; the first line must name the columns t (seconds "
-                  "from the first frame), pitch_deg and roll_deg");
-    }
-  }
-
-  // Parses one number; reports and returns nullopt when it is not one.
-  std::optional<double> number(const Field& field, std::string_view name, int line_number) {
-    double value = 0.0;
-    const char* begin = field.text.data();
-    const char* end = begin + field.text.size();
-    const auto [stop, error] = std::from_chars(begin, end, value);
-    if (field.text.empty() || error != std::errc{} || stop != end || !std::isfinite(value)) {
-      problem(line_number, field.column,
-              std::string(name) + " is '" + std::string(field.text) +
-                  "', not a finite number; write it as a decimal such as -12.5");
-      return std::nullopt;
-    }
-    return value;
-  }
-
-  void row(std::string_view line, int line_number) {
-    const std::vector<Field> fields = split_fields(line);
-    if (fields.size() != 3) {
-      problem(line_number, 1,
-              "expected 3 values t,pitch_deg,roll_deg, found " + std::to_string(fields.size()));
-      return;
-    }
-    const auto t = number(fields[0], "t", line_number);
-    const auto pitch = number(fields[1], "pitch_deg", line_number);
-    const auto roll = number(fields[2], "roll_deg", line_number);
-    if (!t || !pitch || !roll) return;
-
-    bool in_range = true;
-    if (std::abs(*pitch) > 90.0) {
-      problem(line_number, fields[1].column,
-              "pitch_deg " + std::string(fields[1].text) +
-                  " is outside -90..90 (0 = level, -90 = straight down); is it in degrees?");
-      in_range = false;
-    }
-    if (std::abs(*roll) > 180.0) {
-      problem(
-          line_number, fields[2].column,
-          "roll_deg " + std::string(fields[2].text) + " is outside -180..180; is it in degrees?");
-      in_range = false;
-    }
-    if (!samples_.empty() && *t < samples_.back().t) {
-      problem(line_number, fields[0].column,
-              "t goes backwards (" + std::string(fields[0].text) + " after " +
-                  std::to_string(samples_.back().t) + " on line " +
-                  std::to_string(last_sample_line_) + "); rows must be sorted by time");
-      return;
-    }
-    if (!in_range) return;
-    samples_.push_back({*t, Orientation{static_cast<float>(*pitch), static_cast<float>(*roll)}});
-    last_sample_line_ = line_number;
-  }
-
-  OrientationTrack finish(int lines_read) {
-    if (lines_read == 0) {
-      problem(0, 0,
-              "the file is empty; expected the header '" + std::string(expected_header) +
-                  "' and one row per IMU sample");
-    } else if (samples_.empty() && problems_.empty()) {
-      problem(lines_read, 0,
-              "no samples after the header; add at least one row t,pitch_deg,roll_deg");
-    }
-    if (!problems_.empty()) throw InputError(std::move(problems_));
-    return OrientationTrack(std::move(samples_));
-  }
-
- private:
-  std::filesystem::path file_;
-  Diagnostics problems_;
-  std::vector<OrientationTrack::Sample> samples_;
-  int last_sample_line_ = 0;
-};
+constexpr std::array<time_series_csv::Column, 2> kColumns{{
+    {"pitch_deg", -90.0, 90.0, " (0 = level, -90 = straight down); is it in degrees?"},
+    {"roll_deg", -180.0, 180.0, "; is it in degrees?"},
+}};
+constexpr time_series_csv::Format kFormat{
+    "IMU", "--imu", "t (seconds from the first frame), pitch_deg and roll_deg", kColumns};
 
 }  // namespace
 
 OrientationTrack OrientationTrack::load(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);  // binary: CRLF is trimmed by hand
-  if (!in) {
-    const std::string reason = std::filesystem::exists(file) ? std::strerror(errno) : "not found";
-    throw InputError({Diagnostic{
-        file, {}, "cannot open IMU file (" + reason + "); check the path given to --imu"}});
+  std::vector<Sample> samples;
+  for (const time_series_csv::Row& row : time_series_csv::read(file, kFormat)) {
+    samples.push_back({row.t, Orientation{static_cast<float>(row.values[0]),
+                                          static_cast<float>(row.values[1])}});
   }
-  CsvParser parser(file);
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    std::string_view text = line;
-    if (line_number == 1 && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 BOM
-    if (line_number == 1) {
-      parser.header(text, line_number);
-    } else if (!trim(text).empty()) {  // blank lines (often the last) carry nothing
-      parser.row(text, line_number);
-    }
-  }
-  return parser.finish(line_number);
+  return OrientationTrack(std::move(samples));
 }
 
 OrientationTrack::OrientationTrack(std::vector<Sample> samples) : samples_(std::move(samples)) {
@@ -178,21 +38,15 @@ OrientationTrack::OrientationTrack(std::vector<Sample> samples) : samples_(std::
 }
 
 Orientation OrientationTrack::at(double t) const {
-  const Sample& first = samples_.front();
-  const Sample& last = samples_.back();
-  if (std::isnan(t) || t <= first.t) return first.orientation;
-  if (t >= last.t) return last.orientation;
-  // First sample strictly after t; the one before it is at or before t, so
-  // the interval is never empty even with repeated timestamps.
-  const auto after = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                      [](double value, const Sample& s) { return value < s.t; });
-  const Sample& before = *(after - 1);
-  const double fraction = (t - before.t) / (after->t - before.t);
-  const auto lerp = [fraction](float a, float b) {
-    return static_cast<float>(a + (static_cast<double>(b) - a) * fraction);
-  };
-  return Orientation{lerp(before.orientation.pitch_deg, after->orientation.pitch_deg),
-                     lerp(before.orientation.roll_deg, after->orientation.roll_deg)};
+  return time_series_csv::interpolate(
+      samples_, t, &Sample::orientation,
+      [](const Orientation& before, const Orientation& after, double fraction) {
+        const auto lerp = [fraction](float a, float b) {
+          return static_cast<float>(a + (static_cast<double>(b) - a) * fraction);
+        };
+        return Orientation{lerp(before.pitch_deg, after.pitch_deg),
+                           lerp(before.roll_deg, after.roll_deg)};
+      });
 }
 
 }  // namespace monocle

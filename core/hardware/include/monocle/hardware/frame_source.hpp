@@ -28,6 +28,7 @@ struct CapturedFrame {
   cv::Mat image;           // BGR8 or GRAY8 as decoded
   cv::Mat gray;            // GRAY8, same size
   std::optional<Orientation> orientation;
+  std::optional<double> speed_mps;  // forward speed, from --odometry or --speed
 };
 
 enum class SourceKind { video_file, image_folder, camera, pipeline_or_url };
@@ -37,6 +38,8 @@ struct SourceOptions {
   std::optional<double> fps;                 // required for image folders; overrides files
   std::optional<std::filesystem::path> imu;  // sidecar CSV t,pitch_deg,roll_deg
   std::optional<float> fixed_pitch_deg;      // --pitch
+  std::optional<std::filesystem::path> odometry;  // sidecar CSV t,speed_mps
+  std::optional<double> fixed_speed_mps;          // --speed
   bool realtime = false;                     // pace files at their frame rate
 };
 
