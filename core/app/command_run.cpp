@@ -44,7 +44,7 @@ int run_command(const std::vector<std::string>& args) {
     ("messages", po::value<std::string>(), "record the message space as JSON lines here")
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
-    ("max-frames", po::value<uint64_t>(), "stop after this many frames")
+    ("max-frames", po::value<int64_t>(), "stop after this many frames (1 or more)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level)");
   // clang-format on
@@ -61,7 +61,10 @@ int run_command(const std::vector<std::string>& args) {
   if (values.count("imu") > 0) options.source.imu = values["imu"].as<std::string>();
   if (values.count("pitch") > 0) {
     const float pitch = values["pitch"].as<float>();
-    if (pitch < -90.0F || pitch > 90.0F) throw po::error("--pitch must be within -90..90 degrees");
+    // NaN fails both comparisons, so it is refused too.
+    if (!(pitch >= -90.0F && pitch <= 90.0F)) {
+      throw po::error("--pitch must be within -90..90 degrees");
+    }
     options.source.fixed_pitch_deg = pitch;
   }
   if (values.count("odometry") > 0) options.source.odometry = values["odometry"].as<std::string>();
@@ -96,14 +99,21 @@ int run_command(const std::vector<std::string>& args) {
   }
   if (values.count("schedule") > 0)
     options.session.schedule = parse_schedule(values["schedule"].as<std::string>());
-  if (values.count("max-frames") > 0)
-    options.session.max_frames = values["max-frames"].as<uint64_t>();
+  if (values.count("max-frames") > 0) {
+    // Read signed: an unsigned option would take -1 as 2^64 - 1, i.e. no limit.
+    const int64_t frames = values["max-frames"].as<int64_t>();
+    if (frames < 1) throw po::error("--max-frames must be 1 or more");
+    options.session.max_frames = static_cast<uint64_t>(frames);
+  }
 
   const RunSummary summary = run_session(options);
   std::cerr << to_text(summary);
   // Every decision made so far is written; still, a source that broke off
   // (a truncated file, a camera that disappeared) is not a clean end.
-  return summary.input_failed ? kExitFailure : kExitOk;
+  if (summary.output_failed) {
+    spdlog::error("run: {}; the decisions written before it are kept", summary.end_reason);
+  }
+  return summary.input_failed || summary.output_failed ? kExitFailure : kExitOk;
 }
 
 }  // namespace monocle::app

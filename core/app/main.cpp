@@ -33,6 +33,9 @@ extern "C" void on_stop_signal(int /*signal*/) {
 }
 
 void configure_process() {
+  // A reader that goes away (`--out - | head`) must show up as a failed
+  // write with a summary, not kill the process silently.
+  std::signal(SIGPIPE, SIG_IGN);
   // Touching fresh pages is slow on the machines we run on; keep large
   // per-frame buffers in the heap instead of mmapping and unmapping them.
   mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);

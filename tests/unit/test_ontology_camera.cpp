@@ -61,18 +61,19 @@ TEST(OntologyCamera, IntrinsicsForm) {
   EXPECT_DOUBLE_EQ(ontology.camera->cy.value_or(0.0), 360.0);
   EXPECT_DOUBLE_EQ(ontology.camera->k1, -0.1);
   EXPECT_DOUBLE_EQ(ontology.camera->k2, 0.02);
-  EXPECT_FALSE(ontology.camera->pitch_deg.has_value()) << "no mounting pitch: orientation stays as given";
+  EXPECT_FALSE(ontology.camera->pitch_deg.has_value())
+      << "no mounting pitch: orientation stays as given";
 }
 
 TEST(OntologyCamera, EveryProblemAtOnceWithItsPlace) {
-  EXPECT_EQ(parse_errors(std::string("version: 1\ncamera:\n  height: 0.8\n  hfov_deg: 200\n") +
-                         kAgents),
-            "onto.yaml:2:1: error: section 'camera' needs 'height_m', the optical centre's "
-            "height above the floor in metres\n"
-            "onto.yaml:3:3: error: unknown key 'height' in section 'camera'; valid keys: "
-            "height_m, hfov_deg, fx, fy, cx, cy, k1, k2, pitch_deg, roll_deg\n"
-            "onto.yaml:4:13: error: 'hfov_deg' in section 'camera' must be a number in "
-            "1..179, got 200");
+  EXPECT_EQ(
+      parse_errors(std::string("version: 1\ncamera:\n  height: 0.8\n  hfov_deg: 200\n") + kAgents),
+      "onto.yaml:2:1: error: section 'camera' needs 'height_m', the optical centre's "
+      "height above the floor in metres\n"
+      "onto.yaml:3:3: error: unknown key 'height' in section 'camera'; valid keys: "
+      "height_m, hfov_deg, fx, fy, cx, cy, k1, k2, pitch_deg, roll_deg\n"
+      "onto.yaml:4:13: error: 'hfov_deg' in section 'camera' must be a number in "
+      "1..179, got 200");
 }
 
 TEST(OntologyCamera, OneProjectionOnly) {
@@ -119,17 +120,20 @@ TEST(CameraFile, SidecarReadsBothSections) {
 
 TEST(CameraFile, ProblemsNameTheFileAndLine) {
   const monocle::test::TempDir dir;
-  monocle::test::write_text(dir / "camera.yaml", "camera:\n  height_m: -1\n  fx: 500\nagents: {}\n");
+  monocle::test::write_text(dir / "camera.yaml",
+                            "camera:\n  height_m: -1\n  fx: 500\nagents: {}\n");
   try {
     (void)monocle::load_camera_file(dir / "camera.yaml");
     FAIL() << "accepted";
   } catch (const InputError& error) {
     const std::string file = (dir / "camera.yaml").string();
     EXPECT_EQ(std::string(error.what()),
-              file + ":2:13: error: 'height_m' in section 'camera' must be a number in "
-                     "0.01..50, got -1\n" +
-                  file + ":4:1: error: unknown key 'agents' at the top level; valid keys: camera, "
-                         "danger");
+              file +
+                  ":2:13: error: 'height_m' in section 'camera' must be a number in "
+                  "0.01..50, got -1\n" +
+                  file +
+                  ":4:1: error: unknown key 'agents' at the top level; valid keys: camera, "
+                  "danger");
   }
   EXPECT_THROW((void)monocle::load_camera_file(dir / "missing.yaml"), InputError);
 }

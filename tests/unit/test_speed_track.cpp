@@ -42,16 +42,20 @@ TEST(SpeedTrack, ProblemsNameTheLineAndWhatToDo) {
   const TempDir dir;
   const std::string file = (dir / "odometry.csv").string();
   EXPECT_EQ(load_errors(dir, "time,speed\n0,1\n"),
-            file + ":1:1: error: expected the header 't,speed_mps', found 'time,speed'; the "
-                   "first line must name the columns t (seconds from the first frame) and "
-                   "speed_mps");
+            file +
+                ":1:1: error: expected the header 't,speed_mps', found 'time,speed'; the "
+                "first line must name the columns t (seconds from the first frame) and "
+                "speed_mps");
   EXPECT_EQ(load_errors(dir, "t,speed_mps\n0,360\n1,1\n0.5,nan\n"),
-            file + ":2:3: error: speed_mps 360 is outside -100..100 (metres per second forward, "
-                   "negative when reversing); is it in m/s?\n" +
-                file + ":4:5: error: speed_mps is 'nan', not a finite number; write it as a "
-                       "decimal such as -12.5\n" +
-                file + ":4:1: error: t goes backwards (0.5 after 1.000000 on line 3); rows must "
-                       "be sorted by time");
+            file +
+                ":2:3: error: speed_mps 360 is outside -100..100 (metres per second forward, "
+                "negative when reversing); is it in m/s?\n" +
+                file +
+                ":4:5: error: speed_mps is 'nan', not a finite number; write it as a "
+                "decimal such as -12.5\n" +
+                file +
+                ":4:1: error: t goes backwards (0.5 after 1.000000 on line 3); rows must "
+                "be sorted by time");
   EXPECT_NE(load_errors(dir, "").find("the file is empty"), std::string::npos);
 }
 

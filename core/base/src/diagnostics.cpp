@@ -27,4 +27,7 @@ std::string format_diagnostics(const Diagnostics& diagnostics) {
 InputError::InputError(Diagnostics diagnostics)
     : std::runtime_error(format_diagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
+OutputError::OutputError(std::filesystem::path file, const std::string& reason)
+    : std::runtime_error("cannot write " + file.string() + ": " + reason), file_(std::move(file)) {}
+
 }  // namespace monocle

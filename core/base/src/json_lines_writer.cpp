@@ -30,11 +30,20 @@ JsonLinesWriter::~JsonLinesWriter() {
 }
 
 void JsonLinesWriter::write(const nlohmann::json& line) {
+  if (failed_)
+    throw OutputError(path_ == "-" ? "standard output" : path_, "an earlier write failed");
   buffer_.clear();
   buffer_ = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   buffer_ += '\n';
-  std::fwrite(buffer_.data(), 1, buffer_.size(), file_.get());
-  std::fflush(file_.get());
+  // Flushed per line so an interrupted run keeps every line; both the write
+  // and the flush are checked (a full disk shows up at the flush).
+  errno = 0;
+  const size_t written = std::fwrite(buffer_.data(), 1, buffer_.size(), file_.get());
+  if (written != buffer_.size() || std::fflush(file_.get()) != 0) {
+    failed_ = true;
+    throw OutputError(path_ == "-" ? "standard output" : path_,
+                      errno != 0 ? std::strerror(errno) : "short write");
+  }
   ++lines_;
 }
 

@@ -57,9 +57,8 @@ class SpeedSource {
   explicit SpeedSource(const SourceOptions& options) {
     if (options.odometry) {
       if (options.fixed_speed_mps) {
-        throw InputError({Diagnostic{*options.odometry,
-                                     {},
-                                     "--odometry and --speed both give the speed; pass only one"}});
+        throw InputError({Diagnostic{
+            *options.odometry, {}, "--odometry and --speed both give the speed; pass only one"}});
       }
       track_.emplace(SpeedTrack::load(*options.odometry));
     } else if (options.fixed_speed_mps) {

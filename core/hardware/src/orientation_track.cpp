@@ -24,8 +24,8 @@ constexpr time_series_csv::Format kFormat{
 OrientationTrack OrientationTrack::load(const std::filesystem::path& file) {
   std::vector<Sample> samples;
   for (const time_series_csv::Row& row : time_series_csv::read(file, kFormat)) {
-    samples.push_back({row.t, Orientation{static_cast<float>(row.values[0]),
-                                          static_cast<float>(row.values[1])}});
+    samples.push_back(
+        {row.t, Orientation{static_cast<float>(row.values[0]), static_cast<float>(row.values[1])}});
   }
   return OrientationTrack(std::move(samples));
 }

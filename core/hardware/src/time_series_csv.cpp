@@ -128,8 +128,8 @@ class Parser {
     if (!rows_.empty() && *t < rows_.back().t) {
       problem(line_number, fields[0].column,
               "t goes backwards (" + std::string(fields[0].text) + " after " +
-                  std::to_string(rows_.back().t) + " on line " +
-                  std::to_string(last_row_line_) + "); rows must be sorted by time");
+                  std::to_string(rows_.back().t) + " on line " + std::to_string(last_row_line_) +
+                  "); rows must be sorted by time");
       return;
     }
     if (!valid) return;

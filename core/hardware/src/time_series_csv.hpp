@@ -42,8 +42,7 @@ std::vector<Row> read(const std::filesystem::path& file, const Format& format);
 // fraction)`; clamped to the first/last sample outside the recorded range
 // (and for NaN). `samples` must not be empty.
 template <typename Sample, typename Value, typename Blend>
-Value interpolate(const std::vector<Sample>& samples, double t, Value Sample::*value,
-                  Blend blend) {
+Value interpolate(const std::vector<Sample>& samples, double t, Value Sample::*value, Blend blend) {
   const Sample& first = samples.front();
   const Sample& last = samples.back();
   if (std::isnan(t) || t <= first.t) return first.*value;

@@ -45,14 +45,22 @@ class RecordingSink final : public MessageSink {
  public:
   explicit RecordingSink(const std::string& path) : writer_(path) {}
   void on_message(const Message& message) noexcept override {
+    if (failure_) return;
     try {
       writer_.write(to_json(message));
-    } catch (...) {
+    } catch (const std::exception& error) {
+      try {
+        failure_ = error.what();
+      } catch (...) {
+        failure_.emplace();  // out of memory: still failed, without the text
+      }
     }
   }
+  [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
 
  private:
   JsonLinesWriter writer_;
+  std::optional<std::string> failure_;
 };
 
 }  // namespace

@@ -42,6 +42,13 @@ void MessageSpace::add_sink(std::shared_ptr<MessageSink> sink) {
   sinks_.push_back(std::move(sink));
 }
 
+std::optional<std::string> MessageSpace::sink_failure() const {
+  for (const auto& sink : sinks_) {
+    if (std::optional<std::string> failure = sink->failure()) return failure;
+  }
+  return std::nullopt;
+}
+
 void MessageSpace::flush_sinks() noexcept {
   for (const auto& sink : sinks_) sink->flush();
 }

@@ -278,7 +278,9 @@ std::string read_whole_file(const std::filesystem::path& file, const std::string
   };
   std::error_code error;
   if (!std::filesystem::exists(file, error)) fail(what + " file not found");
-  if (std::filesystem::is_directory(file, error)) fail(std::string("is a directory, not ") + (what == "ontology" ? "an " : "a ") + what + " file");
+  if (std::filesystem::is_directory(file, error))
+    fail(std::string("is a directory, not ") + (what == "ontology" ? "an " : "a ") + what +
+         " file");
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();

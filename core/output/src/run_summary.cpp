@@ -35,6 +35,7 @@ nlohmann::json to_json(const RunSummary& summary) {
           {"peak_rss_kib", summary.peak_rss_kib},
           {"end_reason", summary.end_reason},
           {"input_failed", summary.input_failed},
+          {"output_failed", summary.output_failed},
           {"agents", agents}};
 }
 

@@ -204,6 +204,10 @@ const FrameRecord* Session::step() {
   FrameRecord& record = state.record;
   const monocle_frame frame = to_abi(captured);
   const std::vector<Message> inbox = state.space.drain();
+  if (const std::optional<std::string> failure = state.space.sink_failure()) {
+    end_with_output_failure(*failure);
+    return nullptr;
+  }
   state.scheduler->run_frame(frame, inbox, record.agents);
   record.frame = captured.sequence;
   record.t = captured.timestamp_s;
@@ -215,11 +219,21 @@ const FrameRecord* Session::step() {
   return &record;
 }
 
+void Session::end_with_output_failure(const std::string& reason) {
+  state_->summary.end_reason = "output failed: " + reason;
+  state_->summary.output_failed = true;
+  state_->over = true;
+}
+
 RunSummary Session::finish() {
   State& state = *state_;
   state.over = true;
   state.space.drain();  // show and record the last frame's messages
   state.space.flush_sinks();
+  if (const std::optional<std::string> failure = state.space.sink_failure();
+      failure && !state.summary.output_failed) {
+    end_with_output_failure(*failure);
+  }
 
   RunSummary& summary = state.summary;
   summary.wall_s =

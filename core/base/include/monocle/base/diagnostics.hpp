@@ -36,6 +36,17 @@ class InputError : public std::runtime_error {
   Diagnostics diagnostics_;
 };
 
+// Thrown when an output (decisions, messages, summary) cannot be written:
+// what() names the file and the system's reason. Never a silent loss.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(std::filesystem::path file, const std::string& reason);
+  [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
 // Joins diagnostics one per line.
 std::string format_diagnostics(const Diagnostics& diagnostics);
 

@@ -24,6 +24,9 @@ class JsonLinesWriter {
   JsonLinesWriter& operator=(JsonLinesWriter&&) = delete;
   ~JsonLinesWriter();
 
+  // Writes and flushes one line. Throws OutputError naming the file when the
+  // line cannot be written whole (full disk, closed pipe, ...); every later
+  // call throws too.
   void write(const nlohmann::json& line);
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] uint64_t lines() const noexcept { return lines_; }
@@ -36,6 +39,7 @@ class JsonLinesWriter {
   std::unique_ptr<std::FILE, FileCloser> file_;
   std::string buffer_;
   uint64_t lines_ = 0;
+  bool failed_ = false;
 };
 
 }  // namespace monocle

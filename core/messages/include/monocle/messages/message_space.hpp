@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,8 @@ class MessageSink {
   // Called on the host's main thread, in posting order. Must not throw.
   virtual void on_message(const Message& message) noexcept = 0;
   virtual void flush() noexcept {}
+  // Why the sink stopped working (an output it could not write), if it did.
+  [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
 
 class MessageSpace {
@@ -65,6 +68,8 @@ class MessageSpace {
   // [host-main, before the run] Adds a sink.
   void add_sink(std::shared_ptr<MessageSink> sink);
   void flush_sinks() noexcept;
+  // [host-main] The first sink failure, if any sink has failed.
+  [[nodiscard]] std::optional<std::string> sink_failure() const;
 
   [[nodiscard]] uint64_t posted_count() const;
 

@@ -52,12 +52,18 @@ class Session {
   // [host-main] Runs the next frame through every agent and the arbiter.
   // Returns its record, valid until the next call, or nullptr once the run
   // is over (end of input, the source breaking off, --max-frames, a stop
-  // request): the reason is in finish()'s summary.
+  // request, the message recording failing): the reason is in finish()'s
+  // summary.
   const FrameRecord* step();
 
   // [host-main] Shows and records the last messages and returns the run's
   // account. Call once, after step() returned nullptr or to end early.
   RunSummary finish();
+
+  // [host-main] Ends the run because an output the caller writes (the
+  // decisions file) failed: step() returns nullptr from now on and the
+  // summary says why.
+  void end_with_output_failure(const std::string& reason);
 
   [[nodiscard]] const std::vector<std::string>& agent_ids() const noexcept;
 
