@@ -2,14 +2,13 @@
 #include "time_series_csv.hpp"
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/base/input_file.hpp"
 
 #include <fmt/format.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <optional>
 
 namespace monocle::time_series_csv {
@@ -162,20 +161,15 @@ class Parser {
 }  // namespace
 
 std::vector<Row> read(const std::filesystem::path& file, const Format& format) {
-  std::ifstream in(file, std::ios::binary);  // binary: CRLF is trimmed by hand
-  if (!in) {
-    const std::string reason = std::filesystem::exists(file) ? std::strerror(errno) : "not found";
-    throw InputError({Diagnostic{file,
-                                 {},
-                                 "cannot open " + std::string(format.what) + " file (" + reason +
-                                     "); check the path given to " + std::string(format.option)}});
-  }
+  const std::string content = read_input_file(file, format.what, format.option, kMaxSidecarBytes);
   Parser parser(file, format);
-  std::string line;
   int line_number = 0;
-  while (std::getline(in, line)) {
+  size_t start = 0;
+  while (start < content.size()) {
+    const size_t end = std::min(content.find('\n', start), content.size());
+    std::string_view text(content.data() + start, end - start);
+    start = end + 1;
     ++line_number;
-    std::string_view text = line;
     if (line_number == 1 && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 BOM
     if (line_number == 1) {
       parser.header(text, line_number);

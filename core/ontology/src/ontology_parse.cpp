@@ -2,6 +2,8 @@
 // knowledge of plugins (that is bind_agents' job, in ontology_bind.cpp).
 #include "monocle/ontology/ontology_parse.hpp"
 
+#include "monocle/base/input_file.hpp"
+
 #include "ontology_geometry.hpp"
 #include "ontology_text.hpp"
 #include "ontology_yaml.hpp"
@@ -271,26 +273,10 @@ Ontology read_document(const YAML::Node& root, const std::filesystem::path& file
   return ontology;
 }
 
-// The file's text; `what` names it in errors ("ontology", "camera").
-std::string read_whole_file(const std::filesystem::path& file, const std::string& what) {
-  const auto fail = [&](const std::string& message) {
-    throw InputError({Diagnostic{file, {}, message}});
-  };
-  std::error_code error;
-  if (!std::filesystem::exists(file, error)) fail(what + " file not found");
-  if (std::filesystem::is_directory(file, error))
-    fail(std::string("is a directory, not ") + (what == "ontology" ? "an " : "a ") + what +
-         " file");
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) fail("cannot read the " + what + " file");
-  return text.str();
-}
-
 }  // namespace
 
 Ontology parse_ontology(const std::string& text, const std::filesystem::path& file) {
+  ontology_yaml::check_document_shape(text, file, "an ontology");
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -302,14 +288,17 @@ Ontology parse_ontology(const std::string& text, const std::filesystem::path& fi
 }
 
 Ontology load_ontology(const std::filesystem::path& file) {
-  Ontology ontology = parse_ontology(read_whole_file(file, "ontology"), file);
+  Ontology ontology =
+      parse_ontology(read_input_file(file, "ontology", "--config", kMaxConfigBytes), file);
   spdlog::info("ontology: read {} ({} agents, {} enabled)", file.string(), ontology.agents.size(),
                ontology.enabled_agents().size());
   return ontology;
 }
 
 CameraFile load_camera_file(const std::filesystem::path& file) {
-  const std::string text = read_whole_file(file, "camera");
+  const std::string text =
+      read_input_file(file, "camera", "the manifest's camera key", kMaxConfigBytes);
+  ontology_yaml::check_document_shape(text, file, "a camera");
   YAML::Node root;
   try {
     root = YAML::Load(text);

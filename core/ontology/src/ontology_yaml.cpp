@@ -2,8 +2,11 @@
 
 #include "ontology_text.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <map>
+#include <sstream>
 #include <utility>
 
 namespace monocle::ontology_yaml {
@@ -173,6 +176,76 @@ Diagnostics Reader::take_diagnostics() {
         return std::pair(a.mark.line, a.mark.column) < std::pair(b.mark.line, b.mark.column);
       });
   return std::exchange(diagnostics_, {});
+}
+
+namespace {
+
+// Stops the event parser at the first thing check_document_shape refuses.
+struct ShapeProblem {
+  YAML::Mark mark;
+  std::string message;
+};
+
+class ShapeChecker final : public YAML::EventHandler {
+ public:
+  explicit ShapeChecker(std::string_view what) : what_(what) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) {
+      throw ShapeProblem{mark, "a second YAML document starts here; " + std::string(what_) +
+                                   " file is one document: remove the '---' and what follows, "
+                                   "or merge it into the first"};
+    }
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override {
+    throw ShapeProblem{mark, "YAML aliases (*name) are not allowed in " + std::string(what_) +
+                                 " file; write the value out where it is used"};
+  }
+  void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                const std::string& /*value*/) override {}
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/,
+                       YAML::anchor_t /*anchor*/, YAML::EmitterStyle::value /*style*/) override {
+    enter(mark);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {
+    enter(mark);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void enter(const YAML::Mark& mark) {
+    if (++depth_ > kMaxNesting) {
+      throw ShapeProblem{mark, "nesting deeper than " + std::to_string(kMaxNesting) + " levels; " +
+                                   std::string(what_) +
+                                   " file needs a handful at most: is it the right file?"};
+    }
+  }
+
+  std::string_view what_;
+  int documents_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+void check_document_shape(const std::string& text, const std::filesystem::path& file,
+                          std::string_view what) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  ShapeChecker checker(what);
+  try {
+    while (parser.HandleNextDocument(checker)) {
+    }
+  } catch (const ShapeProblem& problem) {
+    throw InputError({Diagnostic{file, to_source_mark(problem.mark), problem.message}});
+  } catch (const YAML::Exception& error) {
+    throw InputError(
+        {Diagnostic{file, to_source_mark(error.mark), "YAML syntax error: " + error.msg}});
+  }
 }
 
 }  // namespace monocle::ontology_yaml

@@ -50,6 +50,15 @@ std::string describe(const YAML::Node& node);
 // tagged !!int / !!float / !!bool. Quoted scalars are strings.
 bool may_be_typed_scalar(const YAML::Node& node);
 
+// Refuses, before the document is loaded, what no configuration file needs
+// and what could make loading expensive or hide part of the file: a second
+// YAML document ('---'), aliases ('*name'), and nesting deeper than
+// kMaxNesting. `what` names the file in messages ("an ontology"). Throws
+// InputError with the place (and for a syntax error, yaml-cpp's message).
+inline constexpr int kMaxNesting = 32;
+void check_document_shape(const std::string& text, const std::filesystem::path& file,
+                          std::string_view what);
+
 class Reader {
  public:
   explicit Reader(std::filesystem::path file);
