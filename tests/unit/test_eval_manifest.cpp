@@ -67,6 +67,42 @@ TEST(EvalManifest, MissingSourceAndBadYamlAreErrors) {
             std::string::npos);
 }
 
+TEST(EvalManifest, CameraSidecarIsAnOptionalPathResolvedLikeTheOthers) {
+  const TempDir dir;
+  std::filesystem::create_directories(dir / "sub");
+  write_text(dir / "sub/m.yaml",
+             "clips:\n"
+             "  - name: a\n    source: a.avi\n    camera: ../scenarios/a/camera.yaml\n"
+             "  - name: b\n    source: b.avi\n    camera: /abs/b/camera.yaml\n"
+             "  - name: c\n    source: c.avi\n");
+  const auto manifest = monocle::read_manifest(dir / "sub/m.yaml");
+  ASSERT_EQ(manifest.clips.size(), 3U);
+  ASSERT_TRUE(manifest.clips[0].camera.has_value());
+  EXPECT_EQ(*manifest.clips[0].camera, dir.path() / "scenarios/a/camera.yaml");
+  ASSERT_TRUE(manifest.clips[1].camera.has_value());
+  EXPECT_EQ(*manifest.clips[1].camera, "/abs/b/camera.yaml");
+  EXPECT_FALSE(manifest.clips[2].camera.has_value());
+}
+
+TEST(EvalManifest, CameraThatIsNotAPathIsAnErrorWithItsPlace) {
+  const TempDir dir;
+  const auto file = (dir / "m.yaml").string();
+  write_text(dir / "m.yaml",
+             "clips:\n  - name: a\n    source: a.avi\n    camera: [x, y]\n"
+             "  - name: b\n    source: b.avi\n    camera:\n      height_m: 0.8\n"
+             "  - name: c\n    source: c.avi\n    camera: ''\n");
+  const std::string text = error_of([&] { monocle::read_manifest(dir / "m.yaml"); });
+  EXPECT_NE(text.find(file + ":4:13: error: 'camera' must be a non-empty text value"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(file + ":8:7: error: 'camera' must be a non-empty text value"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(file + ":11:13: error: 'camera' must be a non-empty text value"),
+            std::string::npos)
+      << text;
+}
+
 TEST(EvalLabels, ReadsValuesInfinityAndEmptyFields) {
   const TempDir dir;
   write_text(dir / "labels.csv", "frame,obstacle,distance_m,ttc_s\n0,1,1.5,3.0\n2,,,inf\n1,0,,\n");

@@ -132,6 +132,8 @@ class ManifestReader {
         if (const auto text = scalar(value, key)) clip.labels = resolve(*text);
       } else if (key == "imu") {
         if (const auto text = scalar(value, key)) clip.imu = resolve(*text);
+      } else if (key == "camera") {
+        if (const auto text = scalar(value, key)) clip.camera = resolve(*text);
       } else if (key == "fps") {
         if (const auto fps = number(value, key, 0.01, 1000.0)) clip.fps = *fps;
       } else if (key == "pitch") {
@@ -139,7 +141,8 @@ class ManifestReader {
           clip.pitch_deg = static_cast<float>(*pitch);
       } else {
         error(mark_of(entry.first),
-              "unknown clip key '" + key + "'; valid keys: name, source, fps, labels, imu, pitch");
+              "unknown clip key '" + key +
+                  "'; valid keys: name, source, fps, labels, imu, pitch, camera");
       }
     }
     if (clip.name.empty() && problems_.size() == errors_before)

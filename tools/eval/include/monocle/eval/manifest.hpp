@@ -16,6 +16,10 @@ struct EvalClip {
   std::optional<std::filesystem::path> labels;
   std::optional<std::filesystem::path> imu;
   std::optional<float> pitch_deg;
+  // The clip's camera sidecar (camera.yaml: height, field of view, mounting
+  // pitch/roll and the danger rule its labels use; docs/evaluation.md).
+  // Read here as a path only; nothing opens it yet.
+  std::optional<std::filesystem::path> camera;
   int line = 0;  // where the clip starts in the manifest
 };
 
