@@ -20,6 +20,8 @@ enum class Pattern {
   colour_blobs,  // saturated random hues with fine detail: a colourful object
   speckle,       // gray noise of `contrast` around `a`: linoleum, carpet
   bricks,        // bricks of height `scale` with mortar lines of colour `b`
+  foliage,       // leaves of size `scale`, tones of `contrast` around `a`, dark gaps, veiled
+                 // towards `b` by `haze` (over-exposed or hazy hedges)
 };
 
 struct Texture {
@@ -29,6 +31,7 @@ struct Texture {
   double scale = 0.25;  // metres
   double contrast = 0.3;
   uint32_t seed = 1;
+  double haze = 0.0;  // 0..1: blend towards `b` (foliage)
 };
 
 // A rectangle: origin, and edges `u` and `v` (their lengths are the sides).
@@ -68,10 +71,17 @@ struct RenderedView {
   cv::Mat image;   // BGR8, before sensor nuisances
   cv::Mat depth;   // CV_32F camera depth in metres; +inf where nothing is hit
   cv::Mat floor;   // CV_8U 1 where the floor is seen
-  cv::Mat points;  // CV_32FC3 world point seen by each pixel
+  cv::Mat points;  // CV_32FC3 world point seen by each pixel (1 km along the ray where nothing is)
 };
 
 RenderedView render(const Scene& scene, const Camera& camera, const Pose& pose);
+
+// Motion blur from the exact geometry: each pixel of `view` averaged along
+// the image path its world point takes while the shutter is open, given the
+// camera poses at evenly spaced instants of the exposure (the scene is static,
+// so the blur grows with the camera's speed and nearness). Returns BGR8.
+cv::Mat motion_blur(const RenderedView& view, const Camera& camera,
+                    const std::vector<Pose>& shutter_poses);
 
 }  // namespace monocle::scene
 
