@@ -33,7 +33,8 @@ target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<T
 add_subdirectory(plugins)
 
 # Host unit and end-to-end tests: link the host library (test_eval_* the
-# evaluation library, test_scene_* the scene renderer).
+# evaluation library, test_scene_* the scene renderer and yaml-cpp to read
+# what it writes).
 file(GLOB _real_plugin_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/plugins/*)
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(_src IN LISTS _unit_tests)
@@ -41,7 +42,7 @@ foreach(_src IN LISTS _unit_tests)
   if(_name MATCHES "^test_eval_")
     set(_libraries monocle_eval)
   elseif(_name MATCHES "^test_scene_")
-    set(_libraries monocle_scenegen)
+    set(_libraries monocle_scenegen yaml-cpp)
   else()
     set(_libraries monocle_run)
   endif()

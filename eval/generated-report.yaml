@@ -1,0 +1,187 @@
+# The report side of the synthetic suite: every scenario for seeds 3-4 (report here, never tune).
+# Make it first, from the repository root:   build/bin/scenegen --out build/scenarios
+# then:   build/bin/monocle eval --manifest eval/generated-report.yaml --out build/eval-generated-report
+# Paths are relative to this file; each clip's camera and danger rule are in its camera.yaml.
+# Definitions: docs/evaluation.md. Regenerate this list with
+#   build/bin/scenegen --print-manifest report --prefix ../build/scenarios/
+clips:
+  # level camera 1.13 m high walks at 0.99 m/s towards a plain painted wall (5.3 m to 0.46 m); light on at 2.6 s
+  - name: plain_wall_approach-s3
+    source: ../build/scenarios/plain_wall_approach-s3/video.avi
+    labels: ../build/scenarios/plain_wall_approach-s3/labels.csv
+    imu: ../build/scenarios/plain_wall_approach-s3/imu.csv
+    camera: ../build/scenarios/plain_wall_approach-s3/camera.yaml
+  # level camera 0.73 m high walks at 0.54 m/s towards a colourful 1.1 m wide box in a brick room, stopping 0.76 m before it
+  - name: colourful_obstacle_approach-s3
+    source: ../build/scenarios/colourful_obstacle_approach-s3/video.avi
+    labels: ../build/scenarios/colourful_obstacle_approach-s3/labels.csv
+    imu: ../build/scenarios/colourful_obstacle_approach-s3/imu.csv
+    camera: ../build/scenarios/colourful_obstacle_approach-s3/camera.yaml
+  # camera 0.70 m high pitched -64.5 deg moves at 0.43 m/s over a textured floor and a 0.19 m high box on it; motion blur (40 ms shutter)
+  - name: floor_object_from_above-s3
+    source: ../build/scenarios/floor_object_from_above-s3/video.avi
+    labels: ../build/scenarios/floor_object_from_above-s3/labels.csv
+    imu: ../build/scenarios/floor_object_from_above-s3/imu.csv
+    camera: ../build/scenarios/floor_object_from_above-s3/camera.yaml
+  # camera 0.90 m high pitched -67.8 deg moves at 0.34 m/s over an empty low-contrast floor; light off at 4.1 s; motion blur (41 ms shutter)
+  - name: plain_floor_from_above-s3
+    source: ../build/scenarios/plain_floor_from_above-s3/video.avi
+    labels: ../build/scenarios/plain_floor_from_above-s3/labels.csv
+    imu: ../build/scenarios/plain_floor_from_above-s3/imu.csv
+    camera: ../build/scenarios/plain_floor_from_above-s3/camera.yaml
+  # level camera 1.43 m high walks at 0.81 m/s down a free 2.1 m wide corridor with brick walls; motion blur (38 ms shutter)
+  - name: free_corridor-s3
+    source: ../build/scenarios/free_corridor-s3/video.avi
+    labels: ../build/scenarios/free_corridor-s3/labels.csv
+    imu: ../build/scenarios/free_corridor-s3/imu.csv
+    camera: ../build/scenarios/free_corridor-s3/camera.yaml
+  # level camera 1.31 m high slides sideways at 0.70 m/s past a colourful wall 2.4 m away
+  - name: sideways_pan-s3
+    source: ../build/scenarios/sideways_pan-s3/video.avi
+    labels: ../build/scenarios/sideways_pan-s3/labels.csv
+    imu: ../build/scenarios/sideways_pan-s3/imu.csv
+    camera: ../build/scenarios/sideways_pan-s3/camera.yaml
+  # tour at 1.30 m/s, camera 0.95 m high: colourful box, turn to a plain wall, look down at an object on the floor; light off at 4.2 s; motion blur (43 ms shutter)
+  - name: mixed_tour-s3
+    source: ../build/scenarios/mixed_tour-s3/video.avi
+    labels: ../build/scenarios/mixed_tour-s3/labels.csv
+    imu: ../build/scenarios/mixed_tour-s3/imu.csv
+    camera: ../build/scenarios/mixed_tour-s3/camera.yaml
+  # level camera 0.49 m high walks at 0.56 m/s towards a plain wall 5.1 m away and stops 2.6 m before it; light on at 2.3 s
+  - name: far_wall_stop-s3
+    source: ../build/scenarios/far_wall_stop-s3/video.avi
+    labels: ../build/scenarios/far_wall_stop-s3/labels.csv
+    imu: ../build/scenarios/far_wall_stop-s3/imu.csv
+    camera: ../build/scenarios/far_wall_stop-s3/camera.yaml
+  # level camera 1.08 m high walks at 1.67 m/s from 9.8 m to 0.69 m before a plain wall and stays there
+  - name: far_wall_approach_near-s3
+    source: ../build/scenarios/far_wall_approach_near-s3/video.avi
+    labels: ../build/scenarios/far_wall_approach_near-s3/labels.csv
+    imu: ../build/scenarios/far_wall_approach_near-s3/imu.csv
+    camera: ../build/scenarios/far_wall_approach_near-s3/camera.yaml
+  # level camera 0.82 m high walks at 0.61 m/s down a free 2.2 m wide corridor with plain walls; light on at 2.5 s; motion blur (40 ms shutter)
+  - name: plain_corridor-s3
+    source: ../build/scenarios/plain_corridor-s3/video.avi
+    labels: ../build/scenarios/plain_corridor-s3/labels.csv
+    imu: ../build/scenarios/plain_corridor-s3/imu.csv
+    camera: ../build/scenarios/plain_corridor-s3/camera.yaml
+  # level camera (pitch 0) 0.31 m high walks at 1.15 m/s up to a 0.43 m high object on the floor, stopping 0.48 m before it
+  - name: floor_object_level-s3
+    source: ../build/scenarios/floor_object_level-s3/video.avi
+    labels: ../build/scenarios/floor_object_level-s3/labels.csv
+    imu: ../build/scenarios/floor_object_level-s3/imu.csv
+    camera: ../build/scenarios/floor_object_level-s3/camera.yaml
+  # level camera 0.41 m high walks at 0.80 m/s towards a colourful box, brakes and rests 2.20 m before it: near but not closing; light off at 2.2 s; motion blur (40 ms shutter)
+  - name: obstacle_approach_stop-s3
+    source: ../build/scenarios/obstacle_approach_stop-s3/video.avi
+    labels: ../build/scenarios/obstacle_approach_stop-s3/labels.csv
+    imu: ../build/scenarios/obstacle_approach_stop-s3/imu.csv
+    camera: ../build/scenarios/obstacle_approach_stop-s3/camera.yaml
+  # level camera 1.31 m high walks at 0.50 m/s along a free 3.9 m wide path between hazy hedges; light on at 2.5 s; motion blur (54 ms shutter)
+  - name: foliage_clear-s3
+    source: ../build/scenarios/foliage_clear-s3/video.avi
+    labels: ../build/scenarios/foliage_clear-s3/labels.csv
+    imu: ../build/scenarios/foliage_clear-s3/imu.csv
+    camera: ../build/scenarios/foliage_clear-s3/camera.yaml
+  # level camera 0.55 m high walks at 0.79 m/s into a hazy, over-exposed hedge (4.9 m to 0.54 m); light on at 3.2 s; motion blur (51 ms shutter)
+  - name: foliage_near-s3
+    source: ../build/scenarios/foliage_near-s3/video.avi
+    labels: ../build/scenarios/foliage_near-s3/labels.csv
+    imu: ../build/scenarios/foliage_near-s3/imu.csv
+    camera: ../build/scenarios/foliage_near-s3/camera.yaml
+  # level camera 0.42 m high walks at 0.70 m/s up to a low-contrast plastered block in a room of the same tone (4.8 m to 0.66 m); motion blur (31 ms shutter)
+  - name: low_contrast_approach-s3
+    source: ../build/scenarios/low_contrast_approach-s3/video.avi
+    labels: ../build/scenarios/low_contrast_approach-s3/labels.csv
+    imu: ../build/scenarios/low_contrast_approach-s3/imu.csv
+    camera: ../build/scenarios/low_contrast_approach-s3/camera.yaml
+  # level camera 0.87 m high walks at 0.86 m/s towards a plain painted wall (4.8 m to 0.49 m); light on at 3.0 s
+  - name: plain_wall_approach-s4
+    source: ../build/scenarios/plain_wall_approach-s4/video.avi
+    labels: ../build/scenarios/plain_wall_approach-s4/labels.csv
+    imu: ../build/scenarios/plain_wall_approach-s4/imu.csv
+    camera: ../build/scenarios/plain_wall_approach-s4/camera.yaml
+  # level camera 0.91 m high walks at 0.39 m/s towards a colourful 1.4 m wide box in a brick room, stopping 0.51 m before it
+  - name: colourful_obstacle_approach-s4
+    source: ../build/scenarios/colourful_obstacle_approach-s4/video.avi
+    labels: ../build/scenarios/colourful_obstacle_approach-s4/labels.csv
+    imu: ../build/scenarios/colourful_obstacle_approach-s4/imu.csv
+    camera: ../build/scenarios/colourful_obstacle_approach-s4/camera.yaml
+  # camera 0.81 m high pitched -61.2 deg moves at 0.40 m/s over a textured floor and a 0.17 m high box on it; motion blur (45 ms shutter)
+  - name: floor_object_from_above-s4
+    source: ../build/scenarios/floor_object_from_above-s4/video.avi
+    labels: ../build/scenarios/floor_object_from_above-s4/labels.csv
+    imu: ../build/scenarios/floor_object_from_above-s4/imu.csv
+    camera: ../build/scenarios/floor_object_from_above-s4/camera.yaml
+  # camera 0.90 m high pitched -46.9 deg moves at 0.29 m/s over an empty low-contrast floor; motion blur (57 ms shutter)
+  - name: plain_floor_from_above-s4
+    source: ../build/scenarios/plain_floor_from_above-s4/video.avi
+    labels: ../build/scenarios/plain_floor_from_above-s4/labels.csv
+    imu: ../build/scenarios/plain_floor_from_above-s4/imu.csv
+    camera: ../build/scenarios/plain_floor_from_above-s4/camera.yaml
+  # level camera 1.14 m high walks at 0.99 m/s down a free 2.3 m wide corridor with brick walls; light off at 3.7 s; motion blur (34 ms shutter)
+  - name: free_corridor-s4
+    source: ../build/scenarios/free_corridor-s4/video.avi
+    labels: ../build/scenarios/free_corridor-s4/labels.csv
+    imu: ../build/scenarios/free_corridor-s4/imu.csv
+    camera: ../build/scenarios/free_corridor-s4/camera.yaml
+  # level camera 0.94 m high slides sideways at 0.57 m/s past a colourful wall 3.0 m away; light off at 3.0 s; motion blur (58 ms shutter)
+  - name: sideways_pan-s4
+    source: ../build/scenarios/sideways_pan-s4/video.avi
+    labels: ../build/scenarios/sideways_pan-s4/labels.csv
+    imu: ../build/scenarios/sideways_pan-s4/imu.csv
+    camera: ../build/scenarios/sideways_pan-s4/camera.yaml
+  # tour at 1.32 m/s, camera 0.84 m high: colourful box, turn to a plain wall, look down at an object on the floor; light on at 3.3 s; motion blur (31 ms shutter)
+  - name: mixed_tour-s4
+    source: ../build/scenarios/mixed_tour-s4/video.avi
+    labels: ../build/scenarios/mixed_tour-s4/labels.csv
+    imu: ../build/scenarios/mixed_tour-s4/imu.csv
+    camera: ../build/scenarios/mixed_tour-s4/camera.yaml
+  # level camera 1.08 m high walks at 0.51 m/s towards a plain wall 5.7 m away and stops 3.8 m before it; motion blur (52 ms shutter)
+  - name: far_wall_stop-s4
+    source: ../build/scenarios/far_wall_stop-s4/video.avi
+    labels: ../build/scenarios/far_wall_stop-s4/labels.csv
+    imu: ../build/scenarios/far_wall_stop-s4/imu.csv
+    camera: ../build/scenarios/far_wall_stop-s4/camera.yaml
+  # level camera 0.68 m high walks at 0.94 m/s from 5.2 m to 0.64 m before a plain wall and stays there; light on at 2.7 s
+  - name: far_wall_approach_near-s4
+    source: ../build/scenarios/far_wall_approach_near-s4/video.avi
+    labels: ../build/scenarios/far_wall_approach_near-s4/labels.csv
+    imu: ../build/scenarios/far_wall_approach_near-s4/imu.csv
+    camera: ../build/scenarios/far_wall_approach_near-s4/camera.yaml
+  # level camera 1.13 m high walks at 0.59 m/s down a free 1.8 m wide corridor with plain walls; light off at 2.9 s; motion blur (30 ms shutter)
+  - name: plain_corridor-s4
+    source: ../build/scenarios/plain_corridor-s4/video.avi
+    labels: ../build/scenarios/plain_corridor-s4/labels.csv
+    imu: ../build/scenarios/plain_corridor-s4/imu.csv
+    camera: ../build/scenarios/plain_corridor-s4/camera.yaml
+  # level camera (pitch 0) 0.31 m high walks at 0.97 m/s up to a 0.41 m high object on the floor, stopping 0.43 m before it; light off at 2.3 s; motion blur (39 ms shutter)
+  - name: floor_object_level-s4
+    source: ../build/scenarios/floor_object_level-s4/video.avi
+    labels: ../build/scenarios/floor_object_level-s4/labels.csv
+    imu: ../build/scenarios/floor_object_level-s4/imu.csv
+    camera: ../build/scenarios/floor_object_level-s4/camera.yaml
+  # level camera 0.60 m high walks at 0.68 m/s towards a colourful box, brakes and rests 1.83 m before it: near but not closing; motion blur (58 ms shutter)
+  - name: obstacle_approach_stop-s4
+    source: ../build/scenarios/obstacle_approach_stop-s4/video.avi
+    labels: ../build/scenarios/obstacle_approach_stop-s4/labels.csv
+    imu: ../build/scenarios/obstacle_approach_stop-s4/imu.csv
+    camera: ../build/scenarios/obstacle_approach_stop-s4/camera.yaml
+  # level camera 0.46 m high walks at 1.14 m/s along a free 3.8 m wide path between hazy hedges; light off at 3.7 s
+  - name: foliage_clear-s4
+    source: ../build/scenarios/foliage_clear-s4/video.avi
+    labels: ../build/scenarios/foliage_clear-s4/labels.csv
+    imu: ../build/scenarios/foliage_clear-s4/imu.csv
+    camera: ../build/scenarios/foliage_clear-s4/camera.yaml
+  # level camera 0.51 m high walks at 1.18 m/s into a hazy, over-exposed hedge (6.6 m to 0.65 m); motion blur (47 ms shutter)
+  - name: foliage_near-s4
+    source: ../build/scenarios/foliage_near-s4/video.avi
+    labels: ../build/scenarios/foliage_near-s4/labels.csv
+    imu: ../build/scenarios/foliage_near-s4/imu.csv
+    camera: ../build/scenarios/foliage_near-s4/camera.yaml
+  # level camera 0.75 m high walks at 0.79 m/s up to a low-contrast plastered block in a room of the same tone (4.7 m to 0.41 m); light off at 2.8 s
+  - name: low_contrast_approach-s4
+    source: ../build/scenarios/low_contrast_approach-s4/video.avi
+    labels: ../build/scenarios/low_contrast_approach-s4/labels.csv
+    imu: ../build/scenarios/low_contrast_approach-s4/imu.csv
+    camera: ../build/scenarios/low_contrast_approach-s4/camera.yaml
