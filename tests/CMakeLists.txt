@@ -31,6 +31,8 @@ target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<T
 
 # Test plugins built through the real ABI (good and deliberately broken ones).
 add_subdirectory(plugins)
+# The ABI's growth rule: frozen revision-1 fixtures and a grown-header host.
+add_subdirectory(abi)
 
 # Host unit and end-to-end tests: link the host library (test_eval_* the
 # evaluation library, test_scene_* the scene renderer).

@@ -1,14 +1,20 @@
-# monocle_add_agent(<target> SOURCES <src>... [LIBRARIES <lib>...] [OUTPUT_DIR <dir>])
+# monocle_add_agent(<target> SOURCES <src>... [LIBRARIES <lib>...] [OUTPUT_DIR <dir>]
+#                   [SDK_INCLUDE_DIR <dir>])
 #
 # Builds an agent plugin the way the host expects it: a MODULE library that
 # exports exactly one symbol (monocle_agent_entry_v1), with hidden visibility
 # everywhere else and -z defs so an undefined symbol fails at link time rather
 # than at load time on a user's machine. Usable from outside the monocle tree:
 #   include(<monocle>/sdk/cmake/MonocleAgent.cmake)
+# SDK_INCLUDE_DIR builds against another copy of the SDK headers instead of
+# this SDK's include/ (the test suite's frozen revision-1 copy, tests/abi/v1).
 set(_MONOCLE_SDK_DIR "${CMAKE_CURRENT_LIST_DIR}/.." CACHE INTERNAL "")
 
 function(monocle_add_agent target)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIR" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "OUTPUT_DIR;SDK_INCLUDE_DIR" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_SDK_INCLUDE_DIR)
+    set(ARG_SDK_INCLUDE_DIR ${_MONOCLE_SDK_DIR}/include)
+  endif()
   add_library(${target} MODULE ${ARG_SOURCES})
   set_target_properties(${target} PROPERTIES
     PREFIX ""
@@ -20,7 +26,7 @@ function(monocle_add_agent target)
   elseif(DEFINED MONOCLE_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MONOCLE_PLUGIN_OUTPUT_DIR})
   endif()
-  target_include_directories(${target} PRIVATE ${_MONOCLE_SDK_DIR}/include)
+  target_include_directories(${target} PRIVATE ${ARG_SDK_INCLUDE_DIR})
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES})
   target_link_options(${target} PRIVATE
     -Wl,-z,defs

@@ -1,10 +1,17 @@
 // ABI negotiation and discovery through the real loader, on plugins the test
 // suite builds: a good one and one for each way a plugin can be wrong.
+#include <monocle/agent/agent_instance.hpp>
 #include <monocle/base/diagnostics.hpp>
 #include <monocle/plugin/plugin_catalog.hpp>
 
+#include "agent_settings.hpp"
+#include "test_frame.hpp"
+
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
+#include <cmath>
 #include <string>
 
 namespace {
@@ -33,6 +40,39 @@ TEST(PluginLoading, GoodPluginNegotiatesAndDescribesItself) {
   EXPECT_EQ(schema.params[2].choices,
             (std::vector<std::string>{"constant", "alternating", "ramp"}));
   EXPECT_TRUE(schema.library.is_absolute());
+}
+
+TEST(PluginLoading, FrozenRevisionOnePluginLoadsAndRunsAFrame) {
+  // Built against tests/abi/v1/include, the revision-1 headers as published.
+  const auto plugin = monocle::test::load_test_plugin("frozen_v1", "monocle_agent_frozen_v1.so");
+  EXPECT_EQ(plugin->schema().id, "frozen_v1");
+  EXPECT_EQ(plugin->schema().abi_version, 1U);
+  ASSERT_EQ(plugin->schema().params.size(), 3U);
+  EXPECT_EQ(plugin->schema().params[1].key, "ttc_s");
+  monocle::MessageSpace space;
+  const auto agent = monocle::test::make_test_agent(plugin, space, "frozen_v1");
+  const monocle::test::TestFrame frame(cv::Mat(40, 80, CV_8UC1, cv::Scalar(30)), 4, 0.4);
+  float confidence = 0.0F;
+  ASSERT_TRUE(agent->evaluate_confidence(frame.frame(), confidence).ok);
+  EXPECT_FLOAT_EQ(confidence, 0.6F);
+  monocle_result result{};
+  const monocle::CallOutcome outcome = agent->process(frame.frame(), result);
+  ASSERT_TRUE(outcome.ok) << outcome.error;
+  EXPECT_EQ(result.obstacle, 1);  // mean 30 < dark_below 100
+  EXPECT_FLOAT_EQ(result.confidence, 0.75F);
+  EXPECT_EQ(result.has_ttc, 1);
+  EXPECT_DOUBLE_EQ(result.ttc_s, 2.5);
+  EXPECT_EQ(result.has_region, 1);
+  EXPECT_EQ(result.region.x, 20);
+  EXPECT_EQ(result.region.width, 40);
+  ASSERT_EQ(result.value_count, 2U);
+  EXPECT_STREQ(result.values[0].name, "mean_gray");
+  EXPECT_DOUBLE_EQ(result.values[0].value, 30.0);
+  const auto messages = space.drain();
+  ASSERT_EQ(messages.size(), 1U);
+  EXPECT_EQ(messages[0].sender, "frozen_v1");
+  EXPECT_EQ(messages[0].concept_name, "mean_gray");
+  EXPECT_EQ(messages[0].frame, 4U);
 }
 
 TEST(PluginLoading, ScanFindsEveryGoodPluginInNameOrder) {

@@ -1,0 +1,42 @@
+/* monocle agent ABI: frames as borrowed image views.
+ *
+ * Frames are owned by the host. An agent may read them only for the duration
+ * of the call they are passed to; it must copy whatever it wants to keep for
+ * the next frame (previous gray image, tracked points, ...). */
+#ifndef MONOCLE_ABI_IMAGE_H
+#define MONOCLE_ABI_IMAGE_H
+
+#include "version.h"
+
+typedef enum monocle_pixel_format {
+  MONOCLE_PIXEL_GRAY8 = 1, /* one uint8_t per pixel */
+  MONOCLE_PIXEL_BGR8 = 2   /* three uint8_t per pixel, blue first (OpenCV order) */
+} monocle_pixel_format;
+
+/* A borrowed view of one image plane. Rows are `stride_bytes` apart and may be
+ * padded. `data` is NULL (and width, height 0) when the view is absent. */
+typedef struct monocle_image_view {
+  const uint8_t* data;
+  int32_t width;
+  int32_t height;
+  int32_t stride_bytes;
+  int32_t format; /* a monocle_pixel_format */
+} monocle_image_view;
+
+/* One frame as the hardware agent delivered it, plus what the host derived
+ * from it once for every agent (so no agent repeats the conversion). */
+typedef struct monocle_frame {
+  uint32_t struct_size;     /* sizeof(monocle_frame) as the host compiled it */
+  uint64_t sequence;        /* 0-based index of the frame in the run */
+  double timestamp_s;       /* seconds since the first frame of the run */
+  monocle_image_view image; /* as captured: BGR8 or GRAY8 */
+  monocle_image_view gray;  /* always present: GRAY8, same size as image */
+  /* Camera orientation. Only meaningful when orientation_known != 0.
+   * pitch 0 = optical axis level, -90 = looking straight down at the floor;
+   * roll positive = clockwise as seen from behind the camera. Degrees. */
+  int32_t orientation_known;
+  float pitch_deg;
+  float roll_deg;
+} monocle_frame;
+
+#endif /* MONOCLE_ABI_IMAGE_H */

@@ -1,0 +1,317 @@
+// monocle SDK: turn a C++ class into an agent plugin.
+//
+// Header-only; depends on nothing but the C ABI and the standard library, so
+// a plugin built out of tree from sdk/ alone links nothing of the host.
+//
+//   class MyAgent final : public monocle::sdk::Agent {
+//    public:
+//     MyAgent(const monocle::sdk::Host& host, const monocle::sdk::Params& params);
+//     float evaluate_confidence(const monocle_frame& frame) override;
+//     void process(const monocle_frame& frame, monocle::sdk::Result& result) override;
+//   };
+//   MONOCLE_AGENT_PLUGIN(MyAgent, kMyDescriptor)
+//
+// Every exception thrown by the class is caught at the ABI boundary and turned
+// into a status plus last_error() text: nothing unwinds into the host.
+// Throw monocle::sdk::FatalError to ask the host to quarantine the agent.
+#ifndef MONOCLE_SDK_AGENT_PLUGIN_HPP
+#define MONOCLE_SDK_AGENT_PLUGIN_HPP
+
+#include <monocle/agent_abi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace monocle::sdk {
+
+// Thrown by an agent that cannot continue; mapped to MONOCLE_ERROR_FATAL.
+class FatalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The host services table, borrowed for the agent's lifetime.
+class Host {
+ public:
+  explicit Host(const monocle_host* host) noexcept : host_(host) {}
+
+  void log(monocle_log_level level, const std::string& message) const noexcept {
+    if (host_ != nullptr && host_->log != nullptr) host_->log(host_, level, message.c_str());
+  }
+  void debug(const std::string& message) const noexcept { log(MONOCLE_LOG_DEBUG, message); }
+  void info(const std::string& message) const noexcept { log(MONOCLE_LOG_INFO, message); }
+  void warn(const std::string& message) const noexcept { log(MONOCLE_LOG_WARN, message); }
+
+  // Posts a message (sender is set by the host). Returns false if refused.
+  bool post(monocle_performative performative, const char* concept_name, double value,
+            uint64_t frame, const char* receiver = nullptr,
+            const char* content = nullptr) const noexcept {
+    if (host_ == nullptr || host_->post_message == nullptr) return false;
+    monocle_message message{};
+    message.struct_size = sizeof(message);
+    message.receiver = receiver;
+    message.performative = performative;
+    message.concept_name = concept_name;
+    message.content = content;
+    message.value = value;
+    message.frame = frame;
+    return host_->post_message(host_, &message) == MONOCLE_OK;
+  }
+
+  [[nodiscard]] int64_t now_ns() const noexcept {
+    return (host_ != nullptr && host_->now_ns != nullptr) ? host_->now_ns(host_) : 0;
+  }
+
+ private:
+  const monocle_host* host_;
+};
+
+// Validated parameter values, looked up by key. The host guarantees one value
+// per declared parameter, so a missing key is a programming error (throws).
+class Params {
+ public:
+  Params(const monocle_param_value* values, uint32_t count) noexcept
+      : values_(values), count_(count) {}
+
+  [[nodiscard]] double number(std::string_view key) const { return find(key).number; }
+  [[nodiscard]] int integer(std::string_view key) const {
+    return static_cast<int>(std::lround(find(key).number));
+  }
+  [[nodiscard]] bool flag(std::string_view key) const { return find(key).number != 0.0; }
+  [[nodiscard]] std::string text(std::string_view key) const {
+    const char* text = find(key).text;
+    return text != nullptr ? std::string(text) : std::string();
+  }
+
+ private:
+  [[nodiscard]] const monocle_param_value& find(std::string_view key) const {
+    for (uint32_t i = 0; i < count_; ++i) {
+      if (values_[i].key != nullptr && key == values_[i].key) return values_[i];
+    }
+    throw std::invalid_argument("parameter '" + std::string(key) + "' was not provided");
+  }
+
+  const monocle_param_value* values_;
+  uint32_t count_;
+};
+
+// Write access to the host-owned result of one process() call.
+class Result {
+ public:
+  explicit Result(monocle_result& result) noexcept : result_(result) {}
+
+  void set_obstacle(bool obstacle) noexcept { result_.obstacle = obstacle ? 1 : 0; }
+  void set_confidence(float confidence) noexcept {
+    result_.confidence = std::isfinite(confidence) ? std::clamp(confidence, 0.0F, 1.0F) : 0.0F;
+  }
+  void set_ttc(double seconds) noexcept {
+    result_.has_ttc = std::isnan(seconds) ? 0 : 1;
+    result_.ttc_s = seconds;
+  }
+  void set_region(int x, int y, int width, int height) noexcept {
+    result_.has_region = 1;
+    result_.region = monocle_rect{x, y, width, height};
+  }
+  // Adds a diagnostic number; silently dropped past MONOCLE_MAX_VALUES.
+  void add_value(const char* name, double value) noexcept {
+    if (result_.value_count >= MONOCLE_MAX_VALUES) return;
+    monocle_named_value& slot = result_.values[result_.value_count++];
+    std::snprintf(slot.name, sizeof(slot.name), "%s", name);
+    slot.value = value;
+  }
+  [[nodiscard]] const monocle_result& raw() const noexcept { return result_; }
+
+ private:
+  monocle_result& result_;
+};
+
+// Base class of a C++ agent. One instance is never called from two threads at
+// once (the host's promise), so members need no locking.
+class Agent {
+ public:
+  Agent() = default;
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+  Agent(Agent&&) = delete;
+  Agent& operator=(Agent&&) = delete;
+  virtual ~Agent() = default;
+
+  // Cheap: how well does this scene suit the agent, 0..1.
+  virtual float evaluate_confidence(const monocle_frame& frame) = 0;
+  // Expensive: the full estimation.
+  virtual void process(const monocle_frame& frame, Result& result) = 0;
+  // Optional: a message from another agent or the host.
+  virtual void on_message(const monocle_message& /*message*/) {}
+};
+
+// Convenience constructors for parameter declarations.
+constexpr monocle_param_decl double_param(const char* key, double default_value, double min,
+                                          double max, const char* unit, const char* help) {
+  return monocle_param_decl{
+      key, MONOCLE_PARAM_DOUBLE, default_value, min, max, nullptr, nullptr, unit, help};
+}
+constexpr monocle_param_decl int_param(const char* key, int default_value, int min, int max,
+                                       const char* unit, const char* help) {
+  return monocle_param_decl{key,
+                            MONOCLE_PARAM_INT,
+                            static_cast<double>(default_value),
+                            static_cast<double>(min),
+                            static_cast<double>(max),
+                            nullptr,
+                            nullptr,
+                            unit,
+                            help};
+}
+constexpr monocle_param_decl bool_param(const char* key, bool default_value, const char* help) {
+  return monocle_param_decl{
+      key, MONOCLE_PARAM_BOOL, default_value ? 1.0 : 0.0, 0.0, 1.0, nullptr, nullptr, nullptr,
+      help};
+}
+constexpr monocle_param_decl choice_param(const char* key, const char* default_value,
+                                          const char* const* choices, const char* help) {
+  return monocle_param_decl{
+      key, MONOCLE_PARAM_CHOICE, 0.0, 0.0, 0.0, default_value, choices, nullptr, help};
+}
+
+namespace detail {
+
+// The C handle behind monocle_agent*: owns the C++ agent and its error text.
+struct Instance {
+  std::unique_ptr<Agent> agent;
+  std::string last_error;
+};
+
+inline Instance* instance_of(monocle_agent* handle) noexcept {
+  return reinterpret_cast<Instance*>(handle);
+}
+inline const Instance* instance_of(const monocle_agent* handle) noexcept {
+  return reinterpret_cast<const Instance*>(handle);
+}
+
+// Runs `body` and maps every exception to a status, recording its text.
+template <typename Body>
+monocle_status guarded(Instance& instance, Body&& body) noexcept {
+  try {
+    instance.last_error.clear();
+    std::forward<Body>(body)();
+    return MONOCLE_OK;
+  } catch (const FatalError& error) {
+    instance.last_error = error.what();
+    return MONOCLE_ERROR_FATAL;
+  } catch (const std::exception& error) {
+    instance.last_error = error.what();
+    return MONOCLE_ERROR;
+  } catch (...) {
+    instance.last_error = "unknown exception";
+    return MONOCLE_ERROR;
+  }
+}
+
+template <typename AgentClass>
+struct Adapter {
+  static monocle_status create(const monocle_host* host, const monocle_param_value* params,
+                               uint32_t param_count, monocle_agent** out) noexcept {
+    if (out == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
+    *out = nullptr;
+    const Host host_ref(host);
+    try {
+      auto instance = std::make_unique<Instance>();
+      instance->agent = std::make_unique<AgentClass>(host_ref, Params(params, param_count));
+      *out = reinterpret_cast<monocle_agent*>(instance.release());
+      return MONOCLE_OK;
+    } catch (const std::exception& error) {
+      host_ref.log(MONOCLE_LOG_ERROR, std::string("create failed: ") + error.what());
+    } catch (...) {
+      host_ref.log(MONOCLE_LOG_ERROR, "create failed: unknown exception");
+    }
+    return MONOCLE_ERROR;
+  }
+
+  static void destroy(monocle_agent* self) noexcept {
+    // Reclaims ownership taken in create(); destructors must not throw.
+    std::unique_ptr<Instance> owned(instance_of(self));
+  }
+
+  static monocle_status evaluate_confidence(monocle_agent* self, const monocle_frame* frame,
+                                            float* confidence) noexcept {
+    if (self == nullptr || frame == nullptr || confidence == nullptr) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    Instance& instance = *instance_of(self);
+    return guarded(instance, [&] {
+      const float value = instance.agent->evaluate_confidence(*frame);
+      *confidence = std::isfinite(value) ? std::clamp(value, 0.0F, 1.0F) : 0.0F;
+    });
+  }
+
+  static monocle_status process(monocle_agent* self, const monocle_frame* frame,
+                                monocle_result* result) noexcept {
+    if (self == nullptr || frame == nullptr || result == nullptr) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    Instance& instance = *instance_of(self);
+    return guarded(instance, [&] {
+      Result writer(*result);
+      instance.agent->process(*frame, writer);
+    });
+  }
+
+  static monocle_status on_message(monocle_agent* self, const monocle_message* message) noexcept {
+    if (self == nullptr || message == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
+    Instance& instance = *instance_of(self);
+    return guarded(instance, [&] { instance.agent->on_message(*message); });
+  }
+
+  static const char* last_error(const monocle_agent* self) noexcept {
+    return self == nullptr ? "" : instance_of(self)->last_error.c_str();
+  }
+
+  static const monocle_agent_api* table(const monocle_agent_descriptor* descriptor) noexcept {
+    static const monocle_agent_api api{sizeof(monocle_agent_api),
+                                       MONOCLE_ABI_VERSION,
+                                       descriptor,
+                                       &create,
+                                       &destroy,
+                                       &evaluate_confidence,
+                                       &process,
+                                       &on_message,
+                                       &last_error};
+    return &api;
+  }
+};
+
+inline monocle_status negotiate(uint32_t host_min_abi, uint32_t host_max_abi,
+                                const monocle_agent_api* api,
+                                const monocle_agent_api** out_api) noexcept {
+  if (out_api == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
+  *out_api = nullptr;
+  if (MONOCLE_ABI_VERSION < host_min_abi || MONOCLE_ABI_VERSION > host_max_abi) {
+    return MONOCLE_ERROR_ABI_MISMATCH;
+  }
+  *out_api = api;
+  return MONOCLE_OK;
+}
+
+}  // namespace detail
+}  // namespace monocle::sdk
+
+// Defines the plugin's single exported entry point for `AgentClass`, described
+// by `descriptor` (a monocle_agent_descriptor with static storage).
+#define MONOCLE_AGENT_PLUGIN(AgentClass, descriptor)                                   \
+  MONOCLE_EXTERN_C MONOCLE_EXPORT monocle_status monocle_agent_entry_v1(               \
+      uint32_t host_min_abi, uint32_t host_max_abi, const monocle_agent_api** out_api) \
+      MONOCLE_NOEXCEPT {                                                               \
+    return ::monocle::sdk::detail::negotiate(                                          \
+        host_min_abi, host_max_abi,                                                    \
+        ::monocle::sdk::detail::Adapter<AgentClass>::table(&(descriptor)), out_api);   \
+  }
+
+#endif  // MONOCLE_SDK_AGENT_PLUGIN_HPP
