@@ -10,6 +10,7 @@
 #include "abi/message.h"
 #include "abi/params.h"
 #include "abi/result.h"
+#include "abi/sizes.h"
 #include "abi/status.h"
 #include "abi/version.h"
 

@@ -31,7 +31,8 @@
 typedef struct monocle_agent monocle_agent;
 
 /* Static facts about the agent a plugin provides. Every pointer is static
- * for the plugin's lifetime. */
+ * for the plugin's lifetime. Grows at its end (version.h): the host copies
+ * what struct_size covers at load and takes the rest as zero. */
 typedef struct monocle_agent_descriptor {
   uint32_t struct_size;
   const char* id;          /* [a-z0-9_]+, unique among loaded plugins */
@@ -42,6 +43,8 @@ typedef struct monocle_agent_descriptor {
   uint32_t param_count;
 } monocle_agent_descriptor;
 
+/* Grows at its end (version.h): a new function goes last and is optional;
+ * the host copies what struct_size covers at load and takes the rest as NULL. */
 typedef struct monocle_agent_api {
   uint32_t struct_size; /* sizeof(monocle_agent_api) as the plugin compiled it */
   uint32_t abi_version; /* the revision chosen by the plugin's entry point */
@@ -63,7 +66,7 @@ typedef struct monocle_agent_api {
                                         float* confidence);
 
   /* [agent] Full estimation on `frame`. `result` is zero-filled by the host
-   * with struct_size set. */
+   * with struct_size set; the agent writes only the members it covers. */
   monocle_status (*process)(monocle_agent* self, const monocle_frame* frame,
                             monocle_result* result);
 

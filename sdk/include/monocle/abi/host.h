@@ -21,6 +21,8 @@ typedef enum monocle_log_level {
 
 typedef struct monocle_host monocle_host;
 
+/* Grows at its end (version.h): a new service goes last, and an agent checks
+ * MONOCLE_STRUCT_HAS(host, monocle_host, service) before calling it. */
 struct monocle_host {
   uint32_t struct_size;
   uint32_t abi_version; /* the revision negotiated with this plugin */

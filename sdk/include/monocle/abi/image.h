@@ -14,7 +14,9 @@ typedef enum monocle_pixel_format {
 } monocle_pixel_format;
 
 /* A borrowed view of one image plane. Rows are `stride_bytes` apart and may be
- * padded. `data` is NULL (and width, height 0) when the view is absent. */
+ * padded. `data` is NULL (and width, height 0) when the view is absent.
+ * Frozen: no struct_size, embedded in monocle_frame, so it never grows; a
+ * later revision adds what it needs to monocle_frame instead. */
 typedef struct monocle_image_view {
   const uint8_t* data;
   int32_t width;
@@ -24,7 +26,8 @@ typedef struct monocle_image_view {
 } monocle_image_view;
 
 /* One frame as the hardware agent delivered it, plus what the host derived
- * from it once for every agent (so no agent repeats the conversion). */
+ * from it once for every agent (so no agent repeats the conversion). Grows at
+ * its end (version.h): an agent reads only what struct_size covers. */
 typedef struct monocle_frame {
   uint32_t struct_size;     /* sizeof(monocle_frame) as the host compiled it */
   uint64_t sequence;        /* 0-based index of the frame in the run */

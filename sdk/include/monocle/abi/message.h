@@ -18,6 +18,8 @@ typedef enum monocle_performative {
   MONOCLE_FAILURE = 6 /* "I could not": errors, quarantine notices */
 } monocle_performative;
 
+/* Grows at its end (version.h): the receiver reads only what struct_size
+ * covers. */
 typedef struct monocle_message {
   uint32_t struct_size;
   const char* sender;       /* agent id or "host"; filled in by the host on post */

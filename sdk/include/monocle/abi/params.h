@@ -16,7 +16,10 @@ typedef enum monocle_param_type {
   MONOCLE_PARAM_CHOICE = 4  /* text is one of `choices` */
 } monocle_param_type;
 
-/* A parameter declaration. All strings are static for the plugin's lifetime. */
+/* A parameter declaration. All strings are static for the plugin's lifetime.
+ * Frozen: no struct_size, declared in arrays (the array's stride is its
+ * size), so it never grows; a later revision adds per-parameter facts to
+ * monocle_agent_descriptor instead (e.g. a parallel array). */
 typedef struct monocle_param_decl {
   const char* key;       /* [a-z0-9_]+, unique within the agent */
   int32_t type;          /* a monocle_param_type */
@@ -29,7 +32,8 @@ typedef struct monocle_param_decl {
   const char* help;           /* one sentence shown to users */
 } monocle_param_decl;
 
-/* A validated value handed to create(). Borrowed for the create() call. */
+/* A validated value handed to create(). Borrowed for the create() call.
+ * Frozen like monocle_param_decl: passed as an array, so it never grows. */
 typedef struct monocle_param_value {
   const char* key;
   int32_t type;

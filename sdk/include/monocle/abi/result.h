@@ -11,13 +11,15 @@
 #define MONOCLE_MAX_VALUES 16
 #define MONOCLE_VALUE_NAME_SIZE 32
 
-/* A free-form diagnostic number ("entropy", "tracked", "foe_x", ...). */
+/* A free-form diagnostic number ("entropy", "tracked", "foe_x", ...).
+ * Frozen: no struct_size, an array in monocle_result, so it never grows. */
 typedef struct monocle_named_value {
   char name[MONOCLE_VALUE_NAME_SIZE]; /* NUL-terminated, truncated if longer */
   double value;
 } monocle_named_value;
 
-/* An axis-aligned rectangle in pixels of the frame. */
+/* An axis-aligned rectangle in pixels of the frame. Frozen: no struct_size,
+ * embedded in monocle_result, so it never grows. */
 typedef struct monocle_rect {
   int32_t x;
   int32_t y;
@@ -25,6 +27,8 @@ typedef struct monocle_rect {
   int32_t height;
 } monocle_rect;
 
+/* Grows at its end (version.h): the agent writes only what the host's
+ * struct_size covers, and leaves struct_size as the host set it. */
 typedef struct monocle_result {
   uint32_t struct_size; /* set by the host */
   /* Non-zero when the agent believes an obstacle is in the way. */

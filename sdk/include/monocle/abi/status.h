@@ -3,13 +3,19 @@
  * Nothing is thrown across the ABI. Every call that can fail returns a
  * monocle_status; the human-readable reason is available from the agent's
  * last_error() (see agent.h) or, before an agent exists, is logged through
- * the host's log service (see host.h). */
+ * the host's log service (see host.h).
+ *
+ * monocle_status crosses the ABI as a fixed-width int32_t (an enum's size is
+ * the compiler's choice); the named values below are its meanings. A caller
+ * treats any value it does not know as MONOCLE_ERROR. */
 #ifndef MONOCLE_ABI_STATUS_H
 #define MONOCLE_ABI_STATUS_H
 
 #include "version.h"
 
-typedef enum monocle_status {
+typedef int32_t monocle_status;
+
+enum {
   MONOCLE_OK = 0,
   /* The call failed for this frame only; the host skips this agent's result
    * for the frame and carries on. Repeated failures quarantine the agent. */
@@ -22,6 +28,6 @@ typedef enum monocle_status {
   MONOCLE_ERROR_UNSUPPORTED = 4,
   /* The agent cannot go on: the host quarantines it for the rest of the run. */
   MONOCLE_ERROR_FATAL = 5
-} monocle_status;
+};
 
 #endif /* MONOCLE_ABI_STATUS_H */
