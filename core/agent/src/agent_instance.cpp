@@ -1,6 +1,7 @@
 #include "monocle/agent/agent_instance.hpp"
 
 #include "monocle/base/cpu_clock.hpp"
+#include "monocle/plugin/abi_struct.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -203,17 +204,22 @@ void AgentInstance::host_log(const monocle_host* self, int32_t level, const char
 
 monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_message* message) {
   try {
-    if (self == nullptr || message == nullptr || message->concept_name == nullptr) {
+    if (self == nullptr || message == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
+    // The message grows at its end: read only what the plugin's struct_size
+    // covers (members its revision lacks read as zero / NULL).
+    if (declared_struct_size(message) < MONOCLE_MESSAGE_SIZE_V1) {
       return MONOCLE_ERROR_INVALID_ARGUMENT;
     }
-    if (message->performative < MONOCLE_INFORM || message->performative > MONOCLE_FAILURE) {
+    const auto known = copy_known_members<monocle_message>(message);
+    if (known.concept_name == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
+    if (known.performative < MONOCLE_INFORM || known.performative > MONOCLE_FAILURE) {
       return MONOCLE_ERROR_INVALID_ARGUMENT;
     }
     AgentInstance& agent = instance_of(self);
-    agent.messages_.post(Message{
-        agent.id_, message->receiver != nullptr ? message->receiver : "",
-        static_cast<monocle_performative>(message->performative), message->concept_name,
-        message->content != nullptr ? message->content : "", message->value, message->frame});
+    agent.messages_.post(Message{agent.id_, known.receiver != nullptr ? known.receiver : "",
+                                 static_cast<monocle_performative>(known.performative),
+                                 known.concept_name, known.content != nullptr ? known.content : "",
+                                 known.value, known.frame});
     return MONOCLE_OK;
   } catch (...) {
     return MONOCLE_ERROR;

@@ -1,7 +1,9 @@
 #include "monocle/plugin/plugin_library.hpp"
 
-#include <boost/dll/shared_library.hpp>
+#include "monocle/plugin/abi_struct.hpp"
+
 #include <spdlog/spdlog.h>
+#include <boost/dll/shared_library.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -56,21 +58,24 @@ std::string check_param(const monocle_param_decl& decl) {
   }
 }
 
-std::string check_descriptor(const monocle_agent_descriptor* descriptor) {
-  if (descriptor == nullptr) return "the function table has no descriptor";
-  if (descriptor->struct_size < sizeof(monocle_agent_descriptor)) {
-    return "descriptor struct_size " + std::to_string(descriptor->struct_size) +
-           " is smaller than " + std::to_string(sizeof(monocle_agent_descriptor));
-  }
-  if (!is_valid_id(descriptor->id)) return "agent id is empty or not made of [a-z0-9_]";
-  if (descriptor->param_count > 0 && descriptor->params == nullptr) {
-    return "param_count is " + std::to_string(descriptor->param_count) + " but params is NULL";
+// "struct_size 40 is smaller than revision 1's 64 bytes" when `size` is
+// below the first published revision's; empty when it is not.
+std::string below_revision_one(uint32_t size, std::size_t revision_one_size) {
+  if (size >= revision_one_size) return {};
+  return "struct_size " + std::to_string(size) + " is smaller than revision 1's " +
+         std::to_string(revision_one_size) + " bytes; rebuild the plugin against this SDK";
+}
+
+std::string check_descriptor(const monocle_agent_descriptor& descriptor) {
+  if (!is_valid_id(descriptor.id)) return "agent id is empty or not made of [a-z0-9_]";
+  if (descriptor.param_count > 0 && descriptor.params == nullptr) {
+    return "param_count is " + std::to_string(descriptor.param_count) + " but params is NULL";
   }
   std::set<std::string> keys;
-  for (uint32_t i = 0; i < descriptor->param_count; ++i) {
-    if (std::string problem = check_param(descriptor->params[i]); !problem.empty()) return problem;
-    if (!keys.insert(descriptor->params[i].key).second) {
-      return std::string("parameter '") + descriptor->params[i].key + "' is declared twice";
+  for (uint32_t i = 0; i < descriptor.param_count; ++i) {
+    if (std::string problem = check_param(descriptor.params[i]); !problem.empty()) return problem;
+    if (!keys.insert(descriptor.params[i].key).second) {
+      return std::string("parameter '") + descriptor.params[i].key + "' is declared twice";
     }
   }
   return {};
@@ -139,9 +144,11 @@ struct PluginLibrary::LoadedObject {
   boost::dll::shared_library library;
 };
 
-PluginLibrary::PluginLibrary(std::unique_ptr<LoadedObject> library, const monocle_agent_api* api,
-                             AgentSchema schema)
-    : library_(std::move(library)), api_(api), schema_(std::move(schema)) {}
+PluginLibrary::PluginLibrary(std::unique_ptr<LoadedObject> library, const monocle_agent_api& api,
+                             const monocle_agent_descriptor& descriptor, AgentSchema schema)
+    : library_(std::move(library)), descriptor_(descriptor), api_(api), schema_(std::move(schema)) {
+  api_.descriptor = &descriptor_;
+}
 
 PluginLibrary::~PluginLibrary() = default;
 
@@ -163,10 +170,10 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
   spdlog::debug("plugin {}: found {}, offering ABI [{}, {}]", path.string(),
                 MONOCLE_AGENT_ENTRY_SYMBOL, kHostAbiMin, kHostAbiMax);
 
-  const monocle_agent_api* api = nullptr;
+  const monocle_agent_api* plugin_api = nullptr;
   monocle_status status = MONOCLE_ERROR;
   try {
-    status = entry(kHostAbiMin, kHostAbiMax, &api);
+    status = entry(kHostAbiMin, kHostAbiMax, &plugin_api);
   } catch (...) {
     throw PluginLoadError(path, PluginLoadFailure::not_a_plugin,
                           "the entry point threw an exception");
@@ -177,34 +184,53 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
                               std::to_string(kHostAbiMax) +
                               " and the plugin refused it; rebuild the plugin against this SDK");
   }
-  if (status != MONOCLE_OK || api == nullptr) {
+  if (status != MONOCLE_OK || plugin_api == nullptr) {
     throw PluginLoadError(path, PluginLoadFailure::not_a_plugin,
                           "the entry point returned status " + std::to_string(status) +
-                              (api == nullptr ? " and no function table" : ""));
+                              (plugin_api == nullptr ? " and no function table" : ""));
   }
-  if (api->abi_version < kHostAbiMin || api->abi_version > kHostAbiMax) {
+  // The table and the descriptor grow at their end: read what their
+  // struct_size covers into zeroed host-side copies, so a member the
+  // plugin's revision lacks reads as zero / NULL (docs/abi.md).
+  const uint32_t api_size = declared_struct_size(plugin_api);
+  if (const std::string problem = below_revision_one(api_size, MONOCLE_AGENT_API_SIZE_V1);
+      !problem.empty()) {
+    throw PluginLoadError(path, PluginLoadFailure::missing_functions, "function table " + problem);
+  }
+  const auto api = copy_known_members<monocle_agent_api>(plugin_api);
+  if (api.abi_version < kHostAbiMin || api.abi_version > kHostAbiMax) {
     throw PluginLoadError(path, PluginLoadFailure::abi_mismatch,
-                          "the plugin answered ABI " + std::to_string(api->abi_version) +
+                          "the plugin answered ABI " + std::to_string(api.abi_version) +
                               ", outside the offered " + std::to_string(kHostAbiMin) + ".." +
                               std::to_string(kHostAbiMax) + "; rebuild it against this SDK");
   }
-  if (api->struct_size < sizeof(monocle_agent_api)) {
-    throw PluginLoadError(path, PluginLoadFailure::missing_functions,
-                          "function table struct_size " + std::to_string(api->struct_size) +
-                              " is smaller than " + std::to_string(sizeof(monocle_agent_api)));
-  }
-  if (const std::string missing = missing_functions(*api); !missing.empty()) {
+  if (const std::string missing = missing_functions(api); !missing.empty()) {
     throw PluginLoadError(path, PluginLoadFailure::missing_functions, "NULL entries: " + missing);
   }
-  if (const std::string problem = check_descriptor(api->descriptor); !problem.empty()) {
+  if (api.descriptor == nullptr) {
+    throw PluginLoadError(path, PluginLoadFailure::bad_descriptor,
+                          "the function table has no descriptor");
+  }
+  const uint32_t descriptor_size = declared_struct_size(api.descriptor);
+  if (const std::string problem =
+          below_revision_one(descriptor_size, MONOCLE_AGENT_DESCRIPTOR_SIZE_V1);
+      !problem.empty()) {
+    throw PluginLoadError(path, PluginLoadFailure::bad_descriptor, "descriptor " + problem);
+  }
+  const auto descriptor = copy_known_members<monocle_agent_descriptor>(api.descriptor);
+  if (const std::string problem = check_descriptor(descriptor); !problem.empty()) {
     throw PluginLoadError(path, PluginLoadFailure::bad_descriptor, problem);
   }
-  AgentSchema schema = schema_from_descriptor(*api->descriptor, api->abi_version, path);
+  spdlog::debug(
+      "plugin {}: function table {} bytes, descriptor {} bytes (this host reads up to {} and {})",
+      path.string(), api_size, descriptor_size, sizeof(monocle_agent_api),
+      sizeof(monocle_agent_descriptor));
+  AgentSchema schema = schema_from_descriptor(descriptor, api.abi_version, path);
   spdlog::info("plugin {}: agent '{}' {} (ABI {}, {} parameters)", path.string(), schema.id,
                schema.version, schema.abi_version, schema.params.size());
   return std::shared_ptr<const PluginLibrary>(
       new PluginLibrary(std::make_unique<LoadedObject>(LoadedObject{std::move(library)}), api,
-                        std::move(schema)));
+                        descriptor, std::move(schema)));
 }
 
 }  // namespace monocle

@@ -1,5 +1,6 @@
-// One loaded agent plugin: RAII over the shared library, its negotiated
-// function table and an owned copy of its descriptor. Loading is the only
+// One loaded agent plugin: RAII over the shared library, host-side copies of
+// its negotiated function table and descriptor, and an owned copy of what the
+// descriptor declares. Loading is the only
 // place that touches dlopen; every step is logged so users can debug plugin
 // problems from the log alone.
 #ifndef MONOCLE_PLUGIN_PLUGIN_LIBRARY_HPP
@@ -59,7 +60,12 @@ class PluginLibrary {
   PluginLibrary& operator=(PluginLibrary&&) = delete;
   ~PluginLibrary();  // unloads the library: only once nothing of it can run
 
-  [[nodiscard]] const monocle_agent_api& api() const noexcept { return *api_; }
+  // The plugin's function table as this host reads it: the members the
+  // plugin's struct_size covers, the rest zero, so a function an older
+  // revision does not have is NULL. Its descriptor points at descriptor().
+  [[nodiscard]] const monocle_agent_api& api() const noexcept { return api_; }
+  // The plugin's descriptor, normalised the same way.
+  [[nodiscard]] const monocle_agent_descriptor& descriptor() const noexcept { return descriptor_; }
   [[nodiscard]] const AgentSchema& schema() const noexcept { return schema_; }
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return schema_.library; }
 
@@ -68,11 +74,13 @@ class PluginLibrary {
   // file that includes this header sees it.
   struct LoadedObject;
 
-  PluginLibrary(std::unique_ptr<LoadedObject> library, const monocle_agent_api* api,
-                AgentSchema schema);
+  PluginLibrary(std::unique_ptr<LoadedObject> library, const monocle_agent_api& api,
+                const monocle_agent_descriptor& descriptor, AgentSchema schema);
 
   std::unique_ptr<LoadedObject> library_;  // declared first: destroyed last
-  const monocle_agent_api* api_;        // static inside the library
+  // Host-side copies; the pointers inside them still point into the library.
+  monocle_agent_descriptor descriptor_;
+  monocle_agent_api api_;  // api_.descriptor == &descriptor_
   AgentSchema schema_;
 };
 
