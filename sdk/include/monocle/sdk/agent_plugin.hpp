@@ -14,6 +14,14 @@
 // Every exception thrown by the class is caught at the ABI boundary and turned
 // into a status plus last_error() text: nothing unwinds into the host.
 // Throw monocle::sdk::FatalError to ask the host to quarantine the agent.
+//
+// The host may be older than these headers (docs/abi.md, "Evolving the ABI"):
+// the agent always sees full-size structs. Frames and messages are copied
+// into zeroed local structs (what the host's struct_size covers, the rest
+// zero; struct_size stays the host's, so MONOCLE_STRUCT_HAS tells which
+// members the host sent), the result is written into a zeroed full-size local
+// result of which only the host's struct_size is copied back, and Host calls
+// a service only when the host's table has it.
 #ifndef MONOCLE_SDK_AGENT_PLUGIN_HPP
 #define MONOCLE_SDK_AGENT_PLUGIN_HPP
 
@@ -21,6 +29,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -44,7 +54,9 @@ class Host {
   explicit Host(const monocle_host* host) noexcept : host_(host) {}
 
   void log(monocle_log_level level, const std::string& message) const noexcept {
-    if (host_ != nullptr && host_->log != nullptr) host_->log(host_, level, message.c_str());
+    if (host_ != nullptr && MONOCLE_STRUCT_HAS(host_, monocle_host, log) && host_->log != nullptr) {
+      host_->log(host_, level, message.c_str());
+    }
   }
   void debug(const std::string& message) const noexcept { log(MONOCLE_LOG_DEBUG, message); }
   void info(const std::string& message) const noexcept { log(MONOCLE_LOG_INFO, message); }
@@ -54,7 +66,10 @@ class Host {
   bool post(monocle_performative performative, const char* concept_name, double value,
             uint64_t frame, const char* receiver = nullptr,
             const char* content = nullptr) const noexcept {
-    if (host_ == nullptr || host_->post_message == nullptr) return false;
+    if (host_ == nullptr || !MONOCLE_STRUCT_HAS(host_, monocle_host, post_message) ||
+        host_->post_message == nullptr) {
+      return false;
+    }
     monocle_message message{};
     message.struct_size = sizeof(message);
     message.receiver = receiver;
@@ -67,7 +82,11 @@ class Host {
   }
 
   [[nodiscard]] int64_t now_ns() const noexcept {
-    return (host_ != nullptr && host_->now_ns != nullptr) ? host_->now_ns(host_) : 0;
+    if (host_ == nullptr || !MONOCLE_STRUCT_HAS(host_, monocle_host, now_ns) ||
+        host_->now_ns == nullptr) {
+      return 0;
+    }
+    return host_->now_ns(host_);
   }
 
  private:
@@ -103,7 +122,7 @@ class Params {
   uint32_t count_;
 };
 
-// Write access to the host-owned result of one process() call.
+// Write access to the result of one process() call.
 class Result {
  public:
   explicit Result(monocle_result& result) noexcept : result_(result) {}
@@ -127,6 +146,9 @@ class Result {
     std::snprintf(slot.name, sizeof(slot.name), "%s", name);
     slot.value = value;
   }
+  // The whole result as these headers describe it, for members without a
+  // setter. Members past raw().struct_size (the host's) never reach the host.
+  [[nodiscard]] monocle_result& raw() noexcept { return result_; }
   [[nodiscard]] const monocle_result& raw() const noexcept { return result_; }
 
  private:
@@ -196,6 +218,27 @@ inline const Instance* instance_of(const monocle_agent* handle) noexcept {
   return reinterpret_cast<const Instance*>(handle);
 }
 
+// Copies the members of a growable ABI struct the host filled that its
+// struct_size covers into `copy`, zeroing the rest; struct_size stays the
+// host's. False (with the reason in `error`) below the revision-1 size.
+template <typename Struct>
+bool copy_known(const Struct* source, std::size_t revision_one_size, const char* what, Struct& copy,
+                std::string& error) noexcept {
+  uint32_t size = 0;
+  std::memcpy(&size, source, sizeof(size));
+  std::memset(&copy, 0, sizeof(copy));
+  if (size < revision_one_size) {
+    try {
+      error = std::string(what) + " struct_size " + std::to_string(size) +
+              " is smaller than revision 1's " + std::to_string(revision_one_size) + " bytes";
+    } catch (...) {
+    }
+    return false;
+  }
+  std::memcpy(&copy, source, std::min<std::size_t>(size, sizeof(copy)));
+  return true;
+}
+
 // Runs `body` and maps every exception to a status, recording its text.
 template <typename Body>
 monocle_status guarded(Instance& instance, Body&& body) noexcept {
@@ -246,8 +289,12 @@ struct Adapter {
       return MONOCLE_ERROR_INVALID_ARGUMENT;
     }
     Instance& instance = *instance_of(self);
+    monocle_frame known;
+    if (!copy_known(frame, MONOCLE_FRAME_SIZE_V1, "frame", known, instance.last_error)) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
     return guarded(instance, [&] {
-      const float value = instance.agent->evaluate_confidence(*frame);
+      const float value = instance.agent->evaluate_confidence(known);
       *confidence = std::isfinite(value) ? std::clamp(value, 0.0F, 1.0F) : 0.0F;
     });
   }
@@ -258,16 +305,34 @@ struct Adapter {
       return MONOCLE_ERROR_INVALID_ARGUMENT;
     }
     Instance& instance = *instance_of(self);
-    return guarded(instance, [&] {
-      Result writer(*result);
-      instance.agent->process(*frame, writer);
+    monocle_frame known;
+    if (!copy_known(frame, MONOCLE_FRAME_SIZE_V1, "frame", known, instance.last_error)) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    // The agent writes a full-size result; the host gets back only what its
+    // struct_size covers, with its struct_size unchanged.
+    monocle_result local;
+    if (!copy_known(result, MONOCLE_RESULT_SIZE_V1, "result", local, instance.last_error)) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    const uint32_t host_size = local.struct_size;
+    const monocle_status status = guarded(instance, [&] {
+      Result writer(local);
+      instance.agent->process(known, writer);
     });
+    local.struct_size = host_size;
+    std::memcpy(result, &local, std::min<std::size_t>(host_size, sizeof(local)));
+    return status;
   }
 
   static monocle_status on_message(monocle_agent* self, const monocle_message* message) noexcept {
     if (self == nullptr || message == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
     Instance& instance = *instance_of(self);
-    return guarded(instance, [&] { instance.agent->on_message(*message); });
+    monocle_message known;
+    if (!copy_known(message, MONOCLE_MESSAGE_SIZE_V1, "message", known, instance.last_error)) {
+      return MONOCLE_ERROR_INVALID_ARGUMENT;
+    }
+    return guarded(instance, [&] { instance.agent->on_message(known); });
   }
 
   static const char* last_error(const monocle_agent* self) noexcept {
@@ -275,15 +340,21 @@ struct Adapter {
   }
 
   static const monocle_agent_api* table(const monocle_agent_descriptor* descriptor) noexcept {
-    static const monocle_agent_api api{sizeof(monocle_agent_api),
-                                       MONOCLE_ABI_VERSION,
-                                       descriptor,
-                                       &create,
-                                       &destroy,
-                                       &evaluate_confidence,
-                                       &process,
-                                       &on_message,
-                                       &last_error};
+    // Filled member by member, so a member a later revision adds is zero
+    // (and -Wmissing-field-initializers has nothing to say).
+    static const monocle_agent_api api = [descriptor] {
+      monocle_agent_api table{};
+      table.struct_size = sizeof(monocle_agent_api);
+      table.abi_version = MONOCLE_ABI_VERSION;
+      table.descriptor = descriptor;
+      table.create = &create;
+      table.destroy = &destroy;
+      table.evaluate_confidence = &evaluate_confidence;
+      table.process = &process;
+      table.on_message = &on_message;
+      table.last_error = &last_error;
+      return table;
+    }();
     return &api;
   }
 };
