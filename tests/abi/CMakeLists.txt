@@ -24,3 +24,32 @@ add_test(NAME AbiGrowth.FrozenV1PluginRunsBesideTheShippedAgents
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frozen_v1_end_to_end.sh $<TARGET_FILE:monocle>
           ${MONOCLE_PLUGIN_OUTPUT_DIR} $<TARGET_FILE:monocle_agent_frozen_v1>
           ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)
+
+# below_v1/: tables and descriptors whose struct_size is below revision 1's.
+monocle_frozen_v1_plugin(monocle_agent_below_v1_table below_v1 below_v1_plugin.cpp)
+target_compile_definitions(monocle_agent_below_v1_table PRIVATE BELOW_V1_TABLE)
+monocle_frozen_v1_plugin(monocle_agent_below_v1_descriptor below_v1 below_v1_plugin.cpp)
+target_compile_definitions(monocle_agent_below_v1_descriptor PRIVATE BELOW_V1_DESCRIPTOR)
+
+# The grown build: a copy of the current sdk/include in which every growable
+# struct has one more trailing member (a future revision), generated at
+# configure time, and test_abi_growth, which compiles the host's
+# plugin-loading roles from source against it. The grown folder is the only
+# place monocle/*.h are found (sdk/include is not on the path and no host
+# library is linked), so no object in the executable sees the smaller structs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/GrowHeaders.cmake)
+set(MONOCLE_GROWN_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/grown/include)
+monocle_grow_abi_headers(${CMAKE_SOURCE_DIR}/sdk/include ${MONOCLE_GROWN_INCLUDE_DIR})
+
+monocle_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_abi_growth.cpp
+                 spdlog::spdlog nlohmann_json::nlohmann_json Boost::filesystem ${CMAKE_DL_LIBS})
+target_include_directories(test_abi_growth BEFORE PRIVATE ${MONOCLE_GROWN_INCLUDE_DIR})
+# The roles AgentInstance and PluginLibrary::load need, compiled again here
+# (ontology only for its header: AgentSettings).
+foreach(_role base plugin messages agent)
+  file(GLOB _role_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/${_role}/src/*.cpp)
+  target_sources(test_abi_growth PRIVATE ${_role_sources})
+  target_include_directories(test_abi_growth PRIVATE ${CMAKE_SOURCE_DIR}/core/${_role}/include)
+endforeach()
+target_include_directories(test_abi_growth PRIVATE ${CMAKE_SOURCE_DIR}/core/ontology/include)
+add_dependencies(test_abi_growth monocle_test_plugins)
