@@ -20,7 +20,7 @@ cp "$work/build/monocle_agent_edge_density.so" "$work/plugins/"
 nm -D --defined-only "$work/plugins/monocle_agent_edge_density.so" | grep -q " T monocle_agent_entry_v1$"
 
 "$host" plugins --plugin-path "$work/plugins" > "$work/plugins.txt"
-grep -q "^edge_density 0.1.0 (ABI 1)" "$work/plugins.txt"
+grep -qE "^edge_density 0\.1\.0 \(ABI [0-9]+\)" "$work/plugins.txt"
 
 cat > "$work/ontology.yaml" <<YAML
 version: 1

@@ -2,7 +2,7 @@
 #
 # At configure time, writes a copy of the SDK headers (monocle/agent_abi.h,
 # monocle/abi/*.h, monocle/sdk/*.hpp) in which every growable struct has one
-# more trailing member, `uint64_t growth_probe`, and MONOCLE_ABI_VERSION is 2:
+# more trailing member, `uint64_t growth_probe`, and MONOCLE_ABI_VERSION is one more:
 # the headers of a future revision. A host built against them must still load
 # revision-1 plugins; an SDK agent built against them must cope with a
 # revision-1 host. Each edit must find its anchor exactly once, so a header
@@ -35,8 +35,11 @@ function(monocle_grow_abi_headers sdk_include out_include)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_in})
     file(READ ${_in} _text)
     if(_header STREQUAL "monocle/abi/version.h")
-      _monocle_grow_edit(_text ${_in} "#define MONOCLE_ABI_VERSION 1u"
-        "#define MONOCLE_ABI_VERSION 2u\n#define MONOCLE_ABI_GROWN_FOR_TESTS 1")
+      # The revision after the current one.
+      string(REGEX MATCH "#define MONOCLE_ABI_VERSION ([0-9]+)u" _line "${_text}")
+      math(EXPR _next "${CMAKE_MATCH_1}+1")
+      _monocle_grow_edit(_text ${_in} "${_line}"
+        "#define MONOCLE_ABI_VERSION ${_next}u\n#define MONOCLE_ABI_GROWN_FOR_TESTS 1")
     elseif(_header STREQUAL "monocle/abi/image.h")
       _monocle_grow_edit(_text ${_in} "} monocle_frame;" "${_probe}} monocle_frame;")
     elseif(_header STREQUAL "monocle/abi/result.h")

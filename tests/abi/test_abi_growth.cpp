@@ -47,7 +47,7 @@ MONOCLE_GREW_PAST_REVISION_ONE(monocle_message, MONOCLE_MESSAGE_SIZE_V1);
 MONOCLE_GREW_PAST_REVISION_ONE(monocle_host, MONOCLE_HOST_SIZE_V1);
 MONOCLE_GREW_PAST_REVISION_ONE(monocle_agent_descriptor, MONOCLE_AGENT_DESCRIPTOR_SIZE_V1);
 MONOCLE_GREW_PAST_REVISION_ONE(monocle_agent_api, MONOCLE_AGENT_API_SIZE_V1);
-static_assert(monocle::kHostAbiMax == 2);
+static_assert(monocle::kHostAbiMax == MONOCLE_ABI_VERSION);  // the grown revision
 
 namespace {
 
@@ -349,7 +349,8 @@ TEST(AbiGrowth, SdkAgentReadsAndWritesOnlyTheRevisionOneSizeAnOlderHostGives) {
 
   // A result of exactly revision 1's size, zero-filled as the host does, then
   // guard bytes.
-  alignas(monocle_result) std::array<uint8_t, MONOCLE_RESULT_SIZE_V1 + kGuardBytes> result_bytes{};
+  alignas(monocle_result) std::array<uint8_t, sizeof(monocle_result) + kGuardBytes>
+      result_bytes{};  // all past V1 is guard
   result_bytes.fill(kResultGuard);
   std::memset(result_bytes.data(), 0, MONOCLE_RESULT_SIZE_V1);
   const auto result_size = static_cast<uint32_t>(MONOCLE_RESULT_SIZE_V1);

@@ -43,3 +43,7 @@ add_custom_command(TARGET monocle_test_plugins POST_BUILD
 # scheduling/: an agent with steerable confidence and speed that detects
 # being called from two threads at once, for the scheduler tests.
 monocle_test_plugin(monocle_agent_scheduling_probe scheduling scheduling_probe_agent.cpp)
+
+# geometry/: an agent that echoes ABI revision 2's camera, danger and speed
+# and fills its typed distance, focus of expansion and free-space members.
+monocle_test_plugin(monocle_agent_geometry_probe geometry geometry_probe_agent.cpp)

@@ -3,6 +3,8 @@
 // checked line by line.
 #include "host_process.hpp"
 
+#include <monocle/agent_abi.h>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -223,7 +225,7 @@ TEST(RunEndToEnd, PluginsCommandListsIdsVersionsAndParameters) {
   const auto& good = listing.at("plugins").at(1);
   EXPECT_EQ(good.at("id"), "test_good");
   EXPECT_EQ(good.at("version"), "1.0.0");
-  EXPECT_EQ(good.at("abi"), 1);
+  EXPECT_EQ(good.at("abi"), MONOCLE_ABI_VERSION);  // built against these headers
   EXPECT_EQ(good.at("params").at(0).at("key"), "dark_below");
 }
 

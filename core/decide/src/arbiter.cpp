@@ -43,6 +43,9 @@ Decision Arbiter::decide(uint64_t frame, const std::vector<AgentFrameReport>& re
   if (chosen->result.has_ttc != 0 && std::isfinite(chosen->result.ttc_s)) {
     decision.ttc_s = chosen->result.ttc_s;
   }
+  if (chosen->result.has_distance != 0 && std::isfinite(chosen->result.distance_m)) {
+    decision.distance_m = chosen->result.distance_m;
+  }
   if (other != nullptr) {
     decision.runner_up = other->agent_id;
     decision.runner_up_score = score_of(*other);

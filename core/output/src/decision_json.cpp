@@ -1,5 +1,6 @@
 #include "monocle/output/decision_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace monocle {
@@ -29,6 +30,21 @@ nlohmann::json agent_json(const AgentFrameReport& report, uint64_t frame) {
     const monocle_rect& r = report.result.region;
     agent["region"] = {r.x, r.y, r.width, r.height};
   }
+  if (report.has_result && report.result.has_distance != 0) {
+    agent["distance_m"] = finite_or_null(report.result.distance_m);
+  }
+  if (report.has_result && report.result.has_foe != 0) {
+    agent["foe"] = {report.result.foe_x, report.result.foe_y};
+  }
+  if (report.has_result && report.result.free_space_count > 0) {
+    nlohmann::json bins = nlohmann::json::array();
+    const uint32_t count =
+        std::min<uint32_t>(report.result.free_space_count, MONOCLE_MAX_FREE_SPACE_BINS);
+    for (uint32_t i = 0; i < count; ++i) {
+      bins.push_back(finite_or_null(report.result.free_space_m[i]));  // null: free as far as seen
+    }
+    agent["free_space_m"] = std::move(bins);
+  }
   if (report.has_result && report.result.value_count > 0) {
     nlohmann::json values = nlohmann::json::object();
     for (uint32_t i = 0; i < report.result.value_count; ++i) {
@@ -53,6 +69,7 @@ nlohmann::json to_json(const FrameRecord& record) {
   line["agent"] = decision.agent.has_value() ? nlohmann::json(*decision.agent) : nullptr;
   line["confidence"] = decision.confidence;
   line["ttc_s"] = decision.ttc_s.has_value() ? nlohmann::json(*decision.ttc_s) : nullptr;
+  if (decision.distance_m.has_value()) line["distance_m"] = *decision.distance_m;
   line["age"] = decision.result_age;
   nlohmann::json why;
   why["score"] = decision.score;

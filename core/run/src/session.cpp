@@ -9,6 +9,8 @@
 #include "monocle/schedule/scheduler.hpp"
 #include "monocle/schedule/scheduler_factory.hpp"
 
+#include "frame_geometry.hpp"
+
 #include <monocle/sdk/opencv.hpp>
 
 #include <fmt/format.h>
@@ -23,18 +25,28 @@
 namespace monocle {
 namespace {
 
-monocle_frame to_abi(const CapturedFrame& captured) {
+// The frame as agents see it. `camera` and `danger` are the session's, valid
+// for as long as the frame is handed out.
+monocle_frame to_abi(const CapturedFrame& captured, const monocle_camera* camera,
+                     const monocle_danger& danger, const std::optional<Orientation>& mounting) {
   monocle_frame frame{};
   frame.struct_size = sizeof(frame);
   frame.sequence = captured.sequence;
   frame.timestamp_s = captured.timestamp_s;
   frame.image = sdk::image_view_of(captured.image);
   frame.gray = sdk::image_view_of(captured.gray);
-  frame.orientation_known = captured.orientation.has_value() ? 1 : 0;
-  if (captured.orientation.has_value()) {
-    frame.pitch_deg = captured.orientation->pitch_deg;
-    frame.roll_deg = captured.orientation->roll_deg;
+  // The measured orientation (IMU, --pitch) wins over the mounting one.
+  const std::optional<Orientation>& orientation =
+      captured.orientation.has_value() ? captured.orientation : mounting;
+  frame.orientation_known = orientation.has_value() ? 1 : 0;
+  if (orientation.has_value()) {
+    frame.pitch_deg = orientation->pitch_deg;
+    frame.roll_deg = orientation->roll_deg;
   }
+  frame.camera = camera;
+  frame.danger = &danger;
+  frame.speed_known = captured.speed_mps.has_value() ? 1 : 0;
+  frame.speed_mps = captured.speed_mps.value_or(0.0);
   return frame;
 }
 
@@ -111,6 +123,12 @@ struct Session::State {
   std::unique_ptr<Scheduler> scheduler;
   std::optional<Arbiter> arbiter;
   std::optional<uint64_t> max_frames;
+  std::optional<CameraSettings> camera_settings;
+  monocle_camera camera{};  // for the current frame size, when camera_settings
+  int camera_width = 0;     // the size `camera` was computed for
+  int camera_height = 0;
+  monocle_danger danger{};
+  std::optional<Orientation> mounting;  // the ontology's camera pitch/roll
   CapturedFrame captured;
   FrameRecord record;
   RunSummary summary;
@@ -125,6 +143,12 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   State& state = *state_;
   state.source = std::move(source);
   state.max_frames = options.max_frames;
+  state.camera_settings = host.ontology.camera;
+  state.danger = danger_for(host.ontology.danger);
+  if (host.ontology.camera.has_value() && host.ontology.camera->pitch_deg.has_value()) {
+    state.mounting = Orientation{static_cast<float>(*host.ontology.camera->pitch_deg),
+                                 static_cast<float>(host.ontology.camera->roll_deg)};
+  }
   if (options.only.has_value()) {
     if (std::find(host.active_ids.begin(), host.active_ids.end(), *options.only) ==
         host.active_ids.end()) {
@@ -202,7 +226,16 @@ const FrameRecord* Session::step() {
   }
   const CapturedFrame& captured = state.captured;
   FrameRecord& record = state.record;
-  const monocle_frame frame = to_abi(captured);
+  const monocle_camera* camera = nullptr;
+  if (state.camera_settings.has_value()) {
+    if (captured.image.cols != state.camera_width || captured.image.rows != state.camera_height) {
+      state.camera = camera_for(*state.camera_settings, captured.image.cols, captured.image.rows);
+      state.camera_width = captured.image.cols;
+      state.camera_height = captured.image.rows;
+    }
+    camera = &state.camera;
+  }
+  const monocle_frame frame = to_abi(captured, camera, state.danger, state.mounting);
   const std::vector<Message> inbox = state.space.drain();
   if (const std::optional<std::string> failure = state.space.sink_failure()) {
     end_with_output_failure(*failure);

@@ -33,6 +33,16 @@ class FrameCopy {
     frame_ = source;
     frame_.image = copy_plane(source.image, image_);
     frame_.gray = copy_plane(source.gray, gray_);
+    // The camera and danger the host lends are copied too: the host may
+    // update its own (a new frame size) while this agent still works.
+    if (source.camera != nullptr) {
+      camera_ = *source.camera;
+      frame_.camera = &camera_;
+    }
+    if (source.danger != nullptr) {
+      danger_ = *source.danger;
+      frame_.danger = &danger_;
+    }
     return frame_;
   }
   [[nodiscard]] const monocle_frame& frame() const noexcept { return frame_; }
@@ -56,6 +66,8 @@ class FrameCopy {
 
   cv::Mat image_;
   cv::Mat gray_;
+  monocle_camera camera_{};
+  monocle_danger danger_{};
   monocle_frame frame_{};
 };
 

@@ -4,6 +4,7 @@
 #define MONOCLE_AGENT_ABI_H
 
 #include "abi/agent.h"
+#include "abi/camera.h"
 #include "abi/entry.h"
 #include "abi/host.h"
 #include "abi/image.h"

@@ -88,7 +88,7 @@ TEST(OpticalFlowDescriptor, PluginExportsTheEntryPointWithThisDescriptor) {
       reinterpret_cast<monocle_agent_entry_fn>(dlsym(library, MONOCLE_AGENT_ENTRY_SYMBOL));
   ASSERT_NE(entry, nullptr);
   const monocle_agent_api* api = nullptr;
-  ASSERT_EQ(entry(1, 1, &api), MONOCLE_OK);
+  ASSERT_EQ(entry(1, MONOCLE_ABI_VERSION, &api), MONOCLE_OK);
   ASSERT_NE(api, nullptr);
   EXPECT_STREQ(api->descriptor->id, "optical_flow");
   EXPECT_EQ(api->descriptor->param_count, flow::optical_flow_descriptor().param_count);

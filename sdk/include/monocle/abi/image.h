@@ -6,6 +6,7 @@
 #ifndef MONOCLE_ABI_IMAGE_H
 #define MONOCLE_ABI_IMAGE_H
 
+#include "camera.h"
 #include "version.h"
 
 typedef enum monocle_pixel_format {
@@ -40,6 +41,11 @@ typedef struct monocle_frame {
   int32_t orientation_known;
   float pitch_deg;
   float roll_deg;
+  /* Revision 2. Each member starts at or after the revision-1 sizeof(). */
+  const monocle_camera* camera; /* NULL when the ontology states no camera */
+  const monocle_danger* danger; /* the danger rule; NULL only from a revision-1 host */
+  double speed_mps;             /* forward speed, m/s; only meaningful when speed_known != 0 */
+  int32_t speed_known;
 } monocle_frame;
 
 #endif /* MONOCLE_ABI_IMAGE_H */

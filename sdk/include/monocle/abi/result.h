@@ -10,6 +10,7 @@
 
 #define MONOCLE_MAX_VALUES 16
 #define MONOCLE_VALUE_NAME_SIZE 32
+#define MONOCLE_MAX_FREE_SPACE_BINS 32
 
 /* A free-form diagnostic number ("entropy", "tracked", "foe_x", ...).
  * Frozen: no struct_size, an array in monocle_result, so it never grows. */
@@ -47,6 +48,20 @@ typedef struct monocle_result {
   /* Diagnostics, shown in the decision log under the agent. */
   uint32_t value_count; /* <= MONOCLE_MAX_VALUES */
   monocle_named_value values[MONOCLE_MAX_VALUES];
+  /* Revision 2: answers in metres, typed. */
+  /* Distance along the floor to the nearest obstacle on the path, metres;
+   * only meaningful when has_distance != 0. */
+  int32_t has_distance;
+  double distance_m;
+  /* Focus of expansion in frame pixels; only meaningful when has_foe != 0. */
+  int32_t has_foe;
+  float foe_x;
+  float foe_y;
+  /* The free-space boundary: for each of free_space_count equal-width
+   * column bins, left to right, the free distance along the floor in metres
+   * (INFINITY: free as far as the agent can tell). 0 bins = not reported. */
+  uint32_t free_space_count; /* <= MONOCLE_MAX_FREE_SPACE_BINS */
+  float free_space_m[MONOCLE_MAX_FREE_SPACE_BINS];
 } monocle_result;
 
 #endif /* MONOCLE_ABI_RESULT_H */

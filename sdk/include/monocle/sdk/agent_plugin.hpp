@@ -139,6 +139,25 @@ class Result {
     result_.has_region = 1;
     result_.region = monocle_rect{x, y, width, height};
   }
+  // Revision 2. Distance along the floor to the nearest obstacle on the path;
+  // a negative or NaN distance is no answer.
+  void set_distance(double metres) noexcept {
+    result_.has_distance = (metres >= 0.0) ? 1 : 0;  // NaN fails the comparison
+    result_.distance_m = result_.has_distance != 0 ? metres : 0.0;
+  }
+  // Revision 2. The focus of expansion, frame pixels.
+  void set_focus_of_expansion(float x, float y) noexcept {
+    result_.has_foe = (std::isfinite(x) && std::isfinite(y)) ? 1 : 0;
+    result_.foe_x = x;
+    result_.foe_y = y;
+  }
+  // Revision 2. The free distance per column bin, left to right (INFINITY:
+  // free as far as seen); bins past MONOCLE_MAX_FREE_SPACE_BINS are dropped.
+  void set_free_space(const float* metres, size_t bins) noexcept {
+    const size_t count = std::min<size_t>(bins, MONOCLE_MAX_FREE_SPACE_BINS);
+    for (size_t i = 0; i < count; ++i) result_.free_space_m[i] = metres[i];
+    result_.free_space_count = static_cast<uint32_t>(count);
+  }
   // Adds a diagnostic number; silently dropped past MONOCLE_MAX_VALUES.
   void add_value(const char* name, double value) noexcept {
     if (result_.value_count >= MONOCLE_MAX_VALUES) return;
@@ -154,6 +173,19 @@ class Result {
  private:
   monocle_result& result_;
 };
+
+// What a revision-2 host hands with the frame. The Adapter gives the agent a
+// full-size frame, so from an older host these read as absent.
+[[nodiscard]] inline const monocle_camera* camera_of(const monocle_frame& frame) noexcept {
+  return frame.camera;
+}
+[[nodiscard]] inline const monocle_danger* danger_of(const monocle_frame& frame) noexcept {
+  return frame.danger;
+}
+// The forward speed in m/s, or a negative value when unknown.
+[[nodiscard]] inline double speed_of(const monocle_frame& frame) noexcept {
+  return frame.speed_known != 0 ? frame.speed_mps : -1.0;
+}
 
 // Base class of a C++ agent. One instance is never called from two threads at
 // once (the host's promise), so members need no locking.

@@ -18,6 +18,7 @@ struct Decision {
   float confidence = 0.0F;           // that agent's confidence
   double score = 0.0;                // confidence x weight
   std::optional<double> ttc_s;       // finite TTC from the chosen agent
+  std::optional<double> distance_m;  // its distance to the nearest obstacle on the path
   std::optional<std::string> runner_up;
   double runner_up_score = 0.0;
   bool held_by_hysteresis = false;  // the leader kept its place within the margin
