@@ -90,3 +90,12 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
 add_test(NAME Layering.NoUpwardIncludes COMMAND ${CMAKE_SOURCE_DIR}/tools/check-layers.sh)
 add_test(NAME Layering.CheckCatchesEveryKindOfViolation
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_catches_violations.sh ${CMAKE_SOURCE_DIR})
+
+# The decision lines of a real run against docs/schema/decision.schema.json,
+# and lines broken on purpose against it, which must fail (python3-jsonschema).
+add_test(NAME OutputSchema.SampleDecisionsValidate
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decision_schema.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR} valid)
+add_test(NAME OutputSchema.BrokenLinesFailValidation
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decision_schema.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR} broken)

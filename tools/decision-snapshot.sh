@@ -8,8 +8,10 @@
 # Recording runs BUILD_DIR/bin/monocle on the bundled sample and on every clip
 # of ../shared/data (those present), under the adaptive and the all-threads
 # schedule, with config/ontology.yaml. Each decision line is kept with every
-# "cpu_ms" removed (the only field that depends on the machine's timing) and
-# its keys sorted; the exit code of each run is kept beside it.
+# "cpu_ms" removed (the only field that depends on the machine's timing), the
+# top-level "schema" version removed (so a recording made before lines carried
+# it compares equal to one made after) and its keys sorted; the exit code of
+# each run is kept beside it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -78,7 +80,7 @@ record() {
       # shellcheck disable=SC2086 # the options are words on purpose
       "$monocle" run --config config/ontology.yaml --source $args --schedule "$schedule" \
         --log-level error --out "$raw" 2>"$out/$name.$schedule.stderr" || rc=$?
-      jq -c -S 'walk(if type == "object" then del(.cpu_ms) else . end)' "$raw" \
+      jq -c -S 'walk(if type == "object" then del(.cpu_ms) else . end) | del(.schema)' "$raw" \
         >"$out/$name.$schedule.jsonl"
       echo "$rc" >"$out/$name.$schedule.rc"
       rm -f "$raw"
@@ -93,7 +95,7 @@ case "${1:-}" in
     compare "$2" "$3"
     ;;
   "" | -h | --help)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     [ $# -eq 2 ] || die "usage: $0 BUILD_DIR OUT_DIR"

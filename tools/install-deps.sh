@@ -11,6 +11,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # GStreamer elements (videotestsrc, appsink) let tests stand in for a camera.
   gstreamer1.0-plugins-base
+  # Tests: decision lines are validated against docs/schema/ with the
+  # jsonschema module; `script` gives the progress-line test a terminal.
+  python3-jsonschema bsdutils
 )
 
 missing=()

@@ -68,6 +68,7 @@ TEST(RunEndToEnd, WritesOneValidDecisionPerFrame) {
   for (size_t i = 0; i < lines.size(); ++i) {
     const auto& line = lines[i];
     SCOPED_TRACE("frame " + std::to_string(i));
+    EXPECT_EQ(line.at("schema"), 1);  // docs/output.md
     EXPECT_EQ(line.at("frame").get<size_t>(), i);
     EXPECT_GT(line.at("t").get<double>(), last_t);
     last_t = line.at("t").get<double>();
@@ -89,6 +90,7 @@ TEST(RunEndToEnd, WritesOneValidDecisionPerFrame) {
   EXPECT_NEAR(lines.back().at("t").get<double>(), (kFrames - 1) / 12.0, 0.01);
 
   const auto summary = nlohmann::json::parse(monocle::test::read_text(dir / "summary.json"));
+  EXPECT_EQ(summary.at("schema"), 1);
   EXPECT_EQ(summary.at("frames"), kFrames);
   EXPECT_EQ(summary.at("obstacle_frames"), kFrames / 2);
   // Agents are listed in ontology order.

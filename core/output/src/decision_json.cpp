@@ -47,6 +47,7 @@ nlohmann::json agent_json(const AgentFrameReport& report, uint64_t frame) {
 nlohmann::json to_json(const FrameRecord& record) {
   const Decision& decision = record.decision;
   nlohmann::json line;
+  line["schema"] = kDecisionSchemaVersion;
   line["frame"] = record.frame;
   line["t"] = record.t;
   line["obstacle"] = decision.obstacle;

@@ -21,7 +21,8 @@ nlohmann::json to_json(const RunSummary& summary) {
                       {"quarantined", agent.quarantined},
                       {"quarantine_reason", agent.quarantine_reason}});
   }
-  return {{"source", summary.source},
+  return {{"schema", kSummarySchemaVersion},
+          {"source", summary.source},
           {"schedule", summary.schedule},
           {"output", summary.output},
           {"frames", summary.frames},

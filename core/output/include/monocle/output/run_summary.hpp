@@ -38,6 +38,10 @@ struct RunSummary {
   std::vector<AgentRunStats> agents;
 };
 
+// The version the summary JSON carries as "schema" (docs/output.md); raised
+// on the same terms as the decision lines' (decision_json.hpp).
+inline constexpr int kSummarySchemaVersion = 1;
+
 nlohmann::json to_json(const RunSummary& summary);
 // Several human-readable lines for stderr.
 std::string to_text(const RunSummary& summary);
