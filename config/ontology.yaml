@@ -37,8 +37,9 @@ host:
   # longer called) while the others carry on.
   quarantine_after: 5
 
-  # trace | debug | info | warn | error | off
-  log_level: info
+  # trace | debug | info | warn | error | off. info also shows the plugins
+  # loaded and every agent parameter left at its default.
+  log_level: warn
 
 # The agents to run, by the id their plugin declares (`monocle plugins` lists
 # the ids found and each agent's parameters). For each agent:

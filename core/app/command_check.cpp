@@ -17,7 +17,8 @@ int check_command(const std::vector<std::string>& args) {
     ("config,c", po::value<std::string>()->required(), "ontology YAML file")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("log-level", po::value<std::string>(),
-     "trace | debug | info | warn | error | off (default: the ontology's host.log_level)");
+     "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
+     "warn when it sets none)");
   // clang-format on
   po::variables_map values;
   if (!parse_options("check", args, description, values)) return kExitOk;

@@ -46,6 +46,8 @@ int eval_command(const std::vector<std::string>& args) {
                boost::token_compress_on);
   std::erase(options.modes, std::string());
   options.pictures = values.count("no-pictures") == 0;
+  // --log-level (default warn) is the eval's, not the ontology's host.log_level.
+  options.log_level_from_command_line = true;
 
   const EvalReport report = run_evaluation(options);
   const OverallSummary overall = summarize(report);

@@ -44,7 +44,8 @@ int run_command(const std::vector<std::string>& args) {
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<uint64_t>(), "stop after this many frames")
     ("log-level", po::value<std::string>(),
-     "trace | debug | info | warn | error | off (default: the ontology's host.log_level)");
+     "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
+     "warn when it sets none)");
   // clang-format on
   po::variables_map values;
   if (!parse_options("run", args, description, values)) return kExitOk;
@@ -87,8 +88,11 @@ int run_command(const std::vector<std::string>& args) {
 
   const RunSummary summary = run_session(options);
   std::cerr << to_text(summary);
-  // Every decision made so far is written; still, a source that broke off
-  // (a truncated file, a camera that disappeared) is not a clean end.
+  // Every decision made so far and the summary are written; still, a run
+  // stopped by a signal says so the way shells expect (130 for Ctrl-C), and
+  // a source that broke off (a truncated file, a camera that disappeared) is
+  // not a clean end.
+  if (const int signal = stop_signal(); signal != 0) return kExitSignalBase + signal;
   return summary.input_failed ? kExitFailure : kExitOk;
 }
 

@@ -8,10 +8,15 @@
 
 namespace monocle::app {
 
-// Exit codes: 0 ok, 1 runtime failure, 2 bad input (usage, config, source).
+// Exit codes: 0 ok, 1 runtime failure, 2 bad input (usage, config, source),
+// 128 + the signal after SIGINT (130) or SIGTERM (143), as shells do.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitSignalBase = 128;
+
+// The SIGINT or SIGTERM that asked the process to stop, 0 if none came.
+int stop_signal() noexcept;
 
 int run_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);

@@ -10,12 +10,15 @@
 
 #include <malloc.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
 namespace {
+
+std::atomic<int> received_stop_signal{0};  // lock-free, so a signal handler may store it
 
 constexpr const char* kUsage =
     "usage: monocle <command> [options]\n"
@@ -28,7 +31,8 @@ constexpr const char* kUsage =
     "\n"
     "'monocle <command> --help' shows the command's options.\n";
 
-extern "C" void on_stop_signal(int /*signal*/) {
+extern "C" void on_stop_signal(int signal) {
+  received_stop_signal.store(signal);
   monocle::stop_requested().store(true);
 }
 
@@ -40,11 +44,18 @@ void configure_process() {
   // Logs go to stderr so that `--out -` leaves stdout to the decisions.
   spdlog::set_default_logger(spdlog::stderr_color_mt("monocle"));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  // Quiet until the command says otherwise (--log-level, the ontology's
+  // host.log_level): warnings and errors only.
+  spdlog::set_level(spdlog::level::warn);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 }
 
 }  // namespace
+
+int monocle::app::stop_signal() noexcept {
+  return received_stop_signal.load();
+}
 
 int main(int argc, char** argv) {
   configure_process();

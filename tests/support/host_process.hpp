@@ -37,6 +37,27 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// `monocle <args>` started in the background (no shell between), so that a
+// test can signal it while it runs. stdin is /dev/null; stdout and stderr
+// are captured into files in a folder of its own.
+class HostChild {
+ public:
+  explicit HostChild(const std::vector<std::string>& args);
+  HostChild(const HostChild&) = delete;
+  HostChild& operator=(const HostChild&) = delete;
+  HostChild(HostChild&&) = delete;
+  HostChild& operator=(HostChild&&) = delete;
+  ~HostChild();  // kills a child still running
+
+  void signal(int signal_number);
+  // Waits for the end; exit_code is 128 + the signal when one killed it.
+  HostRun wait();
+
+ private:
+  TempDir capture_;
+  int pid_ = -1;
+};
+
 void write_text(const std::filesystem::path& file, const std::string& text);
 std::string read_text(const std::filesystem::path& file);
 // Every line of a JSONL file, parsed (a malformed line fails the test with its number).

@@ -166,4 +166,18 @@ TEST_F(EvalFixture, BadLabelsAndModesAreInputErrors) {
   EXPECT_NE(run.err.find("no active agent 'nobody'"), std::string::npos) << run.err;
 }
 
+// --log-level is the eval's own (default warn): the ontology's host.log_level
+// does not override it, either way.
+TEST_F(EvalFixture, LogLevelOptionWinsOverTheOntologys) {
+  const std::string clip = "clips:\n  - name: dark\n    source: dark.avi\n";
+  write_text(dir / "ontology.yaml", std::string(kOntology) + "host:\n  log_level: error\n");
+  auto run = eval(clip, {"--modes", "adaptive", "--no-pictures", "--log-level", "info"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("[info] eval: dark / adaptive"), std::string::npos) << run.err;
+  write_text(dir / "ontology.yaml", std::string(kOntology) + "host:\n  log_level: info\n");
+  run = eval(clip, {"--modes", "adaptive", "--no-pictures"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err.find("[info]"), std::string::npos) << run.err;
+}
+
 }  // namespace

@@ -160,8 +160,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
   report.config = options.config;
   const EvalManifest manifest = read_manifest(options.manifest);
   // Validates the ontology and plugins once, before any clip runs.
-  const PreparedHost host =
-      prepare_host(HostSetupOptions{options.config, options.plugin_path, std::nullopt});
+  const PreparedHost host = prepare_host(HostSetupOptions{
+      options.config, options.plugin_path, std::nullopt, options.log_level_from_command_line});
   report.agent_ids = host.active_ids;
   report.modes = expand_modes(options.modes, report.agent_ids);
   // Labels are read up front too: a malformed labels file is bad input, not

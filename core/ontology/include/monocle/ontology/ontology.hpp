@@ -28,7 +28,7 @@ struct HostSettings {
   double hysteresis = 0.05;  // 0..1: margin a challenger needs to take over
   int threads = 2;           // worker threads for agents, 1..64
   int quarantine_after = 5;  // consecutive failures before an agent is quarantined
-  std::string log_level = "info";
+  std::string log_level = "warn";
 };
 
 struct ParamValue {

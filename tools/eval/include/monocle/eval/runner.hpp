@@ -22,6 +22,9 @@ struct EvalOptions {
   // adaptive, all-threads, single (= only:<id> for every agent), only:<id>.
   std::vector<std::string> modes{"adaptive", "single", "all-threads"};
   bool pictures = true;
+  // The caller set the log level (monocle eval --log-level); else the
+  // ontology's host.log_level applies, as for `monocle run`.
+  bool log_level_from_command_line = false;
 };
 
 // Expands the --modes words against the ontology's agents. Throws InputError
