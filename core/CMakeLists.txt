@@ -11,7 +11,9 @@
 #   hardware                   the hardware agent: frame sources, orientation
 #   agent                      a live agent instance and its per-frame report
 #   schedule | decide          when and where agents run | the arbiter
-#   output                     decisions and the run summary as JSON
+#   output | view              decisions and the run summary as JSON | pictures
+#                              of decisions: the overlay video, drawing shared
+#                              with the evaluation's plots
 #   run                        host setup and the session: frames in, decisions out
 #   app                        the monocle executable (links run and tools/eval)
 
@@ -54,7 +56,11 @@ monocle_add_role(schedule DEPENDS agent
   PRIVATE_LIBS Boost::headers opencv_core)
 monocle_add_role(decide DEPENDS agent)
 monocle_add_role(output DEPENDS decide)
-monocle_add_role(run DEPENDS hardware schedule decide output
+# videoio here only writes (the overlay video); reading frames is hardware's.
+monocle_add_role(view DEPENDS decide
+  PUBLIC_LIBS opencv_core
+  PRIVATE_LIBS opencv_imgproc opencv_videoio)
+monocle_add_role(run DEPENDS hardware schedule decide output view
   PRIVATE_LIBS opencv_core)
 
 file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

@@ -21,8 +21,9 @@ declare -A allowed=(
   [schedule]="base plugin ontology messages agent"
   [decide]="base plugin ontology messages agent"
   [output]="base plugin ontology messages agent decide"
-  [run]="base plugin ontology messages hardware agent schedule decide output"
-  [eval]="base plugin ontology messages hardware agent schedule decide output run"
+  [view]="base plugin ontology messages agent decide"
+  [run]="base plugin ontology messages hardware agent schedule decide output view"
+  [eval]="base plugin ontology messages hardware agent schedule decide output view run"
   [scenegen]=""
 )
 host_roles="${!allowed[*]}"

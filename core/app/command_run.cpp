@@ -39,6 +39,8 @@ int run_command(const std::vector<std::string>& args) {
     ("realtime", "pace a file at its frame rate, dropping frames like a camera")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("summary", po::value<std::string>(), "write the run summary as JSON here")
+    ("overlay", po::value<std::string>(),
+     "write every frame with its decision drawn on it as a video here (.mp4 or .avi)")
     ("messages", po::value<std::string>(), "record the message space as JSON lines here")
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
@@ -74,6 +76,7 @@ int run_command(const std::vector<std::string>& args) {
   options.source.realtime = values.count("realtime") > 0;
   options.out = values["out"].as<std::string>();
   if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
+  if (values.count("overlay") > 0) options.overlay = values["overlay"].as<std::string>();
   if (values.count("messages") > 0) options.session.messages = values["messages"].as<std::string>();
   options.session.show_messages = values["show-messages"].as<std::string>();
   if (options.session.show_messages != "off" && options.session.show_messages != "decisions" &&

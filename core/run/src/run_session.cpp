@@ -2,6 +2,7 @@
 
 #include "monocle/base/json_lines_writer.hpp"
 #include "monocle/output/decision_json.hpp"
+#include "monocle/view/overlay.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -36,12 +37,24 @@ RunSummary run_session(const RunOptions& options) {
   // Open everything that can fail on user input before creating any agent.
   std::unique_ptr<FrameSource> source = open_frame_source(options.source);
   JsonLinesWriter decisions(options.out);
+  std::optional<OverlayVideo> overlay;
+  if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
   warn_if_orientation_unknown(host, options);
 
   SessionOptions session_options = options.session;
   session_options.realtime = options.source.realtime;
   Session session(host, std::move(source), session_options);
-  while (const FrameRecord* record = session.step()) decisions.write(to_json(*record));
+  while (const FrameRecord* record = session.step()) {
+    decisions.write(to_json(*record));
+    if (!overlay.has_value()) continue;
+    try {
+      overlay->write(session.frame().image, *record);
+    } catch (const std::exception& error) {
+      // A picture of the run must not end it: the decisions go on.
+      spdlog::error("overlay: {}; the run goes on without it", error.what());
+      overlay.reset();
+    }
+  }
   RunSummary summary = session.finish();
   summary.output = options.out == "-" ? "stdout" : options.out;
 

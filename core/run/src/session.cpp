@@ -178,6 +178,10 @@ const std::vector<std::string>& Session::agent_ids() const noexcept {
   return state_->active_ids;
 }
 
+const CapturedFrame& Session::frame() const noexcept {
+  return state_->captured;
+}
+
 const FrameRecord* Session::step() {
   State& state = *state_;
   RunSummary& summary = state.summary;

@@ -109,8 +109,8 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
   source.fps = clip.clip.fps;
   const std::filesystem::path sheet = clip.clip.name + ".contact.jpg";
   // JPEG: a grid of camera frames is photographic and ten times smaller so.
-  cv::imwrite((options.out_dir / sheet).string(), draw_contact_sheet(source, trace, labels),
-              {cv::IMWRITE_JPEG_QUALITY, 85});
+  cv::imwrite((options.out_dir / sheet).string(),
+              draw_contact_sheet(source, trace, labels, agent_ids), {cv::IMWRITE_JPEG_QUALITY, 85});
   clip.pictures.push_back(sheet);
 }
 

@@ -20,11 +20,14 @@ struct RunOptions {
   SessionOptions session;                        // `realtime` follows source.realtime
   std::string out = "-";                         // JSONL decisions, "-" = stdout
   std::optional<std::filesystem::path> summary;  // JSON summary file
+  std::optional<std::filesystem::path> overlay;  // overlay video (.mp4 or .avi), view/overlay.hpp
 };
 
 // Runs to the end of the input (or a stop request). Throws InputError for
-// bad configuration or sources before the first frame; after that, problems
-// end the run cleanly with everything written so far kept.
+// bad configuration, sources or output files before the first frame; after
+// that, problems end the run cleanly with everything written so far kept.
+// Each decision line is written before its frame's overlay is drawn, and
+// drawing only reads the record: the overlay never changes a decision.
 RunSummary run_session(const RunOptions& options);
 
 }  // namespace monocle

@@ -55,6 +55,11 @@ class Session {
   // request): the reason is in finish()'s summary.
   const FrameRecord* step();
 
+  // [host-main] The frame the last record of step() was decided on, valid
+  // (like the record) until the next call: what the overlay video draws on.
+  // Read it only; the source reuses its buffers.
+  [[nodiscard]] const CapturedFrame& frame() const noexcept;
+
   // [host-main] Shows and records the last messages and returns the run's
   // account. Call once, after step() returned nullptr or to end early.
   RunSummary finish();

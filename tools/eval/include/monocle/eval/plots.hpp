@@ -1,5 +1,7 @@
 // Pictures of a run, drawn with OpenCV: each agent's confidence over time
-// (the paper's figures 8-13) and a contact sheet of decided frames.
+// (the paper's figures 8-13) and a contact sheet of decided frames. The
+// drawing pieces (colours, confidence lines and strips, the decision banner,
+// regions) are the overlay video's, from core/view.
 #ifndef MONOCLE_EVAL_PLOTS_HPP
 #define MONOCLE_EVAL_PLOTS_HPP
 
@@ -21,14 +23,13 @@ cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTr
                              const std::vector<FrameLabel>& labels,
                              const std::vector<std::string>& agent_ids);
 
-// About `count` frames spread over the clip, each with the decision written
-// on it (agent, obstacle yes/no, confidence, truth) and the chosen agent's
-// region. Reads the source again; throws InputError if it cannot be opened.
+// About `count` frames spread over the clip, each with the decision banner
+// (frame, agent, confidence, TTC, obstacle yes/no, truth) and the chosen
+// agent's region in its colour (`agent_ids` in ontology order, as for the
+// plot). Reads the source again; throws InputError if it cannot be opened.
 cv::Mat draw_contact_sheet(const SourceOptions& source, const std::vector<FrameTrace>& trace,
-                           const std::vector<FrameLabel>& labels, int count = 12);
-
-// The colour an agent gets in every picture, by its position in the ontology.
-cv::Scalar agent_colour(size_t index);
+                           const std::vector<FrameLabel>& labels,
+                           const std::vector<std::string>& agent_ids, int count = 12);
 
 }  // namespace monocle
 
