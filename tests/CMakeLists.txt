@@ -99,3 +99,10 @@ add_test(NAME OutputSchema.SampleDecisionsValidate
 add_test(NAME OutputSchema.BrokenLinesFailValidation
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decision_schema.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR} broken)
+
+# The progress line of `monocle run`: on a (pseudo-)terminal made by
+# util-linux `script` it ends at the sample's 150 frames; with stderr a file,
+# or with --quiet, there is none.
+add_test(NAME RunProgress.OnATerminalOnly
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_terminal.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})

@@ -6,6 +6,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <iostream>
 
 namespace monocle::app {
@@ -45,6 +47,7 @@ int run_command(const std::vector<std::string>& args) {
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<uint64_t>(), "stop after this many frames")
+    ("quiet,q", "no progress line and no summary on stderr (warnings and errors still show)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
      "warn when it sets none)");
@@ -88,9 +91,14 @@ int run_command(const std::vector<std::string>& args) {
     options.session.schedule = parse_schedule(values["schedule"].as<std::string>());
   if (values.count("max-frames") > 0)
     options.session.max_frames = values["max-frames"].as<uint64_t>();
+  const bool quiet = values.count("quiet") > 0;
+  // The progress line is for a person at a terminal: not in a log file or a
+  // pipe, and not when the decisions themselves scroll by on the same terminal.
+  const bool decisions_on_terminal = options.out == "-" && ::isatty(STDOUT_FILENO) != 0;
+  options.progress = !quiet && ::isatty(STDERR_FILENO) != 0 && !decisions_on_terminal;
 
   const RunSummary summary = run_session(options);
-  std::cerr << to_text(summary);
+  if (!quiet) std::cerr << to_text(summary);
   // Every decision made so far and the summary are written; still, a run
   // stopped by a signal says so the way shells expect (130 for Ctrl-C), and
   // a source that broke off (a truncated file, a camera that disappeared) is

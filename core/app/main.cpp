@@ -2,9 +2,9 @@
 #include "commands.hpp"
 
 #include <monocle/base/diagnostics.hpp>
+#include <monocle/base/status_line.hpp>
 #include <monocle/run/session.hpp>
 
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <boost/program_options/errors.hpp>
 
@@ -41,8 +41,10 @@ void configure_process() {
   // per-frame buffers in the heap instead of mmapping and unmapping them.
   mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-  // Logs go to stderr so that `--out -` leaves stdout to the decisions.
-  spdlog::set_default_logger(spdlog::stderr_color_mt("monocle"));
+  // Logs go to stderr so that `--out -` leaves stdout to the decisions, and
+  // step around the progress line there (base/status_line.hpp).
+  spdlog::set_default_logger(
+      std::make_shared<spdlog::logger>("monocle", monocle::status_line::make_stderr_log_sink()));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   // Quiet until the command says otherwise (--log-level, the ontology's
   // host.log_level): warnings and errors only.

@@ -153,6 +153,7 @@ TEST_P(VideoFile, FramesSizesTimestampsAndGray) {
   const auto source = open_frame_source(Options(file.string()));
   EXPECT_EQ(source->kind(), SourceKind::video_file);
   EXPECT_DOUBLE_EQ(source->nominal_fps(), video_fps);
+  EXPECT_EQ(source->expected_frames(), static_cast<uint64_t>(video_frames));  // for progress
 
   const std::vector<CapturedFrame> frames = read_all(*source);
   ASSERT_EQ(frames.size(), static_cast<size_t>(video_frames));
@@ -335,6 +336,7 @@ TEST(ImageFolder, NaturalOrderIgnoringOtherFiles) {
   EXPECT_EQ(source->kind(), SourceKind::image_folder);
   EXPECT_EQ(source->describe(),
             "image folder " + dir.path().string() + " (5 images, 160x120, 10 fps)");
+  EXPECT_EQ(source->expected_frames(), 5U);
   const std::vector<CapturedFrame> frames = read_all(*source);
   ASSERT_EQ(frames.size(), 5U);
   EXPECT_FALSE(source->failure().has_value());
@@ -469,6 +471,7 @@ TEST(LiveSource, StreamUrlIsTimedByTheClockAndEndsCleanly) {
   const auto source = open_frame_source(Options("file://" + file.string()));
   EXPECT_EQ(source->kind(), SourceKind::pipeline_or_url);
   EXPECT_TRUE(contains(source->describe(), "network stream file://")) << source->describe();
+  EXPECT_FALSE(source->expected_frames().has_value()) << "a stream has no end to count down to";
   const std::vector<CapturedFrame> frames = read_all(*source);
   EXPECT_EQ(frames.size(), 6U);
   expect_clock_timestamps(frames);

@@ -89,6 +89,9 @@ class ConfiguredSource final : public FrameSource {
   [[nodiscard]] SourceKind kind() const noexcept override { return inner_->kind(); }
   [[nodiscard]] std::string describe() const override { return inner_->describe(); }
   [[nodiscard]] double nominal_fps() const noexcept override { return inner_->nominal_fps(); }
+  [[nodiscard]] std::optional<uint64_t> expected_frames() const override {
+    return inner_->expected_frames();
+  }
   [[nodiscard]] std::optional<std::string> failure() const override { return inner_->failure(); }
 
  private:

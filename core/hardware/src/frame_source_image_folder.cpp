@@ -110,6 +110,7 @@ class ImageFolderSource final : public FrameSource {
   }
 
   [[nodiscard]] double nominal_fps() const noexcept override { return fps_; }
+  [[nodiscard]] std::optional<uint64_t> expected_frames() const override { return images_.size(); }
   [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
 
  private:

@@ -90,6 +90,11 @@ class VideoFileSource final : public FrameSource {
 
   [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
 
+  [[nodiscard]] std::optional<uint64_t> expected_frames() const override {
+    if (!(expected_frames_ >= 1.0 && std::isfinite(expected_frames_))) return std::nullopt;
+    return static_cast<uint64_t>(std::llround(expected_frames_));
+  }
+
  private:
   [[nodiscard]] bool has_container_fps() const noexcept {
     return container_fps_ > 0.0 && std::isfinite(container_fps_);

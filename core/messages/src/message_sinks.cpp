@@ -1,10 +1,9 @@
 #include "monocle/messages/message_sinks.hpp"
 
 #include "monocle/base/json_lines_writer.hpp"
+#include "monocle/base/status_line.hpp"
 
 #include <fmt/format.h>
-
-#include <cstdio>
 
 namespace monocle {
 
@@ -32,7 +31,7 @@ class TerminalSink final : public MessageSink {
                       message.sender, message.is_broadcast() ? std::string("*") : message.receiver,
                       performative_name(message.performative), message.concept_name, message.value,
                       message.content);
-      std::fputs(line.c_str(), stderr);
+      status_line::write_above(line);
     } catch (...) {
     }
   }

@@ -2,6 +2,7 @@
 
 #include "monocle/base/json_lines_writer.hpp"
 #include "monocle/output/decision_json.hpp"
+#include "monocle/output/progress.hpp"
 #include "monocle/view/overlay.hpp"
 
 #include <spdlog/spdlog.h>
@@ -29,6 +30,24 @@ void warn_if_orientation_unknown(const PreparedHost& host, const RunOptions& opt
       "confidence stays 0; pass --imu FILE or --pitch DEG, or disable it in the ontology");
 }
 
+// What the progress line counts: a camera or a stream has no end to count
+// down to; a file has its frames, or fewer with --max-frames.
+struct ProgressPlan {
+  bool live = false;
+  std::optional<uint64_t> total;
+};
+
+ProgressPlan progress_plan(const RunOptions& options, const FrameSource& source) {
+  ProgressPlan plan;
+  plan.live = source.kind() == SourceKind::camera || source.kind() == SourceKind::pipeline_or_url;
+  if (plan.live) return plan;
+  plan.total = source.expected_frames();
+  if (const std::optional<uint64_t>& most = options.session.max_frames; most.has_value()) {
+    plan.total = plan.total.has_value() ? std::min(*plan.total, *most) : *most;
+  }
+  return plan;
+}
+
 }  // namespace
 
 RunSummary run_session(const RunOptions& options) {
@@ -41,11 +60,20 @@ RunSummary run_session(const RunOptions& options) {
   if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
   warn_if_orientation_unknown(host, options);
 
+  const ProgressPlan plan = progress_plan(options, *source);
+
   SessionOptions session_options = options.session;
   session_options.realtime = options.source.realtime;
   Session session(host, std::move(source), session_options);
+  std::optional<ProgressLine> progress;
+  if (options.progress) progress.emplace(plan.total, plan.live);
+  uint64_t frames = 0;
+  uint64_t obstacle_frames = 0;
   while (const FrameRecord* record = session.step()) {
     decisions.write(to_json(*record));
+    ++frames;
+    if (record->decision.obstacle) ++obstacle_frames;
+    if (progress.has_value()) progress->update(frames, obstacle_frames);
     if (!overlay.has_value()) continue;
     try {
       overlay->write(session.frame().image, *record);
@@ -56,6 +84,7 @@ RunSummary run_session(const RunOptions& options) {
     }
   }
   RunSummary summary = session.finish();
+  if (progress.has_value()) progress->finish();
   summary.output = options.out == "-" ? "stdout" : options.out;
 
   if (options.summary.has_value()) {

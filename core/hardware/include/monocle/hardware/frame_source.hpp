@@ -55,6 +55,10 @@ class FrameSource {
   [[nodiscard]] virtual SourceKind kind() const noexcept = 0;
   [[nodiscard]] virtual std::string describe() const = 0;         // for logs and summaries
   [[nodiscard]] virtual double nominal_fps() const noexcept = 0;  // 0 if unknown
+  // Frames the source will deliver, when it can tell: a folder's images, a
+  // video file's frame count (the container's figure, an estimate for some
+  // formats). None for live sources. For progress, never for control.
+  [[nodiscard]] virtual std::optional<uint64_t> expected_frames() const { return std::nullopt; }
 
   // Why the stream stopped early, once next() has returned false: empty at a
   // clean end of input, otherwise the logged reason (a camera that vanished, a

@@ -21,6 +21,9 @@ struct RunOptions {
   std::string out = "-";                         // JSONL decisions, "-" = stdout
   std::optional<std::filesystem::path> summary;  // JSON summary file
   std::optional<std::filesystem::path> overlay;  // overlay video (.mp4 or .avi), view/overlay.hpp
+  // The progress line on stderr (output/progress.hpp); the caller turns it on
+  // only when stderr is a terminal.
+  bool progress = false;
 };
 
 // Runs to the end of the input (or a stop request). Throws InputError for
