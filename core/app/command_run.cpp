@@ -6,6 +6,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <iostream>
 
 namespace monocle::app {
@@ -41,12 +43,16 @@ int run_command(const std::vector<std::string>& args) {
     ("realtime", "pace a file at its frame rate, dropping frames like a camera")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("summary", po::value<std::string>(), "write the run summary as JSON here")
+    ("overlay", po::value<std::string>(),
+     "write every frame with its decision drawn on it as a video here (.mp4 or .avi)")
     ("messages", po::value<std::string>(), "record the message space as JSON lines here")
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<int64_t>(), "stop after this many frames (1 or more)")
+    ("quiet,q", "no progress line and no summary on stderr (warnings and errors still show)")
     ("log-level", po::value<std::string>(),
-     "trace | debug | info | warn | error | off (default: the ontology's host.log_level)");
+     "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
+     "warn when it sets none)");
   // clang-format on
   po::variables_map values;
   if (!parse_options("run", args, description, values)) return kExitOk;
@@ -90,6 +96,7 @@ int run_command(const std::vector<std::string>& args) {
   options.source.realtime = values.count("realtime") > 0;
   options.out = values["out"].as<std::string>();
   if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
+  if (values.count("overlay") > 0) options.overlay = values["overlay"].as<std::string>();
   if (values.count("messages") > 0) options.session.messages = values["messages"].as<std::string>();
   options.session.show_messages = values["show-messages"].as<std::string>();
   if (options.session.show_messages != "off" && options.session.show_messages != "decisions" &&
@@ -105,14 +112,22 @@ int run_command(const std::vector<std::string>& args) {
     if (frames < 1) throw po::error("--max-frames must be 1 or more");
     options.session.max_frames = static_cast<uint64_t>(frames);
   }
+  const bool quiet = values.count("quiet") > 0;
+  // The progress line is for a person at a terminal: not in a log file or a
+  // pipe, and not when the decisions themselves scroll by on the same terminal.
+  const bool decisions_on_terminal = options.out == "-" && ::isatty(STDOUT_FILENO) != 0;
+  options.progress = !quiet && ::isatty(STDERR_FILENO) != 0 && !decisions_on_terminal;
 
   const RunSummary summary = run_session(options);
-  std::cerr << to_text(summary);
-  // Every decision made so far is written; still, a source that broke off
-  // (a truncated file, a camera that disappeared) is not a clean end.
+  if (!quiet) std::cerr << to_text(summary);
   if (summary.output_failed) {
     spdlog::error("run: {}; the decisions written before it are kept", summary.end_reason);
   }
+  // Every decision made so far and the summary are written; still, a run
+  // stopped by a signal says so the way shells expect (130 for Ctrl-C), and
+  // a source that broke off (a truncated file, a camera that disappeared) or
+  // an output that could not be written is not a clean end.
+  if (const int signal = stop_signal(); signal != 0) return kExitSignalBase + signal;
   return summary.input_failed || summary.output_failed ? kExitFailure : kExitOk;
 }
 

@@ -3,14 +3,55 @@
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
 #include "monocle/output/decision_json.hpp"
+#include "monocle/output/progress.hpp"
+#include "monocle/view/overlay.hpp"
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
 namespace monocle {
+namespace {
+
+// floor_detection finds the floor from the camera's pitch; with the
+// orientation unknown its confidence stays 0 on every frame, which a user
+// would otherwise only discover from the decisions.
+void warn_if_orientation_unknown(const PreparedHost& host, const RunOptions& options) {
+  if (options.source.imu.has_value() || options.source.fixed_pitch_deg.has_value()) return;
+  constexpr const char* kNeedsPitch = "floor_detection";
+  const bool active = options.session.only.has_value()
+                          ? *options.session.only == kNeedsPitch
+                          : std::find(host.active_ids.begin(), host.active_ids.end(),
+                                      kNeedsPitch) != host.active_ids.end();
+  if (!active) return;
+  spdlog::warn(
+      "floor_detection is enabled but the camera orientation is unknown (no --imu, no --pitch): "
+      "it finds the floor from the camera's pitch, so it cannot run as designed and its "
+      "confidence stays 0; pass --imu FILE or --pitch DEG, or disable it in the ontology");
+}
+
+// What the progress line counts: a camera or a stream has no end to count
+// down to; a file has its frames, or fewer with --max-frames.
+struct ProgressPlan {
+  bool live = false;
+  std::optional<uint64_t> total;
+};
+
+ProgressPlan progress_plan(const RunOptions& options, const FrameSource& source) {
+  ProgressPlan plan;
+  plan.live = source.kind() == SourceKind::camera || source.kind() == SourceKind::pipeline_or_url;
+  if (plan.live) return plan;
+  plan.total = source.expected_frames();
+  if (const std::optional<uint64_t>& most = options.session.max_frames; most.has_value()) {
+    plan.total = plan.total.has_value() ? std::min(*plan.total, *most) : *most;
+  }
+  return plan;
+}
+
+}  // namespace
 
 RunSummary run_session(const RunOptions& options) {
   const PreparedHost host = prepare_host(options.setup);
@@ -29,18 +70,40 @@ RunSummary run_session(const RunOptions& options) {
                                        std::strerror(errno) + "; check that its folder exists"}});
     }
   }
+  std::optional<OverlayVideo> overlay;
+  if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
+  warn_if_orientation_unknown(host, options);
+
+  const ProgressPlan plan = progress_plan(options, *source);
 
   SessionOptions session_options = options.session;
   session_options.realtime = options.source.realtime;
   Session session(host, std::move(source), session_options);
+  std::optional<ProgressLine> progress;
+  if (options.progress) progress.emplace(plan.total, plan.live);
+  uint64_t frames = 0;
+  uint64_t obstacle_frames = 0;
   while (const FrameRecord* record = session.step()) {
     try {
       decisions.write(to_json(*record));
     } catch (const OutputError& error) {
       session.end_with_output_failure(error.what());
+      continue;  // step() returns nullptr now
+    }
+    ++frames;
+    if (record->decision.obstacle) ++obstacle_frames;
+    if (progress.has_value()) progress->update(frames, obstacle_frames);
+    if (!overlay.has_value()) continue;
+    try {
+      overlay->write(session.frame().image, *record);
+    } catch (const std::exception& error) {
+      // A picture of the run must not end it: the decisions go on.
+      spdlog::error("overlay: {}; the run goes on without it", error.what());
+      overlay.reset();
     }
   }
   RunSummary summary = session.finish();
+  if (progress.has_value()) progress->finish();
   summary.output = options.out == "-" ? "stdout" : options.out;
 
   if (summary_file.is_open()) {

@@ -109,8 +109,8 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
   source.fps = clip.clip.fps;
   const std::filesystem::path sheet = clip.clip.name + ".contact.jpg";
   // JPEG: a grid of camera frames is photographic and ten times smaller so.
-  cv::imwrite((options.out_dir / sheet).string(), draw_contact_sheet(source, trace, labels),
-              {cv::IMWRITE_JPEG_QUALITY, 85});
+  cv::imwrite((options.out_dir / sheet).string(),
+              draw_contact_sheet(source, trace, labels, agent_ids), {cv::IMWRITE_JPEG_QUALITY, 85});
   clip.pictures.push_back(sheet);
 }
 
@@ -160,8 +160,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
   report.config = options.config;
   const EvalManifest manifest = read_manifest(options.manifest);
   // Validates the ontology and plugins once, before any clip runs.
-  const PreparedHost host =
-      prepare_host(HostSetupOptions{options.config, options.plugin_path, std::nullopt});
+  const PreparedHost host = prepare_host(HostSetupOptions{
+      options.config, options.plugin_path, std::nullopt, options.log_level_from_command_line});
   report.agent_ids = host.active_ids;
   report.modes = expand_modes(options.modes, report.agent_ids);
   // Labels are read up front too: a malformed labels file is bad input, not
