@@ -24,6 +24,9 @@ set(MONOCLE_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/monocle/plugins)
 option(MONOCLE_BUILD_TESTS "Build the test suite" ON)
 option(MONOCLE_BUILD_BENCH "Build the benchmarks" ON)
 option(MONOCLE_WERROR "Treat warnings as errors" OFF)
+# Each host role compiles as one translation unit (faster fresh builds; turn
+# off while editing one role to rebuild only the file you change).
+option(MONOCLE_UNITY_BUILD "Compile each host role as one translation unit" ON)
 
 set(MONOCLE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)

@@ -31,6 +31,10 @@ function(monocle_add_role role)
   add_library(monocle::${role} ALIAS monocle_${role})
   target_include_directories(monocle_${role} PUBLIC ${ARG_DIR}/include PRIVATE ${ARG_DIR}/src)
   target_compile_options(monocle_${role} PRIVATE ${MONOCLE_WARNINGS})
+  # A role's sources share their heavy third-party headers (OpenCV, spdlog,
+  # nlohmann/json): compiled as one unit they are parsed once, which keeps a
+  # fresh build as fast as before the split into roles.
+  set_target_properties(monocle_${role} PROPERTIES UNITY_BUILD ${MONOCLE_UNITY_BUILD})
   list(TRANSFORM ARG_DEPENDS PREPEND monocle_)
   target_link_libraries(monocle_${role}
     PUBLIC ${ARG_DEPENDS} ${ARG_PUBLIC_LIBS}

@@ -12,18 +12,18 @@
 namespace monocle {
 namespace {
 
-constexpr std::array<time_series_csv::Column, 2> kColumns{{
+constexpr std::array<time_series_csv::Column, 2> kImuColumns{{
     {"pitch_deg", -90.0, 90.0, " (0 = level, -90 = straight down); is it in degrees?"},
     {"roll_deg", -180.0, 180.0, "; is it in degrees?"},
 }};
-constexpr time_series_csv::Format kFormat{
-    "IMU", "--imu", "t (seconds from the first frame), pitch_deg and roll_deg", kColumns};
+constexpr time_series_csv::Format kImuFormat{
+    "IMU", "--imu", "t (seconds from the first frame), pitch_deg and roll_deg", kImuColumns};
 
 }  // namespace
 
 OrientationTrack OrientationTrack::load(const std::filesystem::path& file) {
   std::vector<Sample> samples;
-  for (const time_series_csv::Row& row : time_series_csv::read(file, kFormat)) {
+  for (const time_series_csv::Row& row : time_series_csv::read(file, kImuFormat)) {
     samples.push_back(
         {row.t, Orientation{static_cast<float>(row.values[0]), static_cast<float>(row.values[1])}});
   }

@@ -13,18 +13,18 @@ namespace {
 // value is a unit mistake (km/h, mm/s).
 constexpr double kMaxSpeed = 100.0;
 
-constexpr std::array<time_series_csv::Column, 1> kColumns{{
+constexpr std::array<time_series_csv::Column, 1> kOdometryColumns{{
     {"speed_mps", -kMaxSpeed, kMaxSpeed,
      " (metres per second forward, negative when reversing); is it in m/s?"},
 }};
-constexpr time_series_csv::Format kFormat{
-    "odometry", "--odometry", "t (seconds from the first frame) and speed_mps", kColumns};
+constexpr time_series_csv::Format kOdometryFormat{
+    "odometry", "--odometry", "t (seconds from the first frame) and speed_mps", kOdometryColumns};
 
 }  // namespace
 
 SpeedTrack SpeedTrack::load(const std::filesystem::path& file) {
   std::vector<Sample> samples;
-  for (const time_series_csv::Row& row : time_series_csv::read(file, kFormat)) {
+  for (const time_series_csv::Row& row : time_series_csv::read(file, kOdometryFormat)) {
     samples.push_back({row.t, row.values[0]});
   }
   return SpeedTrack(std::move(samples));
