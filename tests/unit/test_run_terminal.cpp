@@ -82,6 +82,15 @@ TEST(RunTerminal, WarnsWhenFloorDetectionHasNoOrientation) {
   const HostRun alone = run_host(sample_run(dir, {"--max-frames", "2", "--only", "optical_flow"}));
   ASSERT_EQ(alone.exit_code, 0) << alone.err;
   EXPECT_EQ(alone.err.find("orientation is unknown"), std::string::npos) << alone.err;
+  // A camera section's mounting pitch gives the orientation too.
+  monocle::test::write_text(dir / "mounted.yaml",
+                            "version: 1\ncamera: {height_m: 0.8, hfov_deg: 60, pitch_deg: -30}\n"
+                            "agents:\n  floor_detection: {}\n");
+  std::vector<std::string> args = sample_run(dir, {"--max-frames", "2"});
+  args[2] = (dir / "mounted.yaml").string();  // after "run", "--config"
+  const HostRun mounted = run_host(args);
+  ASSERT_EQ(mounted.exit_code, 0) << mounted.err;
+  EXPECT_EQ(mounted.err.find("orientation is unknown"), std::string::npos) << mounted.err;
 }
 
 // Starts the sample paced like a camera (150 frames at 15 fps: 10 s), waits

@@ -30,8 +30,7 @@ JsonLinesWriter::~JsonLinesWriter() {
 }
 
 void JsonLinesWriter::write(const nlohmann::json& line) {
-  if (failed_)
-    throw OutputError(path_ == "-" ? "standard output" : path_, "an earlier write failed");
+  if (failed_) throw OutputError(display_name(), "an earlier write failed");
   buffer_.clear();
   buffer_ = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   buffer_ += '\n';
@@ -41,8 +40,7 @@ void JsonLinesWriter::write(const nlohmann::json& line) {
   const size_t written = std::fwrite(buffer_.data(), 1, buffer_.size(), file_.get());
   if (written != buffer_.size() || std::fflush(file_.get()) != 0) {
     failed_ = true;
-    throw OutputError(path_ == "-" ? "standard output" : path_,
-                      errno != 0 ? std::strerror(errno) : "short write");
+    throw OutputError(display_name(), errno != 0 ? std::strerror(errno) : "short write");
   }
   ++lines_;
 }

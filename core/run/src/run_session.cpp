@@ -21,6 +21,9 @@ namespace {
 // would otherwise only discover from the decisions.
 void warn_if_orientation_unknown(const PreparedHost& host, const RunOptions& options) {
   if (options.source.imu.has_value() || options.source.fixed_pitch_deg.has_value()) return;
+  // A camera section's mounting pitch is the orientation when nothing
+  // measures one (session.cpp), so the agent can run.
+  if (host.ontology.camera.has_value() && host.ontology.camera->pitch_deg.has_value()) return;
   constexpr const char* kNeedsPitch = "floor_detection";
   const bool active = options.session.only.has_value()
                           ? *options.session.only == kNeedsPitch

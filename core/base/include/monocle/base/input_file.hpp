@@ -13,7 +13,7 @@
 
 namespace monocle {
 
-// Limits, stated in docs/reliability of inputs (docs/architecture.md).
+// The limits, stated for users in docs/architecture.md ("Failure model").
 inline constexpr std::uintmax_t kMaxConfigBytes = 1U << 20;    // YAML files: 1 MiB
 inline constexpr std::uintmax_t kMaxSidecarBytes = 64U << 20;  // CSV sidecars: 64 MiB
 

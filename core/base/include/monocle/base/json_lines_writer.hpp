@@ -32,6 +32,11 @@ class JsonLinesWriter {
   [[nodiscard]] uint64_t lines() const noexcept { return lines_; }
 
  private:
+  // How errors name the output: the path, or "standard output" for "-".
+  [[nodiscard]] std::string display_name() const {
+    return path_ == "-" ? std::string("standard output") : path_;
+  }
+
   struct FileCloser {
     void operator()(std::FILE* file) const noexcept;
   };
