@@ -4,6 +4,7 @@
 # orientation and confidence shaping. Only sdk/ and OpenCV, like any plugin.
 add_library(monocle_plugin_common STATIC
   entropy.cpp
+  floor_geometry.cpp
   working_image.cpp)
 target_include_directories(monocle_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(monocle_plugin_common PRIVATE ${MONOCLE_WARNINGS})
