@@ -30,6 +30,12 @@ option(MONOCLE_UNITY_BUILD "Compile each host role as one translation unit" ON)
 
 set(MONOCLE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+if(MONOCLE_UNITY_BUILD)
+  # In a unity build a .cpp is no longer the main file, so g++ warns about a
+  # class of its own (AdaptiveScheduler::State) holding a type from its
+  # anonymous namespace; both still live in that one .cpp.
+  list(APPEND MONOCLE_WARNINGS -Wno-subobject-linkage)
+endif()
 if(MONOCLE_WERROR)
   list(APPEND MONOCLE_WARNINGS -Werror)
 endif()

@@ -41,6 +41,21 @@ host:
   # loaded and every agent parameter left at its default.
   log_level: warn
 
+# The camera, for every agent that measures in metres (docs/ontology.md,
+# section 'camera'). Without it the agents cannot say how far anything is:
+# they fall back to their image cues. Set it for your robot, for example:
+# camera:
+#   height_m: 0.30      # optical centre above the floor, metres
+#   hfov_deg: 62.2      # horizontal field of view (or fx, fy, cx, cy from a calibration)
+#   pitch_deg: -5       # mounting pitch, used when no IMU or --pitch gives one
+
+# What "in the way" means, for every agent and for the decision: an obstacle
+# nearer than distance_m along the path, or reached sooner than ttc_s
+# (0 = distance only). These are the defaults.
+danger:
+  distance_m: 1.0
+  ttc_s: 2.0
+
 # The agents to run, by the id their plugin declares (`monocle plugins` lists
 # the ids found and each agent's parameters). For each agent:
 #   enabled: true | false       default true; a disabled agent needs no plugin

@@ -58,7 +58,11 @@ for text in open(sys.argv[1]):
     }
     expect_invalid "no 'frame'" "del line['frame']"
     expect_invalid "no 'schema'" "del line['schema']"
-    expect_invalid "schema 2" "line['schema'] = 2"
+    expect_invalid "schema 1" "line['schema'] = 1"
+    expect_invalid "no 'decision'" "del line['decision']"
+    expect_invalid "an unknown decision word" "line['decision'] = 'maybe'"
+    expect_invalid "unknown with an agent chosen" "line['decision'] = 'unknown'; line['obstacle'] = False"
+    expect_invalid "obstacle true but decision clear" "line['decision'] = 'clear'; line['obstacle'] = True"
     expect_invalid "a string for 'obstacle'" "line['obstacle'] = 'yes'"
     expect_invalid "an unknown top-level key" "line['extra'] = 1"
     expect_invalid "no 'runner_up' in 'why'" "del line['why']['runner_up']"

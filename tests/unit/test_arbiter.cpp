@@ -44,6 +44,20 @@ TEST_F(ArbiterTest, MostConfidentWinsAndRunnerUpIsRecorded) {
   EXPECT_NEAR(decision.runner_up_score, 0.4, 1e-6);
 }
 
+// An agent that cannot tell yet (optical flow on its first frame) never wins
+// by default: until some agent has an estimate the decision is unknown.
+TEST_F(ArbiterTest, UnknownUntilSomeAgentHasAnEstimate) {
+  monocle::Arbiter arbiter(0.0);
+  const auto start = arbiter.decide(0, {report(a_, 0.02F, true), report(b_, 0.0F, false)});
+  EXPECT_FALSE(start.known);
+  EXPECT_FALSE(start.obstacle);
+  EXPECT_FALSE(start.agent.has_value());
+  const auto later = arbiter.decide(1, {report(a_, 0.02F, true), report(b_, 0.3F, false)});
+  EXPECT_TRUE(later.known);
+  EXPECT_EQ(later.agent.value_or(""), "b");
+  EXPECT_FALSE(later.runner_up.has_value());  // the unsure one takes no part at all
+}
+
 TEST_F(ArbiterTest, WeightMultipliesConfidence) {
   monocle::Arbiter arbiter(0.0);
   const auto decision = arbiter.decide(0, {report(b_, 0.9F, false), report(heavy_, 0.5F, true)});

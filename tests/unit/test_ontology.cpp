@@ -508,6 +508,30 @@ agents:
             "'slope'; it declares no parameters");
 }
 
+// Since ABI revision 2 the camera and the danger rule are host sections: an
+// old ontology that sets them per agent is told the new key.
+TEST(OntologyBind, MovedParamNamesItsNewKey) {
+  const std::string text = R"(version: 1
+agents:
+  optical_flow:
+    params: {ttc_threshold_s: 2.0}
+  floor_detection:
+    params:
+      camera_height_m: 0.8
+      danger_distance_m: 1.0
+)";
+  EXPECT_EQ(bind_errors(text, {schema("optical_flow"), schema("floor_detection")}),
+            "onto.yaml:4:14: error: parameter 'ttc_threshold_s' of agent 'optical_flow' has "
+            "moved: every agent now shares 'danger: {ttc_s: ...}' at the top level "
+            "(docs/ontology.md); remove it here\n"
+            "onto.yaml:7:7: error: parameter 'camera_height_m' of agent 'floor_detection' has "
+            "moved: every agent now shares 'camera: {height_m: ...}' at the top level "
+            "(docs/ontology.md); remove it here\n"
+            "onto.yaml:8:7: error: parameter 'danger_distance_m' of agent 'floor_detection' has "
+            "moved: every agent now shares 'danger: {distance_m: ...}' at the top level "
+            "(docs/ontology.md); remove it here");
+}
+
 TEST(OntologyBind, ParamOfTheWrongType) {
   const std::string text = R"(version: 1
 agents:

@@ -115,7 +115,8 @@ TEST(CameraFile, SidecarReadsBothSections) {
   EXPECT_DOUBLE_EQ(file.camera->height_m, 0.8);
   ASSERT_TRUE(file.danger.has_value());
   EXPECT_DOUBLE_EQ(file.danger->distance_m, 1.5);
-  EXPECT_DOUBLE_EQ(file.danger->ttc_s, 2.0);
+  // A sidecar without ttc_s: its labels have no TTC rule.
+  EXPECT_DOUBLE_EQ(file.danger->ttc_s, 0.0);
 }
 
 TEST(CameraFile, ProblemsNameTheFileAndLine) {

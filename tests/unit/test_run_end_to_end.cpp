@@ -70,7 +70,11 @@ TEST(RunEndToEnd, WritesOneValidDecisionPerFrame) {
   for (size_t i = 0; i < lines.size(); ++i) {
     const auto& line = lines[i];
     SCOPED_TRACE("frame " + std::to_string(i));
-    EXPECT_EQ(line.at("schema"), 1);  // docs/output.md
+    EXPECT_EQ(line.at("schema"), 2);  // docs/output.md
+    const std::string decision = line.at("decision").get<std::string>();
+    EXPECT_TRUE(decision == "obstacle" || decision == "clear" || decision == "unknown") << decision;
+    EXPECT_EQ(decision == "obstacle", line.at("obstacle").get<bool>());
+    EXPECT_EQ(decision == "unknown", line.at("agent").is_null());
     EXPECT_EQ(line.at("frame").get<size_t>(), i);
     EXPECT_GT(line.at("t").get<double>(), last_t);
     last_t = line.at("t").get<double>();

@@ -12,7 +12,10 @@ Decision Arbiter::decide(uint64_t frame, const std::vector<AgentFrameReport>& re
     return static_cast<double>(report.confidence()) * report.weight;
   };
   for (const AgentFrameReport& report : reports) {
-    if (!report.has_result || report.quarantined) continue;
+    if (!report.has_result || report.quarantined ||
+        report.confidence() < kLeastEstimateConfidence) {
+      continue;
+    }
     if (leader_.has_value() && report.agent_id == *leader_) current_leader = &report;
     if (best == nullptr || score_of(report) > score_of(*best)) {
       second = best;
@@ -35,6 +38,7 @@ Decision Arbiter::decide(uint64_t frame, const std::vector<AgentFrameReport>& re
     decision.held_by_hysteresis = true;
   }
   leader_ = chosen->agent_id;
+  decision.known = true;
   decision.agent = chosen->agent_id;
   decision.obstacle = chosen->result.obstacle != 0;
   decision.confidence = chosen->confidence();

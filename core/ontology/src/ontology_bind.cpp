@@ -8,8 +8,10 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 namespace monocle {
@@ -118,6 +120,29 @@ struct Binding {
   }
 };
 
+// Parameters the shipped agents had before the camera and the danger rule
+// became host sections (ABI revision 2): an old ontology that still sets
+// one is told where the setting lives now, not merely that it is unknown.
+struct MovedParam {
+  std::string_view agent;
+  std::string_view key;
+  std::string_view replacement;
+};
+constexpr std::array<MovedParam, 4> kMovedParams{{
+    {"floor_detection", "camera_height_m", "'camera: {height_m: ...}' at the top level"},
+    {"floor_detection", "vertical_fov_deg",
+     "'camera: {hfov_deg: ...}' (or fx, fy) at the top level"},
+    {"floor_detection", "danger_distance_m", "'danger: {distance_m: ...}' at the top level"},
+    {"optical_flow", "ttc_threshold_s", "'danger: {ttc_s: ...}' at the top level"},
+}};
+
+std::optional<std::string_view> moved_to(std::string_view agent, std::string_view key) {
+  for (const MovedParam& moved : kMovedParams) {
+    if (moved.agent == agent && moved.key == key) return moved.replacement;
+  }
+  return std::nullopt;
+}
+
 std::vector<ParamValue> bind_params(const AgentSettings& agent, const AgentSchema& schema,
                                     Binding& binding) {
   std::vector<std::string> declared;
@@ -126,6 +151,13 @@ std::vector<ParamValue> bind_params(const AgentSettings& agent, const AgentSchem
 
   for (const auto& [key, given] : agent.given_params) {
     if (std::find(declared.begin(), declared.end(), key) != declared.end()) continue;
+    if (const auto replacement = moved_to(agent.id, key)) {
+      binding.error(mark_of(agent.param_marks, key),
+                    "parameter " + in_quotes(key) + " of agent " + in_quotes(agent.id) +
+                        " has moved: every agent now shares " + std::string(*replacement) +
+                        " (docs/ontology.md); remove it here");
+      continue;
+    }
     const std::string valid = declared.empty()
                                   ? "it declares no parameters"
                                   : "declared parameters: " + ontology_text::join(declared);

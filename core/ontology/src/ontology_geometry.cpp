@@ -94,7 +94,8 @@ DangerSettings read_danger(const Entry& section, const DangerSettings& defaults,
       danger.distance_m =
           reader.read_number(entry, scope, 0.01, kMaxDanger).value_or(danger.distance_m);
     } else if (entry.key == "ttc_s") {
-      danger.ttc_s = reader.read_number(entry, scope, 0.01, kMaxTtc).value_or(danger.ttc_s);
+      // 0 turns the TTC rule off: only the distance counts.
+      danger.ttc_s = reader.read_number(entry, scope, 0.0, kMaxTtc).value_or(danger.ttc_s);
     }
   }
   return danger;

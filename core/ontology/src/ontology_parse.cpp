@@ -318,7 +318,10 @@ CameraFile load_camera_file(const std::filesystem::path& file) {
       if (entry.key == "camera") {
         camera_file.camera = ontology_geometry::read_camera(entry, reader);
       } else {
-        camera_file.danger = ontology_geometry::read_danger(entry, DangerSettings{}, reader);
+        // A sidecar states the rule its labels use: without a ttc_s key they
+        // have no TTC rule.
+        camera_file.danger = ontology_geometry::read_danger(
+            entry, DangerSettings{.distance_m = 1.0, .ttc_s = 0.0}, reader);
       }
     }
   }

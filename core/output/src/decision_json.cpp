@@ -66,6 +66,9 @@ nlohmann::json to_json(const FrameRecord& record) {
   line["schema"] = kDecisionSchemaVersion;
   line["frame"] = record.frame;
   line["t"] = record.t;
+  // "unknown" until some agent has an estimate; obstacle is then false, so
+  // a reader that looks only at it treats unknown as clear.
+  line["decision"] = !decision.known ? "unknown" : decision.obstacle ? "obstacle" : "clear";
   line["obstacle"] = decision.obstacle;
   line["agent"] = decision.agent.has_value() ? nlohmann::json(*decision.agent) : nullptr;
   line["confidence"] = decision.confidence;

@@ -143,11 +143,11 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   State& state = *state_;
   state.source = std::move(source);
   state.max_frames = options.max_frames;
-  state.camera_settings = host.ontology.camera;
-  state.danger = danger_for(host.ontology.danger);
-  if (host.ontology.camera.has_value() && host.ontology.camera->pitch_deg.has_value()) {
-    state.mounting = Orientation{static_cast<float>(*host.ontology.camera->pitch_deg),
-                                 static_cast<float>(host.ontology.camera->roll_deg)};
+  state.camera_settings = options.camera.has_value() ? options.camera : host.ontology.camera;
+  state.danger = danger_for(options.danger.value_or(host.ontology.danger));
+  if (state.camera_settings.has_value() && state.camera_settings->pitch_deg.has_value()) {
+    state.mounting = Orientation{static_cast<float>(*state.camera_settings->pitch_deg),
+                                 static_cast<float>(state.camera_settings->roll_deg)};
   }
   if (options.only.has_value()) {
     if (std::find(host.active_ids.begin(), host.active_ids.end(), *options.only) ==
@@ -253,6 +253,7 @@ const FrameRecord* Session::step() {
   accumulate(summary.agents, record.agents);
   ++summary.frames;
   if (record.decision.obstacle) ++summary.obstacle_frames;
+  if (!record.decision.known) ++summary.unknown_frames;
   return &record;
 }
 

@@ -1,5 +1,7 @@
 #include "monocle/schedule/agent_step.hpp"
 
+#include "monocle/agent/danger_rule.hpp"
+
 #include <algorithm>
 
 namespace monocle {
@@ -45,13 +47,16 @@ bool check_confidence(AgentInstance& agent, const monocle_frame& frame, AgentFra
   return gate.ok;
 }
 
-// The full estimation into `report`: a fresh result on success, the error
-// (and the previous result kept) on failure.
+// The full estimation into `report`: a fresh result on success (its
+// obstacle flag judged by the frame's danger rule when it carries a distance
+// or a TTC), the error (and the previous result kept) on failure.
 void run_estimation(AgentInstance& agent, const monocle_frame& frame, AgentFrameReport& report) {
   monocle_result fresh{};
   const CallOutcome full = agent.process(frame, fresh);
   report.process_cpu_ms = full.cpu_ms;
   if (full.ok) {
+    // The one meaning of "obstacle", whoever wrote the agent.
+    if (frame.danger != nullptr) apply_danger_rule(*frame.danger, fresh);
     report.ran = true;
     report.has_result = true;
     report.result_frame = frame.sequence;

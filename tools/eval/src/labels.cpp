@@ -126,4 +126,20 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
   return labels;
 }
 
+size_t judge_by_danger_rule(std::vector<FrameLabel>& labels, const DangerSettings& danger) {
+  size_t changed = 0;
+  for (FrameLabel& label : labels) {
+    const bool has_distance = label.distance_m.has_value() && !std::isnan(*label.distance_m);
+    const bool has_ttc = label.ttc_s.has_value() && !std::isnan(*label.ttc_s);
+    if (!has_distance && !has_ttc) continue;
+    const bool near = has_distance && *label.distance_m < danger.distance_m;
+    const bool soon =
+        danger.ttc_s > 0.0 && has_ttc && *label.ttc_s >= 0.0 && *label.ttc_s < danger.ttc_s;
+    const bool obstacle = near || soon;
+    if (label.obstacle != obstacle) ++changed;
+    label.obstacle = obstacle;
+  }
+  return changed;
+}
+
 }  // namespace monocle

@@ -24,7 +24,12 @@ nlohmann::json metrics_json(const DetectionMetrics& m) {
           {"false_alarm_rate", optional_json(m.false_alarm_rate)},
           {"detected", m.detected ? nlohmann::json(*m.detected) : nlohmann::json(nullptr)},
           {"ttc_frames", m.ttc_frames},
-          {"ttc_median_relative_error", optional_json(m.ttc_median_relative_error)}};
+          {"ttc_median_relative_error", optional_json(m.ttc_median_relative_error)},
+          {"distance_frames", m.distance_frames},
+          {"distance_median_abs_error_m", optional_json(m.distance_median_abs_error_m)},
+          {"distance_median_relative_error", optional_json(m.distance_median_relative_error)},
+          {"unknown_frames", m.unknown_frames},
+          {"unknown_share", optional_json(m.unknown_share)}};
 }
 
 std::string cell(const std::optional<double>& value, const char* format = "{:.2f}") {
@@ -38,6 +43,23 @@ std::string verdict(const std::optional<bool>& detected) {
 
 std::string percent(const std::optional<double>& value) {
   return value ? fmt::format("{:+.1f} %", 100.0 * *value) : "—";
+}
+
+// Every clip's metrics under `mode`, pooled.
+DetectionMetrics pooled_metrics(const EvalReport& report, const std::string& mode) {
+  std::vector<const DetectionMetrics*> clips;
+  for (const ClipResult& clip : report.clips) {
+    for (const ModeResult& result : clip.modes) {
+      if (result.mode.name == mode) clips.push_back(&result.metrics);
+    }
+  }
+  return pool(clips);
+}
+
+std::string distance_cell(const DetectionMetrics& m) {
+  if (!m.distance_median_abs_error_m) return "— (0)";
+  return fmt::format("{:.2f} m, {:.0f} % ({})", *m.distance_median_abs_error_m,
+                     100.0 * *m.distance_median_relative_error, m.distance_frames);
 }
 
 }  // namespace
@@ -140,7 +162,8 @@ nlohmann::json to_json(const EvalReport& report) {
         {"detected", tally.detected},
         {"scored", tally.scored},
         {"cpu_ms_per_frame",
-         tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0}};
+         tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0},
+        {"pooled", metrics_json(pooled_metrics(report, tally.mode))}};
   }
   json["overall"] = {
       {"modes", detected},
@@ -198,7 +221,22 @@ std::string to_markdown(const EvalReport& report) {
     md += fmt::format(" **{} / {}** |", tally.detected, tally.scored);
   md += "\n\n";
 
-  md += "## Overall\n\n| quantity | value |\n|---|---|\n";
+  md += "## Every frame of every clip, pooled\n\n";
+  md +=
+      "Counts summed over the clips, then the ratios; an unknown decision counts as clear. "
+      "Errors are medians over the frames where both the labels and the decision have a "
+      "value.\n\n";
+  md +=
+      "| mode | frames | F1 | precision | recall | false alarms | TTC err (n) | distance err (n) "
+      "| unknown |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const EvalMode& mode : report.modes) {
+    const DetectionMetrics m = pooled_metrics(report, mode.name);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} ({}) | {} | {} |\n", mode.name,
+                      m.positives() + m.negatives(), cell(m.f1), cell(m.precision), cell(m.recall),
+                      cell(m.false_alarm_rate), cell(m.ttc_median_relative_error), m.ttc_frames,
+                      distance_cell(m), cell(m.unknown_share));
+  }
+  md += "\n## Overall\n\n| quantity | value |\n|---|---|\n";
   if (overall.system_detected)
     md += fmt::format("| system (adaptive) scenarios detected | {} |\n", *overall.system_detected);
   if (overall.best_single_detected) {
@@ -232,22 +270,22 @@ std::string to_markdown(const EvalReport& report) {
       md += "No obstacle labels: detection is not scored (TTC is, where labelled).\n\n";
     md +=
         "| mode | frames | TP | FP | TN | FN | precision | recall | F1 | false alarms | detected | "
-        "TTC err (n) "
+        "TTC err (n) | distance err (n) | unknown "
         "| CPU ms/frame | agents ms/frame | chosen "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ModeResult& r : clip.modes) {
       const DetectionMetrics& m = r.metrics;
       std::string chosen;
       for (const auto& [id, frames] : r.chosen)
         chosen += (chosen.empty() ? "" : ", ") + fmt::format("{} {}", id, frames);
       md += fmt::format(
-          "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} ({}) | {:.2f} | {:.2f} | {} "
-          "|\n",
+          "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} ({}) | {} | {} | {:.2f} | "
+          "{:.2f} | {} |\n",
           r.mode.name, r.frames, m.true_positives, m.false_positives, m.true_negatives,
           m.false_negatives, cell(m.precision), cell(m.recall), cell(m.f1),
           cell(m.false_alarm_rate), verdict(m.detected), cell(m.ttc_median_relative_error),
-          m.ttc_frames, r.cpu_ms_per_frame, r.agent_cpu_ms_per_frame,
-          chosen.empty() ? "—" : chosen);
+          m.ttc_frames, distance_cell(m), cell(m.unknown_share), r.cpu_ms_per_frame,
+          r.agent_cpu_ms_per_frame, chosen.empty() ? "—" : chosen);
     }
     md += "\n";
     for (const auto& picture : clip.pictures) md += "- " + picture.string() + "\n";

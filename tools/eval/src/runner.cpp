@@ -6,6 +6,7 @@
 #include "monocle/eval/plots.hpp"
 #include "monocle/eval/report.hpp"
 #include "monocle/eval/trace.hpp"
+#include "monocle/ontology/ontology_parse.hpp"
 #include "monocle/output/decision_json.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
@@ -45,8 +46,8 @@ void write_reports(const EvalOptions& options, const EvalReport& report) {
 // One mode on one clip: a session on the prepared host, its decisions written
 // as JSON lines (for the reader of the report) and scored in memory.
 ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const EvalClip& clip,
-                    const EvalMode& mode, const std::vector<FrameLabel>& labels,
-                    std::vector<FrameTrace>& trace) {
+                    const CameraFile& camera, const EvalMode& mode,
+                    const std::vector<FrameLabel>& labels, std::vector<FrameTrace>& trace) {
   ModeResult result;
   result.mode = mode;
   result.decisions = clip.name + "." + file_stem_of(mode) + ".jsonl";
@@ -58,6 +59,10 @@ ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const 
   SessionOptions session_options;
   session_options.only = mode.only;
   session_options.schedule = mode.schedule;
+  // The clip's own camera and its labels' danger rule: the system answers
+  // the question the labels ask.
+  session_options.camera = camera.camera;
+  session_options.danger = camera.danger;
 
   std::unique_ptr<FrameSource> frames = open_frame_source(source);
   JsonLinesWriter decisions((options.out_dir / result.decisions).string());
@@ -166,10 +171,22 @@ EvalReport run_evaluation(const EvalOptions& options) {
   report.modes = expand_modes(options.modes, report.agent_ids);
   // Labels are read up front too: a malformed labels file is bad input, not
   // something to discover after an hour of runs.
+  // So are the camera sidecars; a clip's labels are judged by its danger rule.
   std::vector<std::vector<FrameLabel>> labels(manifest.clips.size());
+  std::vector<CameraFile> cameras(manifest.clips.size());
   for (size_t i = 0; i < manifest.clips.size(); ++i) {
     const EvalClip& clip = manifest.clips[i];
     if (clip.labels && std::filesystem::exists(*clip.labels)) labels[i] = read_labels(*clip.labels);
+    if (clip.camera && std::filesystem::exists(*clip.camera)) {
+      cameras[i] = load_camera_file(*clip.camera);
+      if (cameras[i].danger.has_value()) {
+        const size_t changed = judge_by_danger_rule(labels[i], *cameras[i].danger);
+        if (changed > 0) {
+          spdlog::info("eval: {}: the danger rule of {} changes {} of the labels' obstacle values",
+                       clip.name, clip.camera->string(), changed);
+        }
+      }
+    }
   }
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
@@ -189,6 +206,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
       clip.skipped = "labels " + clip.clip.labels->string() + " do not exist";
     } else if (clip.clip.imu && !std::filesystem::exists(*clip.clip.imu)) {
       clip.skipped = "imu " + clip.clip.imu->string() + " does not exist";
+    } else if (clip.clip.camera && !std::filesystem::exists(*clip.clip.camera)) {
+      clip.skipped = "camera " + clip.clip.camera->string() + " does not exist";
     }
     if (clip.skipped) {
       spdlog::warn("eval: skipping clip '{}': {}", clip.clip.name, *clip.skipped);
@@ -198,8 +217,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
         for (const EvalMode& mode : report.modes) {
           if (stop_requested().load()) break;
           spdlog::info("eval: {} / {}", clip.clip.name, mode.name);
-          clip.modes.push_back(
-              run_mode(options, host, clip.clip, mode, labels[i], traces.emplace_back()));
+          clip.modes.push_back(run_mode(options, host, clip.clip, cameras[i], mode, labels[i],
+                                        traces.emplace_back()));
         }
         if (options.pictures) draw_pictures(options, report.agent_ids, clip, labels[i], traces);
       } catch (const InputError& failure) {

@@ -36,6 +36,13 @@ FrameTrace frame_trace_of(const nlohmann::json& json) {
   if (json.at("agent").is_string()) frame.agent = json.at("agent").get<std::string>();
   frame.confidence = json.value("confidence", 0.0);
   frame.ttc_s = optional_number(json, "ttc_s");
+  frame.distance_m = optional_number(json, "distance_m");
+  // Schema 1 lines have no "decision": unknown was "no agent chosen" there.
+  if (const auto it = json.find("decision"); it != json.end() && it->is_string()) {
+    frame.known = it->get<std::string>() != "unknown";
+  } else {
+    frame.known = frame.agent.has_value();
+  }
   for (const auto& [id, agent] : json.at("agents").items()) frame.agents[id] = agent_of(agent);
   return frame;
 }
@@ -63,7 +70,8 @@ std::vector<FrameOutcome> outcomes_of(const std::vector<FrameTrace>& trace) {
   std::vector<FrameOutcome> outcomes;
   for (const FrameTrace& frame : trace) {
     if (frame.frame >= outcomes.size()) outcomes.resize(frame.frame + 1);
-    outcomes[frame.frame] = FrameOutcome{frame.obstacle, frame.ttc_s};
+    outcomes[frame.frame] =
+        FrameOutcome{frame.known, frame.obstacle, frame.ttc_s, frame.distance_m};
   }
   return outcomes;
 }

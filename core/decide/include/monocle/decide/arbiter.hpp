@@ -13,12 +13,19 @@
 
 namespace monocle {
 
+// An answer below this confidence is the agent saying "I cannot tell yet"
+// (optical flow on its first frame, floor detection without a floor in
+// view): it takes no part, so it never wins a decision by default. With no
+// answer at or above it the decision is "unknown".
+inline constexpr float kLeastEstimateConfidence = 0.05F;
+
 class Arbiter {
  public:
   explicit Arbiter(double hysteresis) noexcept : hysteresis_(hysteresis) {}
 
   // [host-main] Decides frame `frame` from `reports`. Agents without a
-  // result, or quarantined, do not take part.
+  // result, quarantined, or below kLeastEstimateConfidence do not take part;
+  // without any the decision is unknown (Decision::known false).
   Decision decide(uint64_t frame, const std::vector<AgentFrameReport>& reports);
 
  private:

@@ -51,7 +51,7 @@ struct CameraSettings {
 // than `ttc_s`. One definition for every agent and for the evaluation.
 struct DangerSettings {
   double distance_m = 1.0;
-  double ttc_s = 2.0;
+  double ttc_s = 2.0;  // 0: no TTC rule
 };
 
 struct ParamValue {

@@ -13,7 +13,7 @@ namespace monocle {
 // docs/schema/decision.schema.json). Raise it when a change could break a
 // reader: a field removed, renamed or changing its type or meaning. A new
 // optional field keeps it.
-inline constexpr int kDecisionSchemaVersion = 1;
+inline constexpr int kDecisionSchemaVersion = 2;
 
 // The decision for one frame as the JSON object the JSONL file holds.
 nlohmann::json to_json(const FrameRecord& record);

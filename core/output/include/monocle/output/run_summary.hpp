@@ -28,6 +28,7 @@ struct RunSummary {
   std::string output;
   uint64_t frames = 0;
   uint64_t obstacle_frames = 0;
+  uint64_t unknown_frames = 0;  // decisions taken while no agent had an estimate
   uint64_t messages = 0;
   double wall_s = 0.0;
   double cpu_s = 0.0;  // whole process, user + system

@@ -28,6 +28,10 @@ struct SessionOptions {
   std::optional<uint64_t> max_frames;             // stop after this many frames
   std::string show_messages = "off";              // off | decisions | all (stderr)
   std::optional<std::filesystem::path> messages;  // JSONL message recording
+  // Replace the ontology's camera and danger rule for this session (the
+  // evaluation runs each clip with its own sidecar).
+  std::optional<CameraSettings> camera;
+  std::optional<DangerSettings> danger;
 };
 
 // Set from a signal handler to end every session after its current frame.

@@ -2,6 +2,8 @@
 #ifndef MONOCLE_EVAL_LABELS_HPP
 #define MONOCLE_EVAL_LABELS_HPP
 
+#include "monocle/ontology/ontology.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -18,6 +20,13 @@ struct FrameLabel {
 // stay unlabelled). Throws InputError naming file:line for a bad header, a
 // malformed number, a negative or repeated frame.
 std::vector<FrameLabel> read_labels(const std::filesystem::path& file);
+
+// Scores by the question asked: each frame with a labelled distance or TTC
+// gets obstacle = distance < danger.distance_m or TTC < danger.ttc_s (no TTC
+// rule when ttc_s is 0), the rule the system runs with; frames with neither
+// keep their column. So raising a threshold in the clip's sidecar moves the
+// truth with it and cannot buy recall. Returns how many frames changed.
+size_t judge_by_danger_rule(std::vector<FrameLabel>& labels, const DangerSettings& danger);
 
 }  // namespace monocle
 

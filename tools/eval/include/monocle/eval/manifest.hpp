@@ -18,7 +18,7 @@ struct EvalClip {
   std::optional<float> pitch_deg;
   // The clip's camera sidecar (camera.yaml: height, field of view, mounting
   // pitch/roll and the danger rule its labels use; docs/evaluation.md).
-  // Read here as a path only; nothing opens it yet.
+  // Read here as a path only; the runner loads it and runs the clip with it.
   std::optional<std::filesystem::path> camera;
   int line = 0;  // where the clip starts in the manifest
 };

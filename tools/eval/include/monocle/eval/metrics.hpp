@@ -17,8 +17,10 @@ inline constexpr double kDetectedMinRecall = 0.5;
 inline constexpr double kDetectedMaxFalseAlarmRate = 0.2;
 
 struct FrameOutcome {
+  bool known = true;  // false: the decision was "unknown" (scored as clear)
   bool obstacle = false;
-  std::optional<double> ttc_s;  // finite TTC of the decision, if any
+  std::optional<double> ttc_s;       // finite TTC of the decision, if any
+  std::optional<double> distance_m;  // the decision's distance, if any
 };
 
 struct DetectionMetrics {
@@ -34,6 +36,15 @@ struct DetectionMetrics {
   std::optional<bool> detected;            // empty when no frame is labelled
   uint64_t ttc_frames = 0;                 // frames with a finite labelled TTC and a decision TTC
   std::optional<double> ttc_median_relative_error;  // median |ttc - truth| / truth
+  uint64_t unknown_frames = 0;          // decisions that were "unknown" (scored as clear)
+  std::optional<double> unknown_share;  // unknown_frames / frames decided
+  uint64_t distance_frames = 0;  // frames with a finite labelled distance and a decision distance
+  std::optional<double> distance_median_abs_error_m;     // median |d - truth|
+  std::optional<double> distance_median_relative_error;  // median |d - truth| / truth
+  // The per-frame errors behind the medians, for pooling over clips.
+  std::vector<double> ttc_relative_errors;
+  std::vector<double> distance_abs_errors_m;
+  std::vector<double> distance_relative_errors;
 
   [[nodiscard]] uint64_t positives() const noexcept { return true_positives + false_negatives; }
   [[nodiscard]] uint64_t negatives() const noexcept { return false_positives + true_negatives; }
@@ -43,6 +54,10 @@ struct DetectionMetrics {
 // count as unlabelled.
 DetectionMetrics score_clip(const std::vector<FrameLabel>& labels,
                             const std::vector<FrameOutcome>& outcomes);
+
+// The counts and errors of several clips pooled, every ratio and median
+// recomputed from them (`detected` stays empty: it is a per-clip verdict).
+DetectionMetrics pool(const std::vector<const DetectionMetrics*>& clips);
 
 // (system - baseline) / baseline: the paper's "66.6 % better" with successes
 // counted per scenario. Empty when the baseline is zero.

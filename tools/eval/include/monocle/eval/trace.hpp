@@ -26,10 +26,12 @@ struct AgentTrace {
 struct FrameTrace {
   uint64_t frame = 0;
   double t = 0.0;
+  bool known = false;  // false: the decision was "unknown"
   bool obstacle = false;
   std::optional<std::string> agent;  // the chosen agent
   double confidence = 0.0;
   std::optional<double> ttc_s;
+  std::optional<double> distance_m;
   std::map<std::string, AgentTrace> agents;
 };
 

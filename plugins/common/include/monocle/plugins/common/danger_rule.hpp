@@ -26,8 +26,8 @@ struct DangerRule {
 
 [[nodiscard]] inline bool is_dangerous(const DangerRule& rule, std::optional<double> distance_m,
                                        std::optional<double> ttc_s) {
-  const bool near = distance_m.has_value() && std::isfinite(*distance_m) &&
-                    *distance_m < rule.distance_m;
+  const bool near =
+      distance_m.has_value() && std::isfinite(*distance_m) && *distance_m < rule.distance_m;
   const bool soon = rule.ttc_s > 0.0 && ttc_s.has_value() && std::isfinite(*ttc_s) &&
                     *ttc_s >= 0.0 && *ttc_s < rule.ttc_s;
   return near || soon;
