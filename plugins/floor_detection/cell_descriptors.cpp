@@ -25,12 +25,9 @@ int gradient_octave(float magnitude, float flat, int bins) noexcept {
 
 CellDescriptors::CellDescriptors(const DescriptorSettings& settings) : settings_(settings) {}
 
-void CellDescriptors::compute(const cv::Mat& gray) {
+void CellDescriptors::compute(const cv::Mat& gray, const cv::Mat& hsv) {
   const int cell = settings_.cell_size;
   grid_ = cv::Size(std::max(1, gray.cols / cell), std::max(1, gray.rows / cell));
-  cv::Sobel(gray, dx_, CV_32F, 1, 0);
-  cv::Sobel(gray, dy_, CV_32F, 0, 1);
-  cv::magnitude(dx_, dy_, magnitude_);
 
   const int gray_bins = settings_.gray_bins;
   const int gradient_bins = settings_.gradient_bins;
@@ -55,6 +52,12 @@ void CellDescriptors::compute(const cv::Mat& gray) {
     cv::divide(gray, shading_, normalised_, overall, CV_8U);
     levels = &normalised_;
   }
+  // Gradients of the shading-free image: a dimmer light lowers every
+  // gradient of the floor, which would shift its gradient octaves and make
+  // the remembered floor look unlike the floor now.
+  cv::Sobel(*levels, dx_, CV_32F, 1, 0);
+  cv::Sobel(*levels, dy_, CV_32F, 0, 1);
+  cv::magnitude(dx_, dy_, magnitude_);
   const int rows = std::min(gray.rows, grid_.height * cell);
   const int cols = std::min(gray.cols, grid_.width * cell);
   for (int y = 0; y < rows; ++y) {
@@ -66,9 +69,6 @@ void CellDescriptors::compute(const cv::Mat& gray) {
       // Gray level soft-binned between the two nearest bin centres: a slight
       // shading change moves weight between bins gradually instead of
       // flipping a whole cell into the next bin.
-      // Gray level soft-binned between the two nearest bin centres: a slight
-      // shading change moves weight between bins gradually instead of
-      // flipping a whole cell into the next bin.
       const float position = (static_cast<float>(level[x]) + 0.5F) * bins_per_level - 0.5F;
       const int lower = static_cast<int>(std::floor(position));
       const float upper_share = position - static_cast<float>(lower);
@@ -77,7 +77,37 @@ void CellDescriptors::compute(const cv::Mat& gray) {
       descriptor[gray_bins + gradient_octave(strength[x], flat, gradient_bins)] += pixel_weight;
     }
   }
+  if (settings_.hue_bins > 0) add_hue(hsv, rows, cols);
   if (settings_.pooling) pool_neighbours();
+}
+
+void CellDescriptors::add_hue(const cv::Mat& hsv, int rows, int cols) {
+  // Saturation (0..255) below which a pixel has no hue to speak of, and
+  // above which it counts fully: a ramp, so faint tints change gradually.
+  constexpr float kGraySaturation = 25.0F;
+  constexpr float kFullSaturation = 70.0F;
+  const int cell = settings_.cell_size;
+  const int hue_bins = settings_.hue_bins;
+  const int offset = settings_.gray_bins + settings_.gradient_bins;
+  const float pixel_weight = 1.0F / static_cast<float>(cell * cell);
+  const float bins_per_hue = static_cast<float>(hue_bins) / 180.0F;  // OpenCV: 0..179
+  for (int y = 0; y < rows; ++y) {
+    const auto* pixel = hsv.empty() ? nullptr : hsv.ptr<cv::Vec3b>(y);
+    const int cell_row = y / cell;
+    for (int x = 0; x < cols; ++x) {
+      float* hue = descriptors_.ptr<float>(cell_row * grid_.width + x / cell) + offset;
+      const float saturation = pixel != nullptr ? static_cast<float>(pixel[x][1]) : 0.0F;
+      const float chroma = std::clamp(
+          (saturation - kGraySaturation) / (kFullSaturation - kGraySaturation), 0.0F, 1.0F);
+      hue[hue_bins] += (1.0F - chroma) * pixel_weight;
+      if (chroma <= 0.0F) continue;
+      const float position = (static_cast<float>(pixel[x][0]) + 0.5F) * bins_per_hue - 0.5F;
+      const int lower = static_cast<int>(std::floor(position));
+      const float upper_share = position - static_cast<float>(lower);
+      hue[(lower + hue_bins) % hue_bins] += chroma * (1.0F - upper_share) * pixel_weight;
+      hue[(lower + 1 + hue_bins) % hue_bins] += chroma * upper_share * pixel_weight;
+    }
+  }
 }
 
 void CellDescriptors::pool_neighbours() {

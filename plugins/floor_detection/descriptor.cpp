@@ -30,6 +30,9 @@ constexpr std::array kParams{
     int_param(
         keys::kGradientBins, 5, 2, 12, "bins",
         "Octaves of each cell's gradient-strength histogram; the first bin holds flat pixels."),
+    int_param(keys::kHueBins, 6, 0, 36, "bins",
+              "Bins of each cell's hue histogram, saturation-weighted, plus one for unsaturated "
+              "pixels (0 = gray only)."),
     double_param(keys::kFlatGradient, 1.0, 0.1, 16.0, "gray levels/px",
                  "Gradient below which a working pixel counts as flat (above sensor noise after "
                  "averaging)."),
@@ -47,30 +50,32 @@ constexpr std::array kParams{
     double_param(keys::kMinNoveltySpread, 0.1, 0.001, 2.0, "chi-square",
                  "Least novelty scale: on a uniform floor the reference cells agree almost exactly "
                  "and their MAD alone would make shading look novel."),
-    int_param(keys::kExemplarMemory, 0, 0, 30, "frames",
-              "Earlier frames whose reference cells (minus outliers) remain floor exemplars."),
+    int_param(keys::kExemplarMemory, 8, 0, 30, "frames",
+              "Earlier frames whose reference cells (minus outliers) remain floor exemplars; "
+              "a reference cell unlike all of them is an obstacle just ahead. 0 = off."),
     double_param(keys::kMinObstacleShare, 0.015, 0.0, 1.0, nullptr,
                  "Smallest non-floor blob, as a share of the cells, reported as an obstacle."),
-    double_param(keys::kCameraHeight, 0.8, 0.05, 10.0, "m",
-                 "Height of the camera above the floor, for the flat-floor distance of a blob's "
-                 "nearest (lowest) image row."),
-    double_param(keys::kVerticalFov, 46.83, 10.0, 170.0, "deg",
-                 "Vertical field of view of the (pinhole) camera; the default is that of the "
-                 "scene generator's 320x240, 60 deg horizontal camera."),
-    double_param(
-        keys::kDangerDistance, 1.5, 0.0, 100.0, "m",
-        "Distance along the floor below which a blob's nearest point makes it an obstacle; "
-        "farther blobs are reported as region and distance only. 0 turns the gate off "
-        "(every blob is an obstacle, whatever its distance); so does a very large value."),
+    double_param(keys::kPathWidth, 0.6, 0.05, 10.0, "m",
+                 "Width of the floor the robot sweeps ahead: the nearest non-floor cell over it "
+                 "gives the distance ahead (the camera comes from the ontology's camera section)."),
+    double_param(keys::kMaxRange, 10.0, 0.5, 1000.0, "m",
+                 "Non-floor cells farther along the floor than this do not block (near the "
+                 "horizon the floor is too compressed to tell): the column is free."),
+    int_param(keys::kFreeSpaceBins, 16, 1, MONOCLE_MAX_FREE_SPACE_BINS, "bins",
+              "Column bins of the reported free-space boundary."),
+    double_param(keys::kTrackWindow, 1.0, 0.1, 10.0, "s",
+                 "Time over which the distance ahead is fitted by a line for its closing speed "
+                 "(time to contact) and carried on while the contact is below the image."),
 };
 
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
-    "floor_detection", "Floor detection", "2.1.0",
-    "Active when the camera looks down at the floor: learns the floor's appearance "
-    "(per-cell gray-level and gradient-strength histograms) from a strip just ahead of the "
-    "robot and reports the blob of cells unlike any floor exemplar that lies most in the "
-    "robot's path as an obstacle lying on the floor when its nearest point, by flat-floor "
-    "geometry from the pitch, camera height and field of view, is within the danger distance.",
+    "floor_detection", "Floor detection", "3.0.0",
+    "Learns the floor's appearance (per-cell gray-level and gradient-strength histograms) from "
+    "a strip just ahead of the robot and, with the frame's camera, scans every image column "
+    "upward for the first cell unlike the floor: its bottom edge's floor distance is the free "
+    "space of that column, the nearest on the robot's path the distance ahead (obstacle by the "
+    "danger rule). At any pitch that shows the floor; without a camera, active only when "
+    "looking down, and without distances.",
     kParams);
 
 }  // namespace

@@ -12,6 +12,7 @@ inline constexpr const char* kReferenceHeight = "reference_height_share";
 inline constexpr const char* kCellSize = "cell_size";
 inline constexpr const char* kGrayBins = "gray_bins";
 inline constexpr const char* kGradientBins = "gradient_bins";
+inline constexpr const char* kHueBins = "hue_bins";
 inline constexpr const char* kFlatGradient = "flat_gradient";
 inline constexpr const char* kShadingScale = "shading_scale";
 inline constexpr const char* kPooling = "neighbour_pooling";
@@ -19,9 +20,10 @@ inline constexpr const char* kNoveltyThreshold = "novelty_threshold";
 inline constexpr const char* kMinNoveltySpread = "min_novelty_spread";
 inline constexpr const char* kExemplarMemory = "exemplar_memory_frames";
 inline constexpr const char* kMinObstacleShare = "min_obstacle_share";
-inline constexpr const char* kCameraHeight = "camera_height_m";
-inline constexpr const char* kVerticalFov = "vertical_fov_deg";
-inline constexpr const char* kDangerDistance = "danger_distance_m";
+inline constexpr const char* kPathWidth = "path_width_m";
+inline constexpr const char* kMaxRange = "max_range_m";
+inline constexpr const char* kFreeSpaceBins = "free_space_bins";
+inline constexpr const char* kTrackWindow = "track_window_s";
 }  // namespace monocle::agents::floor_detection::keys
 
 namespace monocle::agents::floor_detection {

@@ -1,5 +1,9 @@
 #include "floor_detection_agent.hpp"
 
+#include "contact_row.hpp"
+#include "free_space_scan.hpp"
+
+#include <monocle/plugins/common/danger_rule.hpp>
 #include <monocle/plugins/common/orientation.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -7,26 +11,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace monocle::agents::floor_detection {
 
 namespace {
 
-// Even straight down, the floor model can be wrong (the reference strip may
-// hold the obstacle itself), so the pitch alone never promises more.
-constexpr double kMostSure = 0.95;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Below this closing speed the distance ahead is not shrinking: TTC infinite.
+constexpr double kLeastClosingSpeed = 0.05;  // m/s
+// A new distance this far (share) off the track's line is another obstacle.
+constexpr double kTrackJump = 0.35;
+
+cv::Size frame_size(const monocle_frame& frame) {
+  return {frame.gray.width, frame.gray.height};
+}
 
 }  // namespace
-
-double floor_view_confidence(const Settings& settings, std::optional<double> downward_pitch_deg) {
-  if (!downward_pitch_deg.has_value()) return 0.0;
-  // Ease-out ramp from the activation pitch to straight down: rises fast
-  // once the floor fills the view, saturates towards -90.
-  const double ramp =
-      plugins::common::linear_ramp(*downward_pitch_deg, settings.active_pitch_deg, 90.0);
-  return kMostSure * (1.0 - (1.0 - ramp) * (1.0 - ramp));
-}
 
 double path_weight(cv::Point2d centre, cv::Size grid) {
   const double half_width = grid.width / 2.0;
@@ -35,25 +35,13 @@ double path_weight(cv::Point2d centre, cv::Size grid) {
   return (1.0 - lateral * lateral) * (0.5 + 0.5 * nearness);
 }
 
-double floor_distance_m(double row, double image_height, double downward_pitch_deg,
-                        double camera_height_m, double vertical_fov_deg) {
-  constexpr double kDegree = std::numbers::pi / 180.0;
-  const double focal = 0.5 * image_height / std::tan(0.5 * vertical_fov_deg * kDegree);
-  // Angle of the ray below the horizon: the pitch plus the row's offset
-  // below the optical axis.
-  const double below_horizon =
-      downward_pitch_deg * kDegree + std::atan((row - 0.5 * image_height) / focal);
-  if (below_horizon <= 0.0) return std::numeric_limits<double>::infinity();
-  if (below_horizon >= 0.5 * std::numbers::pi) return 0.0;
-  return camera_height_m / std::tan(below_horizon);
-}
-
 FloorDetectionAgent::FloorDetectionAgent(const sdk::Host& host, const sdk::Params& params)
     : host_(host),
       settings_(read_settings(params)),
       working_(settings_.working_width, 0.0),
       descriptors_(settings_.descriptors),
-      model_(settings_.exemplars) {}
+      model_(settings_.exemplars),
+      track_(settings_.track_window_s, kTrackJump) {}
 
 cv::Rect FloorDetectionAgent::reference_cells(const cv::Size& grid) const {
   const int width = std::clamp(
@@ -64,12 +52,11 @@ cv::Rect FloorDetectionAgent::reference_cells(const cv::Size& grid) const {
   return {(grid.width - width) / 2, grid.height - height, width, height};
 }
 
-int FloorDetectionAgent::blob_in_the_way(int blobs, bool near_only) const {
+int FloorDetectionAgent::blob_in_the_way(int blobs) const {
   int best = 0;
   double best_score = 0.0;
   for (int label = 1; label < blobs; ++label) {
     const int area = stats_.at<int>(label, cv::CC_STAT_AREA);
-    if (near_only && !is_near(distances_[static_cast<size_t>(label)])) continue;
     const cv::Point2d centre(centroids_.at<double>(label, 0) + 0.5,
                              centroids_.at<double>(label, 1) + 0.5);
     const double score = area * path_weight(centre, not_floor_.size());
@@ -81,104 +68,209 @@ int FloorDetectionAgent::blob_in_the_way(int blobs, bool near_only) const {
   return best;
 }
 
-double FloorDetectionAgent::blob_distance_m(int label,
-                                            std::optional<double> downward_pitch_deg) const {
-  if (!downward_pitch_deg.has_value()) return std::numeric_limits<double>::infinity();
+cv::Rect FloorDetectionAgent::blob_box_in_frame(int label) const {
   const int cell = descriptors_.cell_size();
-  const int image_height = working_.gray().rows;
-  // The blob's lowest row: the bottom edge of its lowest cells, the part of
-  // it nearest the robot (on a flat floor, lower in the image = nearer).
-  const int bottom = std::min(
-      image_height,
-      (stats_.at<int>(label, cv::CC_STAT_TOP) + stats_.at<int>(label, cv::CC_STAT_HEIGHT)) * cell);
-  return floor_distance_m(bottom, image_height, *downward_pitch_deg, settings_.camera_height_m,
-                          settings_.vertical_fov_deg);
+  const cv::Rect blob(stats_.at<int>(label, cv::CC_STAT_LEFT) * cell,
+                      stats_.at<int>(label, cv::CC_STAT_TOP) * cell,
+                      stats_.at<int>(label, cv::CC_STAT_WIDTH) * cell,
+                      stats_.at<int>(label, cv::CC_STAT_HEIGHT) * cell);
+  return working_.to_source(blob & cv::Rect(cv::Point(), working_.gray().size()));
 }
 
-bool FloorDetectionAgent::is_near(double distance_m) const noexcept {
-  return settings_.danger_distance_m <= 0.0 || distance_m < settings_.danger_distance_m;
+int FloorDetectionAgent::drop_small_blobs(int blobs, int min_cells) {
+  int dropped = 0;
+  for (int label = 1; label < blobs; ++label) {
+    const int area = stats_.at<int>(label, cv::CC_STAT_AREA);
+    if (area >= min_cells) continue;
+    not_floor_.setTo(0, labels_ == label);
+    stats_.at<int>(label, cv::CC_STAT_AREA) = 0;
+    dropped += area;
+  }
+  return dropped;
 }
 
-float FloorDetectionAgent::evaluate_confidence(const monocle_frame& frame) {
-  return static_cast<float>(
-      floor_view_confidence(settings_, plugins::common::downward_pitch_deg(frame)));
-}
-
-void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& result) {
-  const std::optional<double> down = plugins::common::downward_pitch_deg(frame);
-  const double view_confidence = floor_view_confidence(settings_, down);
-  if (!working_.update(frame)) {
-    result.set_confidence(0.0F);
+void FloorDetectionAgent::update_hsv(const monocle_frame& frame) {
+  const monocle_image_view& image = frame.image;
+  if (settings_.descriptors.hue_bins <= 0 || image.data == nullptr ||
+      image.format != MONOCLE_PIXEL_BGR8) {
+    colour_.release();
+    hsv_.release();
     return;
   }
-  const cv::Mat& gray = working_.gray();
-  descriptors_.compute(gray);
+  const cv::Mat source(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.data),
+                       static_cast<size_t>(image.stride_bytes));
+  cv::resize(source, colour_, working_.gray().size(), 0.0, 0.0, cv::INTER_AREA);
+  cv::cvtColor(colour_, hsv_, cv::COLOR_BGR2HSV);
+}
+
+void FloorDetectionAgent::classify_cells(const monocle_frame& frame) {
+  update_hsv(frame);
+  descriptors_.compute(working_.gray(), hsv_);
   const cv::Size grid = descriptors_.grid();
   reference_mask_.create(grid, CV_8UC1);
   reference_mask_.setTo(0);
   reference_mask_(reference_cells(grid)).setTo(255);
   model_.update(descriptors_, reference_mask_);
-
-  // Cells unlike every floor exemplar, minus the reference strip (floor by
-  // assumption).
   cv::compare(model_.novelty_z(), settings_.novelty_threshold, not_floor_, cv::CMP_GT);
-  not_floor_.setTo(0, reference_mask_);
+  // Until the model has a memory to check it against, the reference strip
+  // is floor by assumption; afterwards a strip cell unlike the remembered
+  // floor is an obstacle just ahead (floor_exemplar_model.hpp).
+  if (!model_.reference_checked()) not_floor_.setTo(0, reference_mask_);
+  cv::dilate(not_floor_, near_not_floor_, cv::Mat());
+  model_.remember(near_not_floor_);
+}
+
+float FloorDetectionAgent::evaluate_confidence(const monocle_frame& frame) {
+  if (const auto camera = plugins::common::floor_camera_of(frame); camera.has_value()) {
+    return static_cast<float>(kMostSure *
+                              geometric_view(below_horizon_share(*camera, frame_size(frame))) *
+                              last_quality_);
+  }
+  return static_cast<float>(floor_view_confidence(settings_.active_pitch_deg,
+                                                  plugins::common::downward_pitch_deg(frame)));
+}
+
+void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& result) {
+  if (!working_.update(frame)) {
+    result.set_confidence(0.0F);
+    return;
+  }
+  classify_cells(frame);
+  if (const auto camera = plugins::common::floor_camera_of(frame); camera.has_value()) {
+    report_with_camera(frame, *camera, result);
+  } else {
+    report_by_pitch(frame, result);
+  }
+  result.add_value("reference_novelty_median", model_.reference_median());
+  result.add_value("reference_novelty_spread", model_.reference_spread());
+  result.add_value("reference_outliers", model_.reference_outliers());
+  result.add_value("not_floor_cells", cv::countNonZero(not_floor_));
+  result.add_value("cells", not_floor_.size().area());
+}
+
+void FloorDetectionAgent::report_with_camera(const monocle_frame& frame,
+                                             const plugins::common::FloorCamera& camera,
+                                             sdk::Result& result) {
+  const cv::Size grid = descriptors_.grid();
+  const int cell = descriptors_.cell_size();
+  const cv::Size working = working_.gray().size();
+  const cv::Point2d scale(static_cast<double>(frame.gray.width) / working.width,
+                          static_cast<double>(frame.gray.height) / working.height);
+  geometry_.update(camera, grid, cell, scale);
+  below_horizon_.create(grid, CV_8UC1);
+  for (int row = 0; row < grid.height; ++row) {
+    for (int column = 0; column < grid.width; ++column) {
+      below_horizon_.at<uint8_t>(row, column) = geometry_.at(row, column).below_horizon ? 255 : 0;
+    }
+  }
+  // Above the horizon nothing stands on the floor at a distance: those
+  // cells only tell how distinct the floor model is.
+  const int above_cells = grid.area() - cv::countNonZero(below_horizon_);
+  const int above_unlike =
+      cv::countNonZero(not_floor_) - cv::countNonZero(not_floor_ & below_horizon_);
+  not_floor_ &= below_horizon_;
 
   const int blobs =
       cv::connectedComponentsWithStats(not_floor_, labels_, stats_, centroids_, 8, CV_32S);
-  distances_.assign(static_cast<size_t>(std::max(blobs, 1)),
-                    std::numeric_limits<double>::infinity());
-  for (int label = 1; label < blobs; ++label) {
-    distances_[static_cast<size_t>(label)] = blob_distance_m(label, down);
+  const int min_cells =
+      std::max(1, static_cast<int>(std::ceil(settings_.min_obstacle_share * grid.area())));
+  const int stray_cells = drop_small_blobs(blobs, min_cells);
+  const FreeSpace free = scan_free_space(not_floor_, geometry_, settings_.free_space,
+                                         frame.gray.width, cell * scale.x);
+
+  // The distance ahead, and its track over time. When the nearest blocked
+  // cell is in the bottom row the contact point is below the image: the
+  // obstacle is at most that near, and nearer by the track's closing speed.
+  double distance = free.ahead_m;
+  const bool contact_below_image = free.ahead_cell.y == grid.height - 1;
+  if (std::isfinite(distance) && !contact_below_image) {
+    // The cell grid knows the contact to a cell; the colour step near the
+    // blocked cell's bottom edge knows it to a row.
+    const ContactSearch search{.left = free.ahead_cell.x * cell,
+                               .right = (free.ahead_cell.x + 1) * cell,
+                               .coarse_row = (free.ahead_cell.y + 1) * cell,
+                               .above = 2 * cell,
+                               .below = cell / 2,
+                               .half_window = std::max(1, cell / 4)};
+    const cv::Mat& image = colour_.empty() ? working_.gray() : colour_;
+    const int row = refine_contact_row(image, search);
+    const double refined = plugins::common::floor_distance_m(
+        camera, {(free.ahead_cell.x + 0.5) * cell * scale.x, row * scale.y});
+    if (std::isfinite(refined)) distance = refined;
   }
-  const int total_cells = grid.area();
-  const auto big_enough = [&](int label) {
-    return label > 0 &&
-           stats_.at<int>(label, cv::CC_STAT_AREA) >= settings_.min_obstacle_share * total_cells;
+  if (!std::isfinite(distance)) {
+    track_.clear();
+  } else if (contact_below_image) {
+    if (const auto carried = track_.carried_to(frame.timestamp_s); carried.has_value()) {
+      distance = std::min(distance, *carried);
+    }
+  } else {
+    track_.add(frame.timestamp_s, distance);
+  }
+  std::optional<double> ttc;
+  const std::optional<double> closing = track_.closing_speed();
+  if (std::isfinite(distance) && closing.has_value()) {
+    ttc = *closing > kLeastClosingSpeed ? distance / *closing : kInfinity;
+  }
+  const plugins::common::DangerRule rule = plugins::common::danger_rule_of(frame);
+  result.set_obstacle(plugins::common::is_dangerous(rule, distance, ttc));
+  result.set_distance(distance);
+  if (ttc.has_value()) result.set_ttc(*ttc);
+  if (free.ahead_cell.x >= 0) {
+    const cv::Rect box = blob_box_in_frame(labels_.at<int>(free.ahead_cell.y, free.ahead_cell.x));
+    result.set_region(box.x, box.y, box.width, box.height);
+  }
+  result.set_free_space(free.bins_m.data(), free.bins_m.size());
+
+  const FloorEvidence evidence{
+      .floor_seen_share = static_cast<double>(free.floor_cells) / grid.area(),
+      .consistency =
+          1.0 - static_cast<double>(stray_cells) / std::max(1, free.floor_cells + stray_cells),
+      .distinctness = above_cells > 0 ? static_cast<double>(above_unlike) / above_cells : 1.0,
   };
-  // The blob most in the way among the near ones is the obstacle if it is
-  // big enough; otherwise the blob most in the way at all, if big enough, is
-  // reported (region, distance) but not an obstacle. With the gate off this
-  // is exactly the choice without distances. Not facing the floor (no view
-  // confidence), the agent has no answer to give: never an obstacle.
-  int chosen = blob_in_the_way(blobs, true);
-  const bool obstacle = view_confidence > 0.0 && big_enough(chosen);
-  if (!obstacle) chosen = blob_in_the_way(blobs, false);
-  const bool detected = big_enough(chosen);
-  const int reference_count = cv::countNonZero(reference_mask_);
-  const int not_floor_count = cv::countNonZero(not_floor_);
-  const int blob_cells = detected ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;
-  const double distance =
-      detected ? distances_[static_cast<size_t>(chosen)] : std::numeric_limits<double>::infinity();
+  last_quality_ = floor_quality(evidence);
+  const double view = geometric_view(below_horizon_share(camera, frame_size(frame)));
+  result.set_confidence(static_cast<float>(kMostSure * view * last_quality_));
+  result.add_value("floor_view", view);
+  result.add_value("floor_quality", last_quality_);
+  result.add_value("floor_seen_share", evidence.floor_seen_share);
+  result.add_value("floor_consistency", evidence.consistency);
+  result.add_value("floor_distinctness", evidence.distinctness);
+  result.add_value("closing_speed_mps", closing.value_or(0.0));
+  result.add_value("contact_below_image", contact_below_image ? 1.0 : 0.0);
+}
+
+void FloorDetectionAgent::report_by_pitch(const monocle_frame& frame, sdk::Result& result) {
+  const double view_confidence =
+      floor_view_confidence(settings_.active_pitch_deg, plugins::common::downward_pitch_deg(frame));
+  const int total_cells = not_floor_.size().area();
+  const int blobs =
+      cv::connectedComponentsWithStats(not_floor_, labels_, stats_, centroids_, 8, CV_32S);
+  const int min_cells =
+      std::max(1, static_cast<int>(std::ceil(settings_.min_obstacle_share * total_cells)));
+  const int stray_cells = drop_small_blobs(blobs, min_cells);
+  const int chosen = blob_in_the_way(blobs);
+  // Not facing the floor (no view confidence), the agent has no answer to
+  // give: never an obstacle.
+  const bool obstacle = view_confidence > 0.0 && chosen > 0;
+  const int blob_cells = chosen > 0 ? stats_.at<int>(chosen, cv::CC_STAT_AREA) : 0;
   // How well the rest of the floor matches the model: a floor that looks
   // like its reference everywhere but in one blob is a trustworthy answer;
-  // mismatches scattered all over mean the model does not describe it. A
-  // far blob is explained as much as a near one.
+  // mismatches scattered all over mean the model does not describe it.
+  const int reference_count = cv::countNonZero(reference_mask_);
   const int other_cells = total_cells - reference_count - blob_cells;
-  const int other_mismatches = not_floor_count - blob_cells;
+  const int other_mismatches = cv::countNonZero(not_floor_) - blob_cells + stray_cells;
   const double consistency =
       other_cells > 0 ? 1.0 - static_cast<double>(other_mismatches) / other_cells : 1.0;
-
   result.set_obstacle(obstacle);
   result.set_confidence(static_cast<float>(view_confidence * (0.5 + 0.5 * consistency)));
-  if (detected) {
-    const int cell = descriptors_.cell_size();
-    const cv::Rect blob(stats_.at<int>(chosen, cv::CC_STAT_LEFT) * cell,
-                        stats_.at<int>(chosen, cv::CC_STAT_TOP) * cell,
-                        stats_.at<int>(chosen, cv::CC_STAT_WIDTH) * cell,
-                        stats_.at<int>(chosen, cv::CC_STAT_HEIGHT) * cell);
-    const cv::Rect box = working_.to_source(blob & cv::Rect(cv::Point(), gray.size()));
+  if (chosen > 0) {
+    const cv::Rect box = blob_box_in_frame(chosen);
     result.set_region(box.x, box.y, box.width, box.height);
   }
   result.add_value("floor_view_confidence", view_confidence);
   result.add_value("floor_consistency", consistency);
-  result.add_value("reference_novelty_median", model_.reference_median());
-  result.add_value("reference_novelty_spread", model_.reference_spread());
   result.add_value("obstacle_cells", blob_cells);
-  // Only with a blob; -1 when its nearest row is at or above the horizon.
-  if (detected) result.add_value("distance_m", std::isfinite(distance) ? distance : -1.0);
-  result.add_value("not_floor_cells", not_floor_count);
-  result.add_value("cells", total_cells);
 }
 
 }  // namespace monocle::agents::floor_detection

@@ -10,6 +10,7 @@ namespace {
 
 // MAD of a normal distribution times this is its standard deviation.
 constexpr double kMadToSigma = 1.4826;
+constexpr float kNone = std::numeric_limits<float>::max();
 
 float median_of(std::vector<float>& values) {
   if (values.empty()) return 0.0F;
@@ -18,10 +19,14 @@ float median_of(std::vector<float>& values) {
   return *middle;
 }
 
-float nearest_distance(const float* descriptor, const cv::Mat& exemplars, int skip_row) {
-  float best = std::numeric_limits<float>::max();
+// Nearest exemplar among the rows of `exemplars` whose `usable` flag is set
+// (all when `usable` is null), skipping `skip_row`.
+float nearest_distance(const float* descriptor, const cv::Mat& exemplars, int skip_row,
+                       const std::vector<uint8_t>* usable = nullptr) {
+  float best = kNone;
   for (int row = 0; row < exemplars.rows; ++row) {
     if (row == skip_row) continue;
+    if (usable != nullptr && (*usable)[static_cast<size_t>(row)] == 0) continue;
     best =
         std::min(best, chi_square_distance(descriptor, exemplars.ptr<float>(row), exemplars.cols));
   }
@@ -32,6 +37,55 @@ float nearest_distance(const float* descriptor, const cv::Mat& exemplars, int sk
 
 FloorExemplarModel::FloorExemplarModel(const ExemplarModelSettings& settings)
     : settings_(settings) {}
+
+void FloorExemplarModel::scale_from_reference() {
+  reference_novelty_.clear();
+  for (int row = 0; row < current_.rows; ++row) {
+    const float own = nearest_distance(current_.ptr<float>(row), current_, row);
+    // A lone reference cell has nothing to compare with.
+    reference_novelty_.push_back(own == kNone ? 0.0F : own);
+  }
+  sorted_.assign(reference_novelty_.begin(), reference_novelty_.end());
+  median_ = median_of(sorted_);
+  deviations_.clear();
+  for (const float value : reference_novelty_) {
+    deviations_.push_back(std::fabs(value - static_cast<float>(median_)));
+  }
+  spread_ = std::max(settings_.min_spread, kMadToSigma * median_of(deviations_));
+}
+
+void FloorExemplarModel::check_reference_against_memory() {
+  clean_.assign(static_cast<size_t>(current_.rows), 1);
+  memory_novelty_.assign(static_cast<size_t>(current_.rows), 0.0F);
+  reference_outliers_ = 0;
+  reference_checked_ = std::any_of(history_.begin(), history_.end(),
+                                   [](const cv::Mat& kept) { return kept.rows > 0; });
+  if (!reference_checked_) {
+    floor_median_ = median_;
+    floor_spread_ = spread_;
+    return;
+  }
+  for (int row = 0; row < current_.rows; ++row) {
+    float best = kNone;
+    for (const cv::Mat& kept : history_) {
+      best = std::min(best, nearest_distance(current_.ptr<float>(row), kept, -1));
+    }
+    memory_novelty_[static_cast<size_t>(row)] = best;
+    if ((best - floor_median_) / floor_spread_ > settings_.outlier_z) {
+      clean_[static_cast<size_t>(row)] = 0;
+      ++reference_outliers_;
+    }
+  }
+  // Mostly floor: this strip's scale is the floor's; otherwise keep the
+  // last floor's scale for every z-score of this frame.
+  if (4 * reference_outliers_ <= current_.rows) {
+    floor_median_ = median_;
+    floor_spread_ = spread_;
+  } else {
+    median_ = floor_median_;
+    spread_ = floor_spread_;
+  }
+}
 
 void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& reference) {
   const cv::Mat& descriptors = cells.rows();
@@ -49,41 +103,47 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
     own_row[static_cast<size_t>(index)] = next;
     ++next;
   }
+  scale_from_reference();
+  check_reference_against_memory();
 
   novelty_.create(cells.grid(), CV_32F);
   for (int index = 0; index < descriptors.rows; ++index) {
-    const auto* descriptor = descriptors.ptr<float>(index);
-    float best = nearest_distance(descriptor, current_, own_row[static_cast<size_t>(index)]);
-    for (const cv::Mat& kept : history_)
-      best = std::min(best, nearest_distance(descriptor, kept, -1));
-    // A lone reference cell with no history has nothing to compare with.
-    if (best == std::numeric_limits<float>::max()) best = 0.0F;
+    const int own = own_row[static_cast<size_t>(index)];
+    float best;
+    if (own >= 0 && clean_[static_cast<size_t>(own)] == 0) {
+      // Not floor by the memory: judged by the memory alone, or this
+      // outlier's likes in the strip would vouch for it.
+      best = memory_novelty_[static_cast<size_t>(own)];
+    } else {
+      best = nearest_distance(descriptors.ptr<float>(index), current_, own, &clean_);
+      for (const cv::Mat& kept : history_) {
+        best = std::min(best, nearest_distance(descriptors.ptr<float>(index), kept, -1));
+      }
+    }
+    if (best == kNone) best = 0.0F;
     novelty_.at<float>(index / novelty_.cols, index % novelty_.cols) = best;
   }
-
-  // Robust scale from the reference cells' own novelty: median and MAD
-  // ignore the few that hold something else than floor.
-  reference_novelty_.clear();
-  for (int row = 0; row < current_.rows; ++row) {
-    const int index = current_index_.at<int>(row);
-    reference_novelty_.push_back(novelty_.at<float>(index / novelty_.cols, index % novelty_.cols));
-  }
-  sorted_.assign(reference_novelty_.begin(), reference_novelty_.end());
-  median_ = median_of(sorted_);
-  deviations_.clear();
-  for (const float value : reference_novelty_) {
-    deviations_.push_back(std::fabs(value - static_cast<float>(median_)));
-  }
-  spread_ = std::max(settings_.min_spread, kMadToSigma * median_of(deviations_));
   novelty_.convertTo(novelty_z_, CV_32F, 1.0 / spread_, -median_ / spread_);
+}
 
-  // Keep this frame's reference for later frames, minus its outliers: an
-  // obstacle reaching the strip must not become "floor" for the frames after.
+void FloorExemplarModel::remember(const cv::Mat& exclude) {
+  // An obstacle reaching the strip must not become "floor" for the frames
+  // after. When the whole strip stays unlike the memory for memory_frames
+  // frames, the memory runs empty and the strip is floor again (the robot
+  // has driven onto a new floor).
   if (settings_.memory_frames <= 0) return;
-  cv::Mat kept(0, descriptors.cols, CV_32F);
+  cv::Mat kept(0, current_.cols, CV_32F);
   for (int row = 0; row < current_.rows; ++row) {
-    const double z = (reference_novelty_[static_cast<size_t>(row)] - median_) / spread_;
-    if (z <= settings_.outlier_z) kept.push_back(current_.row(row));
+    const auto r = static_cast<size_t>(row);
+    const int index = current_index_.at<int>(row);
+    if (clean_[r] == 0 || exclude.at<uint8_t>(index / exclude.cols, index % exclude.cols) != 0) {
+      continue;
+    }
+    const double own_z = (reference_novelty_[r] - median_) / spread_;
+    const double memory_z = reference_checked_ ? (memory_novelty_[r] - median_) / spread_ : 0.0;
+    if (own_z <= settings_.outlier_z && memory_z <= 0.5 * settings_.outlier_z) {
+      kept.push_back(current_.row(row));
+    }
   }
   history_.push_back(std::move(kept));
   while (static_cast<int>(history_.size()) > settings_.memory_frames) history_.pop_front();

@@ -5,10 +5,17 @@
 // mean model because real floors (posters, rugs, tiles with grout) mix
 // several appearances, and a mean of them resembles none.
 //
-// Novelty is judged relative to the reference itself: the reference cells'
-// own (leave-one-out) novelties give the median and MAD that scale every
-// cell's novelty into a robust z-score, so "how different is different"
-// follows how varied this floor is.
+// Novelty is judged relative to the reference itself: the current reference
+// cells' own (leave-one-out, this frame only) novelties give the median and
+// MAD that scale every cell's novelty into a robust z-score, so "how
+// different is different" follows how varied this floor is. This frame only:
+// against kept copies of itself the reference would look perfectly explained
+// and the scale would collapse. While the strip holds more outliers than
+// floor, the scale of the last mostly-floor strip stays in use.
+//
+// The memory also guards the reference: a reference cell unlike every kept
+// exemplar is not floor (an obstacle reaching the strip just ahead of the
+// robot); it is left out of the exemplars and keeps its high z-score.
 #ifndef MONOCLE_FLOOR_DETECTION_FLOOR_EXEMPLAR_MODEL_HPP
 #define MONOCLE_FLOOR_DETECTION_FLOOR_EXEMPLAR_MODEL_HPP
 
@@ -24,7 +31,7 @@ namespace monocle::agents::floor_detection {
 struct ExemplarModelSettings {
   int memory_frames;  // earlier frames whose reference cells stay exemplars
   double min_spread;  // chi-square units: least novelty scale (uniform floors)
-  double outlier_z;   // reference cells above this are not kept for later frames
+  double outlier_z;   // reference cells above this are not floor
 };
 
 class FloorExemplarModel {
@@ -33,30 +40,55 @@ class FloorExemplarModel {
 
   // Scores every cell of `cells` against the exemplars of `reference`
   // (CV_8UC1 over the cell grid, non-zero = reference cell) and the kept
-  // ones, then keeps this frame's reference inliers for later frames.
-  // Afterwards novelty_z() holds one CV_32F robust z-score per cell.
+  // ones. Afterwards novelty_z() holds one CV_32F robust z-score per cell.
   void update(const CellDescriptors& cells, const cv::Mat& reference);
+  // Keeps this frame's reference cells that are clearly floor for later
+  // frames: not outliers, at most half the outlier z from the memory, and
+  // not where `exclude` (CV_8UC1 over the grid) is set — the agent excludes
+  // the neighbours of non-floor cells, whose pooled descriptors hold part
+  // of the obstacle: learnt, they would let it creep into the floor model
+  // frame after frame as it approaches.
+  void remember(const cv::Mat& exclude);
 
   [[nodiscard]] const cv::Mat& novelty_z() const noexcept { return novelty_z_; }
   // Median and robust spread of the reference cells' novelty: how well the
   // exemplars explain the floor they were taken from.
   [[nodiscard]] double reference_median() const noexcept { return median_; }
   [[nodiscard]] double reference_spread() const noexcept { return spread_; }
+  // Whether this frame's reference was checked against kept exemplars (there
+  // were some): only then can a reference cell be judged not floor.
+  [[nodiscard]] bool reference_checked() const noexcept { return reference_checked_; }
+  // Reference cells of this frame unlike every kept exemplar.
+  [[nodiscard]] int reference_outliers() const noexcept { return reference_outliers_; }
 
   void reset() noexcept { history_.clear(); }
 
  private:
+  // Leave-one-out novelty of this frame's reference cells among themselves,
+  // and the median and spread that scale every z-score.
+  void scale_from_reference();
+  // Marks the reference cells unlike every kept exemplar (clean_ = 0).
+  void check_reference_against_memory();
+
   ExemplarModelSettings settings_;
-  std::deque<cv::Mat> history_;  // kept exemplars, one matrix per earlier frame
-  cv::Mat current_;              // this frame's reference descriptors
-  cv::Mat current_index_;        // their cell indices (CV_32S)
-  cv::Mat novelty_;              // per cell, distance to the nearest exemplar
+  std::deque<cv::Mat> history_;        // kept exemplars, one matrix per earlier frame
+  cv::Mat current_;                    // this frame's reference descriptors
+  cv::Mat current_index_;              // their cell indices (CV_32S)
+  std::vector<uint8_t> clean_;         // per reference row, 1 = floor-like
+  std::vector<float> memory_novelty_;  // per reference row, to the kept exemplars
+  cv::Mat novelty_;                    // per cell, distance to the nearest exemplar
   cv::Mat novelty_z_;
   std::vector<float> reference_novelty_;
   std::vector<float> sorted_;
   std::vector<float> deviations_;
   double median_ = 0.0;
   double spread_ = 0.0;
+  // The scale of the last reference that was mostly floor: a strip filled
+  // by an obstacle would scale novelty by the obstacle's own variety.
+  double floor_median_ = 0.0;
+  double floor_spread_ = 0.0;
+  bool reference_checked_ = false;
+  int reference_outliers_ = 0;
 };
 
 }  // namespace monocle::agents::floor_detection

@@ -18,6 +18,7 @@ Settings read_settings(const sdk::Params& params) {
               .flat_gradient = params.number(keys::kFlatGradient),
               .shading_sigma = params.number(keys::kShadingScale),
               .pooling = params.flag(keys::kPooling),
+              .hue_bins = params.integer(keys::kHueBins),
           },
       .exemplars =
           {
@@ -28,9 +29,13 @@ Settings read_settings(const sdk::Params& params) {
           },
       .novelty_threshold = params.number(keys::kNoveltyThreshold),
       .min_obstacle_share = params.number(keys::kMinObstacleShare),
-      .camera_height_m = params.number(keys::kCameraHeight),
-      .vertical_fov_deg = params.number(keys::kVerticalFov),
-      .danger_distance_m = params.number(keys::kDangerDistance),
+      .free_space =
+          {
+              .path_width_m = params.number(keys::kPathWidth),
+              .max_range_m = params.number(keys::kMaxRange),
+              .bins = params.integer(keys::kFreeSpaceBins),
+          },
+      .track_window_s = params.number(keys::kTrackWindow),
   };
 }
 

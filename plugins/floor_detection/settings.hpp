@@ -5,6 +5,7 @@
 
 #include "cell_descriptors.hpp"
 #include "floor_exemplar_model.hpp"
+#include "free_space_scan.hpp"
 
 #include <monocle/sdk/agent_plugin.hpp>
 
@@ -19,9 +20,8 @@ struct Settings {
   ExemplarModelSettings exemplars;
   double novelty_threshold;
   double min_obstacle_share;
-  double camera_height_m;
-  double vertical_fov_deg;
-  double danger_distance_m;  // 0 = no distance gate
+  FreeSpaceSettings free_space;
+  double track_window_s;
 };
 
 [[nodiscard]] Settings read_settings(const sdk::Params& params);
