@@ -25,7 +25,7 @@ file(GLOB _support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support
 add_library(monocle_test_support STATIC ${_support_sources})
 target_include_directories(monocle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(monocle_test_support PRIVATE ${MONOCLE_WARNINGS})
-target_link_libraries(monocle_test_support PUBLIC monocle::sdk ${OpenCV_LIBS} GTest::gtest
+target_link_libraries(monocle_test_support PUBLIC monocle::sdk monocle_plugin_common ${OpenCV_LIBS} GTest::gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>")
 
