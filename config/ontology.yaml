@@ -58,10 +58,11 @@ agents:
     weight: 1.0
     period: {min: 1, max: 10}
     params:
-      # robust_fit (default): RANSAC similarity fit of the flow field, immune
-      # to pans and rotations; per_vector_centre: the paper's method.
-      ttc_method: robust_fit
-      ttc_threshold_s: 2.0   # obstacle when time to contact is below this
+      # per_object (default): the flow field split into expanding regions,
+      # the one on the path that is reached soonest reported; robust_fit: one
+      # RANSAC similarity fit of the whole field; per_vector_centre: the
+      # paper's method. Obstacle by the danger rule every agent shares.
+      ttc_method: per_object
 
   # Compares local appearance (Shannon entropy) to spot a near obstacle;
   # confident on plain scenes such as a wall in front of the camera.

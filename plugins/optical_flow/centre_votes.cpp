@@ -8,7 +8,7 @@ namespace monocle::agents::optical_flow {
 
 CentreVotes CentreVoter::vote(const std::vector<cv::Point2f>& from,
                               const std::vector<cv::Point2f>& to, const cv::Point2f& centre,
-                              double dt_s) {
+                              double dt_s, double ttc_threshold_s) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   CentreVotes votes;
   votes.median_ttc_s = kInfinity;
@@ -23,7 +23,7 @@ CentreVotes CentreVoter::vote(const std::vector<cv::Point2f>& from,
     double ttc = growth > 0.0 ? dt_s * r_now / growth : kInfinity;
     if (ttc > max_ttc_s_) ttc = kInfinity;
     ttcs_.push_back(ttc);
-    if (ttc < ttc_threshold_s_) ++below;
+    if (ttc < ttc_threshold_s) ++below;
   }
   votes.counted = static_cast<int>(ttcs_.size());
   if (ttcs_.empty()) return votes;

@@ -19,16 +19,16 @@ struct CentreVotes {
 
 class CentreVoter {
  public:
-  CentreVoter(double ttc_threshold_s, double min_radius_px, double max_ttc_s)
-      : ttc_threshold_s_(ttc_threshold_s), min_radius_px_(min_radius_px), max_ttc_s_(max_ttc_s) {}
+  CentreVoter(double min_radius_px, double max_ttc_s)
+      : min_radius_px_(min_radius_px), max_ttc_s_(max_ttc_s) {}
 
   // Per vector: TTC = r / (dr/dt) = dt * r_now / (r_now - r_before), with r
-  // the distance from `centre`.
+  // the distance from `centre`; share_below counts those under
+  // `ttc_threshold_s` (the frame's danger rule).
   CentreVotes vote(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                   const cv::Point2f& centre, double dt_s);
+                   const cv::Point2f& centre, double dt_s, double ttc_threshold_s);
 
  private:
-  double ttc_threshold_s_;
   double min_radius_px_;
   double max_ttc_s_;
   std::vector<double> ttcs_;

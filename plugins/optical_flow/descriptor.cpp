@@ -12,19 +12,24 @@ using sdk::choice_param;
 using sdk::double_param;
 using sdk::int_param;
 
-constexpr std::array<const char*, 3> kTtcMethods{ttc_methods::kRobustFit,
+constexpr std::array<const char*, 4> kTtcMethods{ttc_methods::kPerObject, ttc_methods::kRobustFit,
                                                  ttc_methods::kPerVectorCentre, nullptr};
 
 constexpr std::array kParams{
-    choice_param(keys::kTtcMethod, ttc_methods::kRobustFit, kTtcMethods.data(),
-                 "robust_fit: RANSAC similarity fit of the whole flow field (finds the focus of "
-                 "expansion, ignores pans and rotations); per_vector_centre: the paper's TTC per "
-                 "vector with the image centre as focus of expansion"),
-    double_param(keys::kTtcThreshold, 2.0, 0.05, 120.0, "s",
-                 "an obstacle is declared when the time to contact falls below this"),
+    choice_param(keys::kTtcMethod, ttc_methods::kPerObject, kTtcMethods.data(),
+                 "per_object: the flow field split into independently expanding regions "
+                 "(sequential robust similarity fits), the one on the path with the smallest "
+                 "time to contact reported; robust_fit: one RANSAC similarity fit of the whole "
+                 "field; per_vector_centre: the paper's TTC per vector with the image centre as "
+                 "focus of expansion"),
+    int_param(keys::kMaxRegions, 4, 1, 12, "regions",
+              "per_object only: sequential similarity fits per frame (the dominant motion, "
+              "then each next one among the points left)"),
+    int_param(keys::kMinRegionPoints, 8, 4, 1000, "points",
+              "per_object only: fewer connected inliers than this make no region"),
     double_param(keys::kObstacleVectorShare, 0.3, 0.01, 1.0, "share",
                  "per_vector_centre only: share of tracked vectors whose TTC must be below "
-                 "the threshold to declare an obstacle"),
+                 "the danger rule's ttc_s to declare an obstacle"),
     double_param(keys::kMinCentreRadius, 10.0, 0.0, 1000.0, "px",
                  "per_vector_centre only: vectors this close to the image centre carry no "
                  "usable radial expansion and are ignored"),
@@ -71,8 +76,10 @@ constexpr std::array kParams{
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
     "optical_flow", "Optical flow time to contact", "1.0.0",
     "Tracks FAST corners with pyramidal Lucas-Kanade between processed frames and estimates "
-    "time to contact from the expansion of the flow field (robust similarity fit with its "
-    "focus of expansion, or the paper's per-vector TTC about the image centre). Confident "
+    "time to contact from the expansion of the flow field: per expanding region (the one on the "
+    "path that is soonest reached, with its focus of expansion), one robust similarity fit of "
+    "the whole field, or the paper's per-vector TTC about the image centre; obstacle by the "
+    "frame's danger rule (distance = speed x TTC when the speed is known). Confident "
     "in well-textured scenes where tracking succeeds; not on plain walls.",
     kParams);
 

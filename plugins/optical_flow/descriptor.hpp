@@ -9,7 +9,8 @@
 // Parameter keys, shared by the descriptor and the settings reader.
 namespace monocle::agents::optical_flow::keys {
 inline constexpr const char* kTtcMethod = "ttc_method";
-inline constexpr const char* kTtcThreshold = "ttc_threshold_s";
+inline constexpr const char* kMaxRegions = "max_regions";
+inline constexpr const char* kMinRegionPoints = "min_region_points";
 inline constexpr const char* kObstacleVectorShare = "obstacle_vector_share";
 inline constexpr const char* kMinCentreRadius = "min_centre_radius_px";
 inline constexpr const char* kMaxCorners = "max_corners";
@@ -34,6 +35,7 @@ inline constexpr const char* kFloorPitchFull = "floor_pitch_full_deg";
 
 // The choices of keys::kTtcMethod.
 namespace monocle::agents::optical_flow::ttc_methods {
+inline constexpr const char* kPerObject = "per_object";
 inline constexpr const char* kRobustFit = "robust_fit";
 inline constexpr const char* kPerVectorCentre = "per_vector_centre";
 }  // namespace monocle::agents::optical_flow::ttc_methods

@@ -113,8 +113,7 @@ void FeatureTracker::top_up(const cv::Mat& gray) {
 
   // One corner per grid cell spreads the points, which the expansion fit
   // needs: scale is measured from distances between points.
-  const double cell = std::max(4.0, std::sqrt(static_cast<double>(gray.total()) /
-                                              (kCellsPerCorner * settings_.max_corners)));
+  const double cell = point_spacing_px(gray.size());
   const int columns = static_cast<int>(std::ceil(gray.cols / cell));
   const int rows = static_cast<int>(std::ceil(gray.rows / cell));
   occupied_cells_.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
@@ -132,6 +131,11 @@ void FeatureTracker::top_up(const cv::Mat& gray) {
     occupied_cells_[index] = 1;
     reference_points_.push_back(keypoint.pt);
   }
+}
+
+double FeatureTracker::point_spacing_px(const cv::Size& image_size) const noexcept {
+  return std::max(4.0, std::sqrt(static_cast<double>(image_size.area()) /
+                                 (kCellsPerCorner * settings_.max_corners)));
 }
 
 void FeatureTracker::adapt_fast_threshold(std::size_t raw_detections, std::size_t wanted) {

@@ -39,6 +39,9 @@ class FeatureTracker {
     return static_cast<int>(reference_points_.size());
   }
   [[nodiscard]] int fast_threshold() const noexcept { return fast_threshold_; }
+  // Side of the cells new corners are spread over (one corner per cell): the
+  // typical distance between neighbouring tracked points in `image_size`.
+  [[nodiscard]] double point_spacing_px(const cv::Size& image_size) const noexcept;
 
  private:
   void build_pyramid(const cv::Mat& gray, std::vector<cv::Mat>& pyramid) const;

@@ -2,6 +2,7 @@
 
 #include "flow_confidence.hpp"
 
+#include <monocle/plugins/common/danger_rule.hpp>
 #include <monocle/sdk/opencv.hpp>
 
 #include <algorithm>
@@ -14,11 +15,42 @@ namespace monocle::agents::optical_flow {
 namespace {
 
 constexpr double kNoTtc = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Without an estimate the answer is a guess: it must never win a decision by
+// default, so it says (almost) nothing about its chances of being right.
+constexpr float kNoEstimateConfidence = 0.0F;
+// The region reported for the whole-frame fit: the surface we are heading for
+// is the one around the focus of expansion, half the image in each direction.
+constexpr int kWholeFrameRegionFraction = 4;
 
 cv::Mat checked_gray(const monocle_frame& frame) {
   cv::Mat gray = sdk::gray_of(frame);
   if (gray.empty()) throw std::runtime_error("frame has no gray plane");
   return gray;
+}
+
+bool in_reach(const cv::Point2d& point) {
+  return std::abs(point.x) < 1e6 && std::abs(point.y) < 1e6;
+}
+
+std::optional<cv::Rect> around_focus(const cv::Point2d& foe, const cv::Size& image_size) {
+  if (!in_reach(foe)) return std::nullopt;
+  const int half_width = image_size.width / kWholeFrameRegionFraction;
+  const int half_height = image_size.height / kWholeFrameRegionFraction;
+  const cv::Rect around(static_cast<int>(std::lround(foe.x)) - half_width,
+                        static_cast<int>(std::lround(foe.y)) - half_height, 2 * half_width,
+                        2 * half_height);
+  const cv::Rect clipped = around & cv::Rect(cv::Point(0, 0), image_size);
+  if (clipped.area() <= 0) return std::nullopt;
+  return clipped;
+}
+
+// Metres to contact along the path when the speed is known: the TTC is the
+// time left at the current speed, so distance = speed x TTC.
+std::optional<double> distance_of(const monocle_frame& frame, double ttc_s) {
+  const double speed = sdk::speed_of(frame);
+  if (!(speed > 0.0) || !std::isfinite(ttc_s)) return std::nullopt;
+  return speed * ttc_s;
 }
 
 }  // namespace
@@ -29,8 +61,13 @@ OpticalFlowAgent::OpticalFlowAgent(const sdk::Host& host, const sdk::Params& par
       texture_meter_(settings_.texture),
       tracker_(settings_.tracker),
       fitter_(settings_.ransac_threshold_px, settings_.min_inliers),
-      centre_voter_(settings_.ttc_threshold_s, settings_.min_centre_radius_px,
-                    settings_.max_ttc_s) {}
+      region_finder_(RegionSettings{
+          .max_regions = settings_.max_regions,
+          .min_region_points = settings_.min_region_points,
+          .ransac_threshold_px = settings_.ransac_threshold_px,
+          .max_ttc_s = settings_.max_ttc_s,
+      }),
+      centre_voter_(settings_.min_centre_radius_px, settings_.max_ttc_s) {}
 
 double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv::Mat& gray) {
   if (measured_sequence_ != frame.sequence) {
@@ -53,6 +90,7 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
   const double texture_q = texture_quality(share, settings_.confidence) *
                            forward_view_quality(frame, settings_.confidence);
   const double dt_s = frame.timestamp_s - reference_time_s_;
+  result.add_value("gradient_score", share);
 
   const bool can_track = tracker_.has_reference() && dt_s > 0.0 && dt_s <= settings_.max_gap_s;
   if (!can_track) {
@@ -60,44 +98,96 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
       host_.debug("optical_flow: restarting tracking after a gap of " + std::to_string(dt_s) +
                   " s");
     }
-    // Nothing to compare with yet: answer "no obstacle", as unsure as a
-    // scene without texture.
+    // Nothing to compare with yet: no estimate.
     tracker_.start(gray);
     reference_time_s_ = frame.timestamp_s;
     result.set_obstacle(false);
-    result.set_confidence(static_cast<float>(settings_.confidence.floor));
+    result.set_confidence(kNoEstimateConfidence);
     result.set_ttc(kNoTtc);
-    result.add_value("gradient_score", share);
     result.add_value("tracked", 0.0);
     return;
   }
 
   tracker_.advance(gray);
   reference_time_s_ = frame.timestamp_s;
-  const ExpansionFit fit = fitter_.fit(tracker_.matched_from(), tracker_.matched_to());
-  const int inliers = fit.valid ? fit.inliers : 0;
-  const double tracking_q = tracking_quality(tracker_.attempted(), inliers, settings_.confidence);
-
-  result.add_value("gradient_score", share);
   result.add_value("tracked", static_cast<double>(tracker_.matched_to().size()));
   result.add_value("attempted", static_cast<double>(tracker_.attempted()));
-  result.add_value("inliers", static_cast<double>(fit.inliers));
-  result.add_value("inlier_ratio", fit.inlier_ratio);
-  result.add_value("tracking_quality", tracking_q);
   result.add_value("dt_s", dt_s);
 
-  const Estimate estimate = decide(fit, dt_s, gray.size(), result);
-  result.set_obstacle(estimate.known && estimate.obstacle);
-  result.set_ttc(estimate.known ? estimate.ttc_s : kNoTtc);
+  const plugins::common::DangerRule rule = plugins::common::danger_rule_of(frame);
+  const Estimate estimate = settings_.method == TtcMethod::kPerObject
+                                ? per_object(dt_s, gray.size(), result)
+                                : whole_frame(dt_s, gray.size(), rule.ttc_s, result);
+  const double tracking_q =
+      tracking_quality(tracker_.attempted(), estimate.supporting_points, settings_.confidence);
+  result.add_value("tracking_quality", tracking_q);
+  result.add_value("fast_threshold", static_cast<double>(tracker_.fast_threshold()));
+  if (!estimate.known) {
+    result.set_obstacle(false);
+    result.set_ttc(kNoTtc);
+    result.set_confidence(kNoEstimateConfidence);
+    return;
+  }
+
+  const std::optional<double> distance = distance_of(frame, estimate.ttc_s);
+  if (distance.has_value()) result.set_distance(*distance);
+  const bool by_vectors = estimate.vector_vote.value_or(false);
+  result.set_obstacle(by_vectors || plugins::common::is_dangerous(rule, distance, estimate.ttc_s));
+  result.set_ttc(estimate.ttc_s);
+  if (estimate.region.has_value()) {
+    const cv::Rect& box = *estimate.region;
+    result.set_region(box.x, box.y, box.width, box.height);
+  }
+  if (estimate.focus_of_expansion.has_value() && in_reach(*estimate.focus_of_expansion)) {
+    result.set_focus_of_expansion(static_cast<float>(estimate.focus_of_expansion->x),
+                                  static_cast<float>(estimate.focus_of_expansion->y));
+  }
   result.set_confidence(
       static_cast<float>(result_confidence(texture_q, tracking_q, settings_.confidence)));
-  result.add_value("fast_threshold", static_cast<double>(tracker_.fast_threshold()));
 }
 
-OpticalFlowAgent::Estimate OpticalFlowAgent::decide(const ExpansionFit& fit, double dt_s,
-                                                    const cv::Size& image_size,
-                                                    sdk::Result& result) {
+OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::Size& image_size,
+                                                        sdk::Result& result) {
+  const std::vector<ExpandingRegion>& regions =
+      region_finder_.find(tracker_.matched_from(), tracker_.matched_to(), dt_s, image_size,
+                          tracker_.point_spacing_px(image_size));
+  result.add_value("regions", static_cast<double>(regions.size()));
+  result.add_value("inliers", static_cast<double>(region_finder_.explained()));
   Estimate estimate;
+  // The dominant motion must be supported like a whole-frame fit; fewer
+  // agreeing points than that is no estimate.
+  if (regions.empty() || regions.front().members < settings_.min_inliers) return estimate;
+  estimate.known = true;
+  estimate.supporting_points = region_finder_.explained();
+  // The dominant motion's roll, as the whole-frame fit reports it.
+  result.add_value("rotation_deg", regions.front().rotation_rad * 180.0 / std::numbers::pi);
+  const ExpandingRegion* nearest = nearest_on_path(regions);
+  if (nearest == nullptr) {
+    // Nothing on the path expands about a point of itself: nothing is closing.
+    estimate.ttc_s = kInfinity;
+    return estimate;
+  }
+  estimate.ttc_s = nearest->ttc_s;
+  estimate.focus_of_expansion = nearest->focus_of_expansion;
+  if (std::isfinite(nearest->ttc_s)) estimate.region = nearest->box;
+  result.add_value("region_points", static_cast<double>(nearest->members));
+  result.add_value("scale", nearest->scale);
+  result.add_value("divergence_per_s", (nearest->scale - 1.0) / dt_s);
+  result.add_value("ttc_fit_s", nearest->ttc_s);
+  if (nearest->focus_of_expansion.has_value()) {
+    result.add_value("foe_x", nearest->focus_of_expansion->x);
+    result.add_value("foe_y", nearest->focus_of_expansion->y);
+  }
+  return estimate;
+}
+
+OpticalFlowAgent::Estimate OpticalFlowAgent::whole_frame(double dt_s, const cv::Size& image_size,
+                                                         double ttc_rule_s, sdk::Result& result) {
+  const ExpansionFit fit = fitter_.fit(tracker_.matched_from(), tracker_.matched_to());
+  result.add_value("inliers", static_cast<double>(fit.inliers));
+  result.add_value("inlier_ratio", fit.inlier_ratio);
+  Estimate estimate;
+  estimate.supporting_points = fit.valid ? fit.inliers : 0;
   if (fit.valid) {
     const double fit_ttc = ttc_from_scale(fit.scale, dt_s, settings_.max_ttc_s);
     result.add_value("scale", fit.scale);
@@ -107,39 +197,27 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::decide(const ExpansionFit& fit, dou
     if (fit.focus_of_expansion.has_value()) {
       result.add_value("foe_x", fit.focus_of_expansion->x);
       result.add_value("foe_y", fit.focus_of_expansion->y);
+      estimate.focus_of_expansion = fit.focus_of_expansion;
+      if (std::isfinite(fit_ttc))
+        estimate.region = around_focus(*fit.focus_of_expansion, image_size);
     }
-    if (std::isfinite(fit_ttc)) report_region(fit, image_size, result);
     if (settings_.method == TtcMethod::kRobustFit) {
-      estimate = {true, fit_ttc < settings_.ttc_threshold_s, fit_ttc};
+      estimate.known = true;
+      estimate.ttc_s = fit_ttc;
     }
   }
   if (settings_.method == TtcMethod::kPerVectorCentre) {
     const cv::Point2f centre(static_cast<float>(image_size.width) * 0.5F,
                              static_cast<float>(image_size.height) * 0.5F);
-    const CentreVotes votes =
-        centre_voter_.vote(tracker_.matched_from(), tracker_.matched_to(), centre, dt_s);
+    const CentreVotes votes = centre_voter_.vote(tracker_.matched_from(), tracker_.matched_to(),
+                                                 centre, dt_s, ttc_rule_s);
     result.add_value("vector_share_below", votes.share_below);
-    if (votes.counted >= settings_.min_inliers) {
-      estimate = {true, votes.share_below >= settings_.obstacle_vector_share, votes.median_ttc_s};
-    }
+    estimate.known = votes.counted >= settings_.min_inliers;
+    estimate.ttc_s = votes.median_ttc_s;
+    // No TTC rule (ttc_s 0): no vector is under it, the vote says nothing.
+    estimate.vector_vote = ttc_rule_s > 0.0 && votes.share_below >= settings_.obstacle_vector_share;
   }
   return estimate;
-}
-
-void OpticalFlowAgent::report_region(const ExpansionFit& fit, const cv::Size& image_size,
-                                     sdk::Result& result) {
-  if (!fit.focus_of_expansion.has_value()) return;
-  // The surface we are heading for is the one around the focus of expansion;
-  // half the image in each direction is a deliberately coarse extent.
-  const cv::Point2d foe = *fit.focus_of_expansion;
-  const int half_width = image_size.width / 4;
-  const int half_height = image_size.height / 4;
-  if (!(std::abs(foe.x) < 1e6 && std::abs(foe.y) < 1e6)) return;
-  const cv::Rect around(static_cast<int>(std::lround(foe.x)) - half_width,
-                        static_cast<int>(std::lround(foe.y)) - half_height, 2 * half_width,
-                        2 * half_height);
-  const cv::Rect clipped = around & cv::Rect(cv::Point(0, 0), image_size);
-  if (clipped.area() > 0) result.set_region(clipped.x, clipped.y, clipped.width, clipped.height);
 }
 
 }  // namespace monocle::agents::optical_flow

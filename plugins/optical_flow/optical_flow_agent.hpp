@@ -1,9 +1,11 @@
 // The optical_flow agent: FAST corners, pyramidal Lucas-Kanade between
-// processed frames, time to contact from the expansion of the flow field.
+// processed frames, time to contact from the expansion of the flow field,
+// per expanding region by default, and `obstacle` by the frame's danger rule.
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_OPTICAL_FLOW_AGENT_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_OPTICAL_FLOW_AGENT_HPP
 
 #include "centre_votes.hpp"
+#include "expanding_regions.hpp"
 #include "expansion_fit.hpp"
 #include "feature_tracker.hpp"
 #include "settings.hpp"
@@ -27,25 +29,30 @@ class OpticalFlowAgent final : public sdk::Agent {
   void process(const monocle_frame& frame, sdk::Result& result) override;
 
  private:
+  // What one method makes of the tracked pairs.
   struct Estimate {
-    bool known = false;
-    bool obstacle = false;
-    double ttc_s = 0.0;
+    bool known = false;  // false: no answer (confidence ~0)
+    double ttc_s = 0.0;  // infinite: nothing on the path is closing
+    // per_vector_centre decides by its share of vectors, not by one TTC.
+    std::optional<bool> vector_vote;
+    std::optional<cv::Rect> region;
+    std::optional<cv::Point2d> focus_of_expansion;
+    int supporting_points = 0;  // points that agree with the answer
   };
 
   // Textured share of `frame`, measured once per frame even when both
   // evaluate_confidence() and process() ask for it.
   double textured_share_of(const monocle_frame& frame, const cv::Mat& gray);
-  Estimate decide(const ExpansionFit& fit, double dt_s, const cv::Size& image_size,
-                  sdk::Result& result);
-  static void report_region(const ExpansionFit& fit, const cv::Size& image_size,
-                            sdk::Result& result);
+  Estimate per_object(double dt_s, const cv::Size& image_size, sdk::Result& result);
+  Estimate whole_frame(double dt_s, const cv::Size& image_size, double ttc_rule_s,
+                       sdk::Result& result);
 
   sdk::Host host_;
   Settings settings_;
   TextureMeter texture_meter_;
   FeatureTracker tracker_;
   ExpansionFitter fitter_;
+  ExpandingRegionFinder region_finder_;
   CentreVoter centre_voter_;
   double reference_time_s_ = 0.0;
   std::optional<std::uint64_t> measured_sequence_;

@@ -9,6 +9,7 @@ namespace monocle::agents::optical_flow {
 namespace {
 
 TtcMethod ttc_method_of(const std::string& method) {
+  if (method == ttc_methods::kPerObject) return TtcMethod::kPerObject;
   if (method == ttc_methods::kRobustFit) return TtcMethod::kRobustFit;
   if (method == ttc_methods::kPerVectorCentre) return TtcMethod::kPerVectorCentre;
   throw std::invalid_argument(std::string(keys::kTtcMethod) + ": unknown choice '" + method + "'");
@@ -19,7 +20,8 @@ TtcMethod ttc_method_of(const std::string& method) {
 Settings read_settings(const sdk::Params& params) {
   Settings settings{
       .method = ttc_method_of(params.text(keys::kTtcMethod)),
-      .ttc_threshold_s = params.number(keys::kTtcThreshold),
+      .max_regions = params.integer(keys::kMaxRegions),
+      .min_region_points = params.integer(keys::kMinRegionPoints),
       .obstacle_vector_share = params.number(keys::kObstacleVectorShare),
       .min_centre_radius_px = params.number(keys::kMinCentreRadius),
       .ransac_threshold_px = params.number(keys::kRansacThreshold),
@@ -55,6 +57,9 @@ Settings read_settings(const sdk::Params& params) {
   }
   if (settings.confidence.floor > settings.confidence.ceiling) {
     throw std::invalid_argument("confidence_floor must not exceed confidence_ceiling");
+  }
+  if (settings.min_region_points > settings.tracker.max_corners) {
+    throw std::invalid_argument("min_region_points must not exceed max_corners");
   }
   if (settings.min_inliers > settings.tracker.max_corners) {
     throw std::invalid_argument("min_inliers must not exceed max_corners");

@@ -7,7 +7,7 @@
 
 namespace monocle::agents::optical_flow {
 
-enum class TtcMethod { kRobustFit, kPerVectorCentre };
+enum class TtcMethod { kPerObject, kRobustFit, kPerVectorCentre };
 
 struct TrackerSettings {
   int max_corners;
@@ -37,7 +37,8 @@ struct ConfidenceSettings {
 
 struct Settings {
   TtcMethod method;
-  double ttc_threshold_s;
+  int max_regions;
+  int min_region_points;
   double obstacle_vector_share;
   double min_centre_radius_px;
   double ransac_threshold_px;

@@ -17,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,23 +50,34 @@ struct FlowStep {
   }
 };
 
+// What a revision-2 host hands with every frame besides the pixels.
+struct FlowContext {
+  std::optional<monocle_danger> danger;  // nullopt: as from a revision-1 host
+  std::optional<double> speed_mps;       // nullopt: speed unknown
+};
+
 inline std::vector<FlowStep> run_flow(const std::vector<SceneFrame>& frames,
                                       const FlowParams& params = FlowParams{},
-                                      std::size_t process_every = 1) {
+                                      std::size_t process_every = 1,
+                                      const FlowContext& context = FlowContext{}) {
   const sdk::Host host(nullptr);
   agents::optical_flow::OpticalFlowAgent agent(host, params.params());
   std::vector<FlowStep> steps;
   steps.reserve(frames.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    const TestFrame frame(frames[k].image, k, frames[k].timestamp_s);
+    const TestFrame test_frame(frames[k].image, k, frames[k].timestamp_s);
+    monocle_frame frame = test_frame.frame();
+    if (context.danger.has_value()) frame.danger = &*context.danger;
+    frame.speed_known = context.speed_mps.has_value() ? 1 : 0;
+    frame.speed_mps = context.speed_mps.value_or(0.0);
     FlowStep step;
     step.frame = k;
     step.true_ttc_s = frames[k].true_ttc_s;
-    step.scene_confidence = agent.evaluate_confidence(frame.frame());
+    step.scene_confidence = agent.evaluate_confidence(frame);
     if (k % process_every == 0) {
       step.result.struct_size = sizeof(monocle_result);
       sdk::Result writer(step.result);
-      agent.process(frame.frame(), writer);
+      agent.process(frame, writer);
       step.processed = true;
     }
     steps.push_back(step);

@@ -37,13 +37,15 @@ TEST(OpticalFlowDescriptor, DeclaresEveryParameterWithHelpAndValidDefault) {
       EXPECT_LE(decl.default_number, decl.max);
     }
   }
-  for (const char* required : {"ttc_method", "ttc_threshold_s", "obstacle_vector_share",
-                               "max_corners", "fast_threshold"}) {
+  for (const char* required : {"ttc_method", "max_regions", "min_region_points",
+                               "obstacle_vector_share", "max_corners", "fast_threshold"}) {
     EXPECT_EQ(keys.count(required), 1U) << required;
   }
+  // The danger rule is the frame's (the ontology's `danger` section), not the agent's.
+  EXPECT_EQ(keys.count("ttc_threshold_s"), 0U);
 }
 
-TEST(OpticalFlowDescriptor, TtcMethodOffersTheRobustFitByDefaultAndThePapersMethod) {
+TEST(OpticalFlowDescriptor, TtcMethodOffersPerObjectByDefaultTheWholeFrameFitAndThePapersMethod) {
   const monocle_agent_descriptor& descriptor = flow::optical_flow_descriptor();
   const monocle_param_decl* method = nullptr;
   for (uint32_t i = 0; i < descriptor.param_count; ++i) {
@@ -51,12 +53,12 @@ TEST(OpticalFlowDescriptor, TtcMethodOffersTheRobustFitByDefaultAndThePapersMeth
   }
   ASSERT_NE(method, nullptr);
   EXPECT_EQ(method->type, MONOCLE_PARAM_CHOICE);
-  EXPECT_STREQ(method->default_text, "robust_fit");
+  EXPECT_STREQ(method->default_text, "per_object");
   std::set<std::string> choices;
   for (const char* const* choice = method->choices; *choice != nullptr; ++choice) {
     choices.insert(*choice);
   }
-  EXPECT_EQ(choices, (std::set<std::string>{"robust_fit", "per_vector_centre"}));
+  EXPECT_EQ(choices, (std::set<std::string>{"per_object", "robust_fit", "per_vector_centre"}));
 }
 
 TEST(OpticalFlowDescriptor, RejectsInconsistentSettings) {

@@ -10,7 +10,7 @@
 namespace monocle::test {
 namespace {
 
-constexpr double kThresholdS = 2.0;  // the declared default ttc_threshold_s
+constexpr double kThresholdS = 2.0;  // danger.ttc_s of a frame without a danger rule
 constexpr double kTtcTolerance = 0.15;
 
 double relative_error(double estimate, double truth) {
