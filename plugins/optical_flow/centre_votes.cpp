@@ -20,7 +20,7 @@ CentreVotes CentreVoter::vote(const std::vector<cv::Point2f>& from,
     const double r_now = cv::norm(to[i] - centre);
     if (r_now < min_radius_px_) continue;
     const double growth = r_now - r_before;
-    double ttc = growth > 0.0 ? dt_s * r_now / growth : kInfinity;
+    double ttc = growth > 0.0 ? dt_s * r_before / growth : kInfinity;
     if (ttc > max_ttc_s_) ttc = kInfinity;
     ttcs_.push_back(ttc);
     if (ttc < ttc_threshold_s) ++below;

@@ -22,8 +22,10 @@ class CentreVoter {
   CentreVoter(double min_radius_px, double max_ttc_s)
       : min_radius_px_(min_radius_px), max_ttc_s_(max_ttc_s) {}
 
-  // Per vector: TTC = r / (dr/dt) = dt * r_now / (r_now - r_before), with r
-  // the distance from `centre`; share_below counts those under
+  // Per vector: TTC = dt * r_before / (r_now - r_before), with r the
+  // distance from `centre`: dt / (s - 1) for the vector's own scale
+  // s = r_now / r_before, the time left from now however long dt is (the
+  // paper's r / (dr/dt) is the same for one frame interval); share_below counts those under
   // `ttc_threshold_s` (the frame's danger rule).
   CentreVotes vote(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
                    const cv::Point2f& centre, double dt_s, double ttc_threshold_s);

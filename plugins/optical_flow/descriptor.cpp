@@ -33,13 +33,15 @@ constexpr std::array kParams{
     double_param(keys::kMinCentreRadius, 10.0, 0.0, 1000.0, "px",
                  "per_vector_centre only: vectors this close to the image centre carry no "
                  "usable radial expansion and are ignored"),
-    int_param(keys::kMaxCorners, 150, 16, 2000, "points",
+    int_param(keys::kMaxCorners, 300, 16, 2000, "points",
               "cap on the number of tracked FAST corners"),
     double_param(keys::kRedetectBelow, 0.6, 0.0, 1.0, "share of max_corners",
                  "FAST runs again to top up the points when fewer than this share survive"),
     int_param(keys::kFastThreshold, 20, 5, 120, "gray levels",
               "initial FAST threshold; adapted between detections to yield enough corners"),
-    int_param(keys::kLkWindow, 21, 5, 61, "px", "Lucas-Kanade search window side"),
+    int_param(keys::kLkWindow, 15, 5, 61, "px",
+              "Lucas-Kanade search window side; small enough that a window on an object "
+              "seldom straddles its outline (which drags the track towards the background)"),
     int_param(keys::kLkLevels, 3, 0, 6, "levels", "pyramid levels above the full image"),
     double_param(keys::kFbMaxError, 1.0, 0.0, 20.0, "px",
                  "forward-backward tracking check: a point whose back-tracked position misses "
@@ -56,13 +58,17 @@ constexpr std::array kParams{
     double_param(keys::kMaxGap, 1.0, 0.01, 60.0, "s",
                  "a processed frame further than this from the previous one restarts tracking "
                  "instead of matching across the gap"),
+    double_param(keys::kBaseline, 0.2, 0.0, 2.0, "s",
+                 "expansion is measured between each point's position at least this long ago "
+                 "(at most twice as long) and now, not over one frame interval: more growth "
+                 "to measure, and an object tells itself from its background (0: frame pairs)"),
     int_param(keys::kAnalysisWidth, 160, 32, 1920, "px",
               "evaluate_confidence measures texture on the gray image downscaled to this width"),
     double_param(keys::kGradientThreshold, 4.0, 0.5, 255.0, "gray levels/px",
                  "a downscaled pixel counts as textured when |dI/dx|+|dI/dy| exceeds this"),
     double_param(keys::kTextureShareFull, 0.15, 0.005, 1.0, "share",
                  "share of textured pixels at which texture no longer limits confidence"),
-    double_param(keys::kConfidenceFloor, 0.1, 0.0, 1.0, "probability",
+    double_param(keys::kConfidenceFloor, 0.0, 0.0, 1.0, "probability",
                  "confidence reported when the scene gives flow nothing to work with"),
     double_param(keys::kConfidenceCeiling, 0.95, 0.0, 1.0, "probability",
                  "confidence reported with ideal texture and tracking"),

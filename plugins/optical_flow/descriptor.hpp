@@ -24,6 +24,7 @@ inline constexpr const char* kMinInliers = "min_inliers";
 inline constexpr const char* kFullSupportPoints = "full_support_points";
 inline constexpr const char* kMaxTtc = "max_ttc_s";
 inline constexpr const char* kMaxGap = "max_gap_s";
+inline constexpr const char* kBaseline = "baseline_s";
 inline constexpr const char* kAnalysisWidth = "analysis_width_px";
 inline constexpr const char* kGradientThreshold = "gradient_threshold";
 inline constexpr const char* kTextureShareFull = "texture_share_full";

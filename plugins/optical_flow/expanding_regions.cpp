@@ -17,12 +17,14 @@ constexpr double kMinFixedPointDeterminant = 1e-8;
 // Grid cells are this many point spacings wide: neighbouring tracked points
 // then share or touch cells, so one object is one connected patch.
 constexpr double kCellsPerSpacing = 2.0;
-
-struct Similarity {
-  double a = 1.0;  // s cos(rotation)
-  double b = 0.0;  // s sin(rotation)
-  cv::Point2d t{0.0, 0.0};
-};
+// Trimming the least-squares fit: members off it by more than kTrimMedians
+// median residuals (and kTrimFloorPx, tracking noise) are dropped.
+constexpr int kTrimRounds = 3;
+constexpr double kTrimMedians = 2.5;
+constexpr double kTrimFloorPx = 0.3;
+// Pairs closer than this many grid cells measure their distance ratio with
+// too much tracking noise.
+constexpr double kMinPairSpacings = 0.5;
 
 // Least-squares similarity q = [a -b; b a] p + t over the members: exact for
 // the scale of one rigid, fronto-parallel patch, and unbiased by the other
@@ -56,6 +58,12 @@ Similarity least_squares_similarity(const std::vector<cv::Point2f>& from,
   similarity.t = mean_to - cv::Point2d(similarity.a * mean_from.x - similarity.b * mean_from.y,
                                        similarity.b * mean_from.x + similarity.a * mean_from.y);
   return similarity;
+}
+
+double residual_px(const Similarity& s, const cv::Point2f& from, const cv::Point2f& to) {
+  const cv::Point2d predicted(s.a * from.x - s.b * from.y + s.t.x,
+                              s.b * from.x + s.a * from.y + s.t.y);
+  return cv::norm(predicted - cv::Point2d(to));
 }
 
 std::optional<cv::Point2d> fixed_point(const Similarity& s) {
@@ -153,11 +161,63 @@ void ExpandingRegionFinder::connected_members(const Grid& grid, const std::vecto
   occupied_ = labels_ == best;
 }
 
+double ExpandingRegionFinder::median_distance_ratio(double min_distance_px) {
+  // The camera TTC of the SFND course: the median over pairs of members of
+  // their distance now over their distance then. Translation and rotation
+  // leave distances unchanged, and the median ignores the few pairs with an
+  // outline point or a slipped track.
+  ratios_.clear();
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    const auto i = static_cast<std::size_t>(members_[m]);
+    for (std::size_t n = m + 1; n < members_.size(); ++n) {
+      const auto j = static_cast<std::size_t>(members_[n]);
+      const double before = cv::norm((*from_)[i] - (*from_)[j]);
+      if (before < min_distance_px) continue;
+      ratios_.push_back(cv::norm((*to_)[i] - (*to_)[j]) / before);
+    }
+  }
+  if (ratios_.empty()) return 1.0;
+  const auto middle = ratios_.begin() + static_cast<std::ptrdiff_t>(ratios_.size() / 2);
+  std::nth_element(ratios_.begin(), middle, ratios_.end());
+  return *middle;
+}
+
+Similarity ExpandingRegionFinder::trimmed_fit() {
+  // Points on an object's outline track partly its background (the LK window
+  // straddles both) and pull the scale towards the background's; they still
+  // pass RANSAC's tolerance. A few rounds of dropping the members well off
+  // the least-squares fit remove them.
+  Similarity similarity = least_squares_similarity(*from_, *to_, members_);
+  for (int round = 0; round < kTrimRounds; ++round) {
+    residuals_.clear();
+    for (const int i : members_) {
+      residuals_.push_back(residual_px(similarity, (*from_)[static_cast<std::size_t>(i)],
+                                       (*to_)[static_cast<std::size_t>(i)]));
+    }
+    sorted_residuals_ = residuals_;
+    const auto middle =
+        sorted_residuals_.begin() + static_cast<std::ptrdiff_t>(sorted_residuals_.size() / 2);
+    std::nth_element(sorted_residuals_.begin(), middle, sorted_residuals_.end());
+    const double limit = std::max(kTrimFloorPx, kTrimMedians * *middle);
+    trimmed_.clear();
+    for (std::size_t k = 0; k < members_.size(); ++k) {
+      if (residuals_[k] <= limit) trimmed_.push_back(members_[k]);
+    }
+    if (trimmed_.size() == members_.size() ||
+        static_cast<int>(trimmed_.size()) < settings_.min_region_points) {
+      break;
+    }
+    std::swap(members_, trimmed_);
+    similarity = least_squares_similarity(*from_, *to_, members_);
+  }
+  return similarity;
+}
+
 ExpandingRegion ExpandingRegionFinder::describe(const Grid& grid, double dt_s,
-                                                const cv::Size& image_size) const {
-  const Similarity similarity = least_squares_similarity(*from_, *to_, members_);
+                                                const cv::Size& image_size) {
+  const Similarity similarity = trimmed_fit();
   ExpandingRegion region;
-  region.scale = std::hypot(similarity.a, similarity.b);
+  region.scale = median_distance_ratio(grid.cell_px * kMinPairSpacings);
   region.rotation_rad = std::atan2(similarity.b, similarity.a);
   region.ttc_s = ttc_from_scale(region.scale, dt_s, settings_.max_ttc_s);
   region.focus_of_expansion = fixed_point(similarity);

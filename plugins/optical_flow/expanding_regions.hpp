@@ -37,6 +37,13 @@ struct RegionSettings {
   double max_ttc_s;
 };
 
+// x' = [a -b; b a] x + t: scale hypot(a, b), rotation atan2(b, a).
+struct Similarity {
+  double a = 1.0;
+  double b = 0.0;
+  cv::Point2d t{0.0, 0.0};
+};
+
 struct ExpandingRegion {
   double scale = 1.0;  // > 1 expanding (approaching)
   double rotation_rad = 0.0;
@@ -74,8 +81,12 @@ class ExpandingRegionFinder {
   // Keeps the inliers of the largest 8-connected patch of grid cells;
   // returns the indices (into the full pair list) of the members.
   void connected_members(const Grid& grid, const std::vector<int>& inliers);
-  [[nodiscard]] ExpandingRegion describe(const Grid& grid, double dt_s,
-                                         const cv::Size& image_size) const;
+  [[nodiscard]] ExpandingRegion describe(const Grid& grid, double dt_s, const cv::Size& image_size);
+  // The least-squares similarity of the members, trimming those well off it
+  // (members_ keeps the survivors).
+  [[nodiscard]] Similarity trimmed_fit();
+  // The members' median ratio of pairwise distances, now over then.
+  [[nodiscard]] double median_distance_ratio(double min_distance_px);
 
   RegionSettings settings_;
   std::vector<ExpandingRegion> regions_;
@@ -84,6 +95,10 @@ class ExpandingRegionFinder {
   std::vector<int> remaining_;
   std::vector<int> inliers_;
   std::vector<int> members_;
+  std::vector<int> trimmed_;
+  std::vector<double> residuals_;
+  std::vector<double> sorted_residuals_;
+  std::vector<double> ratios_;
   std::vector<cv::Point2f> fit_from_;
   std::vector<cv::Point2f> fit_to_;
   std::vector<std::uint8_t> mask_;

@@ -42,6 +42,7 @@ void FeatureTracker::reset() noexcept {
   reference_points_.clear();
   from_.clear();
   to_.clear();
+  sources_.clear();
   attempted_ = 0;
 }
 
@@ -75,6 +76,7 @@ void FeatureTracker::advance(const cv::Mat& gray) {
 void FeatureTracker::track_pairs(const cv::Size& image_size) {
   from_.clear();
   to_.clear();
+  sources_.clear();
   attempted_ = static_cast<int>(reference_points_.size());
   if (reference_points_.empty()) return;
 
@@ -99,6 +101,7 @@ void FeatureTracker::track_pairs(const cv::Size& image_size) {
     }
     from_.push_back(reference_points_[i]);
     to_.push_back(tracked_points_[i]);
+    sources_.push_back(static_cast<int>(i));
   }
 }
 

@@ -32,6 +32,13 @@ class FeatureTracker {
 
   [[nodiscard]] const std::vector<cv::Point2f>& matched_from() const noexcept { return from_; }
   [[nodiscard]] const std::vector<cv::Point2f>& matched_to() const noexcept { return to_; }
+  // For each matched pair, its index among the previous reference points.
+  // The matched pairs are, in order, the first points of the new reference.
+  [[nodiscard]] const std::vector<int>& matched_sources() const noexcept { return sources_; }
+  // The points the next advance() tracks (survivors first, then new corners).
+  [[nodiscard]] const std::vector<cv::Point2f>& reference_points() const noexcept {
+    return reference_points_;
+  }
   // Corners that the last advance() tried to track.
   [[nodiscard]] int attempted() const noexcept { return attempted_; }
   // Corners ready to be tracked from the current reference.
@@ -67,6 +74,7 @@ class FeatureTracker {
   std::vector<float> errors_;
   std::vector<cv::Point2f> from_;
   std::vector<cv::Point2f> to_;
+  std::vector<int> sources_;
   std::vector<cv::KeyPoint> keypoints_;
   std::vector<std::uint8_t> occupied_cells_;
 };

@@ -67,7 +67,8 @@ OpticalFlowAgent::OpticalFlowAgent(const sdk::Host& host, const sdk::Params& par
           .ransac_threshold_px = settings_.ransac_threshold_px,
           .max_ttc_s = settings_.max_ttc_s,
       }),
-      centre_voter_(settings_.min_centre_radius_px, settings_.max_ttc_s) {}
+      centre_voter_(settings_.min_centre_radius_px, settings_.max_ttc_s),
+      anchors_(settings_.baseline_s, settings_.min_inliers) {}
 
 double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv::Mat& gray) {
   if (measured_sequence_ != frame.sequence) {
@@ -100,6 +101,7 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
     }
     // Nothing to compare with yet: no estimate.
     tracker_.start(gray);
+    anchors_.restart(tracker_, frame.timestamp_s);
     reference_time_s_ = frame.timestamp_s;
     result.set_obstacle(false);
     result.set_confidence(kNoEstimateConfidence);
@@ -110,16 +112,25 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
 
   tracker_.advance(gray);
   reference_time_s_ = frame.timestamp_s;
+  const double baseline_s = anchors_.pairs(tracker_, frame.timestamp_s, dt_s, pair_from_, pair_to_);
   result.add_value("tracked", static_cast<double>(tracker_.matched_to().size()));
   result.add_value("attempted", static_cast<double>(tracker_.attempted()));
   result.add_value("dt_s", dt_s);
+  result.add_value("baseline_s", baseline_s);
 
   const plugins::common::DangerRule rule = plugins::common::danger_rule_of(frame);
   const Estimate estimate = settings_.method == TtcMethod::kPerObject
-                                ? per_object(dt_s, gray.size(), result)
-                                : whole_frame(dt_s, gray.size(), rule.ttc_s, result);
+                                ? per_object(baseline_s, gray.size(), result)
+                                : whole_frame(baseline_s, gray.size(), rule.ttc_s, result);
+  // The share of measured pairs that agree, carried over to every point
+  // tracked this frame (points too new for an anchor count as the rest do).
+  const double agreeing_share = pair_to_.empty() ? 0.0
+                                                 : static_cast<double>(estimate.supporting_points) /
+                                                       static_cast<double>(pair_to_.size());
+  const auto agreeing_points = static_cast<int>(
+      std::lround(agreeing_share * static_cast<double>(tracker_.matched_to().size())));
   const double tracking_q =
-      tracking_quality(tracker_.attempted(), estimate.supporting_points, settings_.confidence);
+      tracking_quality(tracker_.attempted(), agreeing_points, settings_.confidence);
   result.add_value("tracking_quality", tracking_q);
   result.add_value("fast_threshold", static_cast<double>(tracker_.fast_threshold()));
   if (!estimate.known) {
@@ -148,9 +159,8 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
 
 OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::Size& image_size,
                                                         sdk::Result& result) {
-  const std::vector<ExpandingRegion>& regions =
-      region_finder_.find(tracker_.matched_from(), tracker_.matched_to(), dt_s, image_size,
-                          tracker_.point_spacing_px(image_size));
+  const std::vector<ExpandingRegion>& regions = region_finder_.find(
+      pair_from_, pair_to_, dt_s, image_size, tracker_.point_spacing_px(image_size));
   result.add_value("regions", static_cast<double>(regions.size()));
   result.add_value("inliers", static_cast<double>(region_finder_.explained()));
   Estimate estimate;
@@ -160,7 +170,8 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::S
   estimate.known = true;
   estimate.supporting_points = region_finder_.explained();
   // The dominant motion's roll, as the whole-frame fit reports it.
-  result.add_value("rotation_deg", regions.front().rotation_rad * 180.0 / std::numbers::pi);
+  result.add_value("rotation_deg_per_s",
+                   regions.front().rotation_rad * 180.0 / std::numbers::pi / dt_s);
   const ExpandingRegion* nearest = nearest_on_path(regions);
   if (nearest == nullptr) {
     // Nothing on the path expands about a point of itself: nothing is closing.
@@ -183,7 +194,7 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::S
 
 OpticalFlowAgent::Estimate OpticalFlowAgent::whole_frame(double dt_s, const cv::Size& image_size,
                                                          double ttc_rule_s, sdk::Result& result) {
-  const ExpansionFit fit = fitter_.fit(tracker_.matched_from(), tracker_.matched_to());
+  const ExpansionFit fit = fitter_.fit(pair_from_, pair_to_);
   result.add_value("inliers", static_cast<double>(fit.inliers));
   result.add_value("inlier_ratio", fit.inlier_ratio);
   Estimate estimate;
@@ -192,7 +203,7 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::whole_frame(double dt_s, const cv::
     const double fit_ttc = ttc_from_scale(fit.scale, dt_s, settings_.max_ttc_s);
     result.add_value("scale", fit.scale);
     result.add_value("divergence_per_s", (fit.scale - 1.0) / dt_s);
-    result.add_value("rotation_deg", fit.rotation_rad * 180.0 / std::numbers::pi);
+    result.add_value("rotation_deg_per_s", fit.rotation_rad * 180.0 / std::numbers::pi / dt_s);
     result.add_value("ttc_fit_s", fit_ttc);
     if (fit.focus_of_expansion.has_value()) {
       result.add_value("foe_x", fit.focus_of_expansion->x);
@@ -209,8 +220,7 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::whole_frame(double dt_s, const cv::
   if (settings_.method == TtcMethod::kPerVectorCentre) {
     const cv::Point2f centre(static_cast<float>(image_size.width) * 0.5F,
                              static_cast<float>(image_size.height) * 0.5F);
-    const CentreVotes votes = centre_voter_.vote(tracker_.matched_from(), tracker_.matched_to(),
-                                                 centre, dt_s, ttc_rule_s);
+    const CentreVotes votes = centre_voter_.vote(pair_from_, pair_to_, centre, dt_s, ttc_rule_s);
     result.add_value("vector_share_below", votes.share_below);
     estimate.known = votes.counted >= settings_.min_inliers;
     estimate.ttc_s = votes.median_ttc_s;

@@ -10,11 +10,13 @@
 #include "feature_tracker.hpp"
 #include "settings.hpp"
 #include "texture_meter.hpp"
+#include "track_anchors.hpp"
 
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace monocle::agents::optical_flow {
 
@@ -54,6 +56,10 @@ class OpticalFlowAgent final : public sdk::Agent {
   ExpansionFitter fitter_;
   ExpandingRegionFinder region_finder_;
   CentreVoter centre_voter_;
+  TrackAnchors anchors_;
+  // The pairs TTC is measured on: anchored positions and positions now.
+  std::vector<cv::Point2f> pair_from_;
+  std::vector<cv::Point2f> pair_to_;
   double reference_time_s_ = 0.0;
   std::optional<std::uint64_t> measured_sequence_;
   double measured_share_ = 0.0;

@@ -28,6 +28,7 @@ Settings read_settings(const sdk::Params& params) {
       .min_inliers = params.integer(keys::kMinInliers),
       .max_ttc_s = params.number(keys::kMaxTtc),
       .max_gap_s = params.number(keys::kMaxGap),
+      .baseline_s = params.number(keys::kBaseline),
       .tracker =
           {
               .max_corners = params.integer(keys::kMaxCorners),

@@ -45,6 +45,7 @@ struct Settings {
   int min_inliers;
   double max_ttc_s;
   double max_gap_s;
+  double baseline_s;
   TrackerSettings tracker;
   TextureSettings texture;
   ConfidenceSettings confidence;

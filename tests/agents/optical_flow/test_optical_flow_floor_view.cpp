@@ -25,8 +25,8 @@ TEST(OpticalFlowFloorView, ConfidenceFallsAsTheCameraPitchesDown) {
   const float at_30 = confidence_at_pitch(-30.0F);
   EXPECT_LT(at_30, confidence_at_pitch(-15.0F));
   EXPECT_GT(at_30, confidence_at_pitch(-40.0F));
-  EXPECT_NEAR(confidence_at_pitch(-60.0F), 0.1F, 1e-4);  // confidence_floor
-  EXPECT_NEAR(confidence_at_pitch(-90.0F), 0.1F, 1e-4);
+  EXPECT_NEAR(confidence_at_pitch(-60.0F), 0.0F, 1e-4);  // confidence_floor
+  EXPECT_NEAR(confidence_at_pitch(-90.0F), 0.0F, 1e-4);
 }
 
 }  // namespace

@@ -152,7 +152,7 @@ TEST(OpticalFlowScenes, InPlaneRotationIsNoObstacle) {
     EXPECT_EQ(step.result.obstacle, 0);
     // getRotationMatrix2D turns counter-clockwise on screen; the agent reports
     // angles in image axes (y down), where that is negative.
-    EXPECT_NEAR(step.value("rotation_deg"), -1.5, 0.1);
+    EXPECT_NEAR(step.value("rotation_deg_per_s"), -1.5 * 30.0, 3.0);  // 1.5° per frame at 30 fps
     ASSERT_NE(step.result.has_ttc, 0);
     EXPECT_GT(step.result.ttc_s, 10.0 * kThresholdS);
   }
