@@ -249,6 +249,7 @@ ExpandingRegion ExpandingRegionFinder::describe(const Grid& grid, double dt_s,
     const bool in_box = foe.x >= region.box.x && foe.y >= region.box.y &&
                         foe.x <= region.box.x + region.box.width &&
                         foe.y <= region.box.y + region.box.height;
+    region.foe_in_view = cv::Rect2d(0.0, 0.0, image_size.width, image_size.height).contains(foe);
     if (in_box) {
       const int column = static_cast<int>(foe.x / grid.cell_px);
       const int row = static_cast<int>(foe.y / grid.cell_px);
@@ -272,6 +273,9 @@ const ExpandingRegion* nearest_on_path(const std::vector<ExpandingRegion>& regio
     // An infinite TTC (not approaching) loses to any finite one; among equals
     // the earlier, better supported region stays.
     if (nearest == nullptr || region.ttc_s < nearest->ttc_s) nearest = &region;
+  }
+  if (nearest == nullptr && !regions.empty() && regions.front().foe_in_view) {
+    nearest = &regions.front();
   }
   return nearest;
 }

@@ -51,7 +51,8 @@ struct ExpandingRegion {
   std::optional<cv::Point2d> focus_of_expansion;
   cv::Rect box;  // bounding box of the members in the newer frame, frame pixels
   int members = 0;
-  bool on_path = false;  // its own FOE lies on it
+  bool on_path = false;      // its own FOE lies on it
+  bool foe_in_view = false;  // its own FOE lies within the image
 };
 
 class ExpandingRegionFinder {
@@ -112,7 +113,11 @@ class ExpandingRegionFinder {
 };
 
 // The region on the path with the smallest time to contact (an approaching
-// one before one that is not), or nullptr when no region is on the path.
+// one before one that is not). When none is, the dominant motion if its FOE
+// is in view: approaching a 3D scene, the field as a whole expands about the
+// heading, where often nothing is tracked (a plain patch, sky) so no patch
+// covers it; the heading in view still means the camera closes on what it
+// sees. nullptr when neither.
 [[nodiscard]] const ExpandingRegion* nearest_on_path(const std::vector<ExpandingRegion>& regions);
 
 }  // namespace monocle::agents::optical_flow
