@@ -42,6 +42,7 @@ void FeatureTracker::reset() noexcept {
   reference_points_.clear();
   from_.clear();
   to_.clear();
+  sources_.clear();
   attempted_ = 0;
 }
 
@@ -75,6 +76,7 @@ void FeatureTracker::advance(const cv::Mat& gray) {
 void FeatureTracker::track_pairs(const cv::Size& image_size) {
   from_.clear();
   to_.clear();
+  sources_.clear();
   attempted_ = static_cast<int>(reference_points_.size());
   if (reference_points_.empty()) return;
 
@@ -99,6 +101,7 @@ void FeatureTracker::track_pairs(const cv::Size& image_size) {
     }
     from_.push_back(reference_points_[i]);
     to_.push_back(tracked_points_[i]);
+    sources_.push_back(static_cast<int>(i));
   }
 }
 
@@ -113,8 +116,7 @@ void FeatureTracker::top_up(const cv::Mat& gray) {
 
   // One corner per grid cell spreads the points, which the expansion fit
   // needs: scale is measured from distances between points.
-  const double cell = std::max(4.0, std::sqrt(static_cast<double>(gray.total()) /
-                                              (kCellsPerCorner * settings_.max_corners)));
+  const double cell = point_spacing_px(gray.size());
   const int columns = static_cast<int>(std::ceil(gray.cols / cell));
   const int rows = static_cast<int>(std::ceil(gray.rows / cell));
   occupied_cells_.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
@@ -132,6 +134,11 @@ void FeatureTracker::top_up(const cv::Mat& gray) {
     occupied_cells_[index] = 1;
     reference_points_.push_back(keypoint.pt);
   }
+}
+
+double FeatureTracker::point_spacing_px(const cv::Size& image_size) const noexcept {
+  return std::max(4.0, std::sqrt(static_cast<double>(image_size.area()) /
+                                 (kCellsPerCorner * settings_.max_corners)));
 }
 
 void FeatureTracker::adapt_fast_threshold(std::size_t raw_detections, std::size_t wanted) {

@@ -32,6 +32,13 @@ class FeatureTracker {
 
   [[nodiscard]] const std::vector<cv::Point2f>& matched_from() const noexcept { return from_; }
   [[nodiscard]] const std::vector<cv::Point2f>& matched_to() const noexcept { return to_; }
+  // For each matched pair, its index among the previous reference points.
+  // The matched pairs are, in order, the first points of the new reference.
+  [[nodiscard]] const std::vector<int>& matched_sources() const noexcept { return sources_; }
+  // The points the next advance() tracks (survivors first, then new corners).
+  [[nodiscard]] const std::vector<cv::Point2f>& reference_points() const noexcept {
+    return reference_points_;
+  }
   // Corners that the last advance() tried to track.
   [[nodiscard]] int attempted() const noexcept { return attempted_; }
   // Corners ready to be tracked from the current reference.
@@ -39,6 +46,9 @@ class FeatureTracker {
     return static_cast<int>(reference_points_.size());
   }
   [[nodiscard]] int fast_threshold() const noexcept { return fast_threshold_; }
+  // Side of the cells new corners are spread over (one corner per cell): the
+  // typical distance between neighbouring tracked points in `image_size`.
+  [[nodiscard]] double point_spacing_px(const cv::Size& image_size) const noexcept;
 
  private:
   void build_pyramid(const cv::Mat& gray, std::vector<cv::Mat>& pyramid) const;
@@ -64,6 +74,7 @@ class FeatureTracker {
   std::vector<float> errors_;
   std::vector<cv::Point2f> from_;
   std::vector<cv::Point2f> to_;
+  std::vector<int> sources_;
   std::vector<cv::KeyPoint> keypoints_;
   std::vector<std::uint8_t> occupied_cells_;
 };
