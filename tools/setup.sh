@@ -9,6 +9,7 @@ tools/build.sh
 mkdir -p out
 build/bin/monocle run --config config/ontology.yaml \
   --source tests/data/sample/video.avi --imu tests/data/sample/imu.csv \
+  --camera tests/data/sample/camera.yaml \
   --out out/sample-decisions.jsonl --summary out/sample-summary.json \
   --messages out/sample-messages.jsonl --log-level warn
 echo "decisions: $(pwd)/out/sample-decisions.jsonl (one JSON object per frame)"

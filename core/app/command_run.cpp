@@ -1,6 +1,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 
+#include <monocle/ontology/ontology_parse.hpp>
 #include <monocle/run/run_session.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
 
@@ -35,6 +36,9 @@ int run_command(const std::vector<std::string>& args) {
     ("out,o", po::value<std::string>()->default_value("-"), "decisions as JSON lines; - = stdout")
     ("imu", po::value<std::string>(), "camera orientation CSV (t,pitch_deg,roll_deg)")
     ("pitch", po::value<float>(), "fixed camera pitch in degrees (0 level, -90 down)")
+    ("camera", po::value<std::string>(),
+     "camera YAML (sections camera and danger, as a clip's camera.yaml): replaces the "
+     "ontology's")
     ("odometry", po::value<std::string>(), "forward speed CSV (t,speed_mps)")
     ("speed", po::value<double>(), "fixed forward speed in m/s")
     ("fps", po::value<double>(), "frame rate of an image folder (overrides a file's)")
@@ -72,6 +76,13 @@ int run_command(const std::vector<std::string>& args) {
       throw po::error("--pitch must be within -90..90 degrees");
     }
     options.source.fixed_pitch_deg = pitch;
+  }
+  if (values.count("camera") > 0) {
+    // Checked like the ontology's own sections; a section the file leaves
+    // out keeps the ontology's.
+    const CameraFile camera = load_camera_file(values["camera"].as<std::string>(), "--camera");
+    options.session.camera = camera.camera;
+    options.session.danger = camera.danger;
   }
   if (values.count("odometry") > 0) options.source.odometry = values["odometry"].as<std::string>();
   if (values.count("speed") > 0) {

@@ -61,6 +61,23 @@ TEST(AbiRevisionTwo, CameraDangerAndSpeedReachTheAgent) {
   EXPECT_NEAR(values["pitch_deg"].get<double>(), -10.0, 1e-6);
 }
 
+// `monocle run --camera FILE`: the file's sections replace the ontology's,
+// a danger section without ttc_s meaning "no TTC rule" as in a clip sidecar.
+TEST(AbiRevisionTwo, CameraFileReplacesTheOntologysSections) {
+  const TempDir dir;
+  monocle::test::write_text(dir / "camera.yaml",
+                            "camera: {height_m: 0.45, hfov_deg: 90}\ndanger: {distance_m: 2.5}\n");
+  const json line = first_probe(dir,
+                                "camera: {height_m: 0.8, hfov_deg: 60}\n"
+                                "danger: {distance_m: 1.5, ttc_s: 3}\n",
+                                {"--camera", (dir / "camera.yaml").string()});
+  const json& values = line["agents"]["geometry_probe"]["values"];
+  EXPECT_DOUBLE_EQ(values["height_m"].get<double>(), 0.45);
+  EXPECT_NEAR(values["fx"].get<double>(), 160.0, 1e-9);  // 160 / tan(45 deg)
+  EXPECT_DOUBLE_EQ(values["danger_distance_m"].get<double>(), 2.5);
+  EXPECT_DOUBLE_EQ(values["danger_ttc_s"].get<double>(), 0.0);
+}
+
 TEST(AbiRevisionTwo, IntrinsicsAndDefaultsWhenTheOntologySaysLess) {
   const TempDir dir;
   const json with_fx = first_probe(dir, "camera: {height_m: 1.2, fx: 300, cy: 100}\n", {});

@@ -295,9 +295,8 @@ Ontology load_ontology(const std::filesystem::path& file) {
   return ontology;
 }
 
-CameraFile load_camera_file(const std::filesystem::path& file) {
-  const std::string text =
-      read_input_file(file, "camera", "the manifest's camera key", kMaxConfigBytes);
+CameraFile load_camera_file(const std::filesystem::path& file, std::string_view given_by) {
+  const std::string text = read_input_file(file, "camera", given_by, kMaxConfigBytes);
   ontology_yaml::check_document_shape(text, file, "a camera");
   YAML::Node root;
   try {

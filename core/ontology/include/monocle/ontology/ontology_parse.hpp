@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace monocle {
 
@@ -43,8 +44,10 @@ struct CameraFile {
   std::optional<DangerSettings> danger;
 };
 
-// Throws InputError listing every problem with file:line:column.
-CameraFile load_camera_file(const std::filesystem::path& file);
+// Throws InputError listing every problem with file:line:column; a missing
+// file is named with `given_by` (where the path came from).
+CameraFile load_camera_file(const std::filesystem::path& file,
+                            std::string_view given_by = "the manifest's camera key");
 
 }  // namespace monocle
 
