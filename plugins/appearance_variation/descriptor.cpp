@@ -33,6 +33,14 @@ constexpr std::array kParams{
               "Rows of the cell grid searched for the low-variation region."),
     double_param(keys::kSurfaceStep, 12.0, 1.0, 128.0, "gray",
                  "Largest mean gray step between neighbouring cells of one plain surface."),
+    double_param(keys::kPlainGradient, 0.7, 0.05, 16.0, "gray/px",
+                 "Mean gradient magnitude (working px) below which a low-entropy cell is plain; "
+                 "hazy foliage has a low entropy but more small edges than this."),
+    double_param(keys::kTrackWindow, 1.5, 0.2, 10.0, "s",
+                 "History over which the closing speed and the growth rate are fitted."),
+    double_param(keys::kCarry, 3.0, 0.0, 20.0, "s",
+                 "How long a floor contact that left the view is carried forward at the last "
+                 "closing speed."),
     double_param(keys::kSoftness, 0.5, 0.05, 4.0, "bits",
                  "Entropy margin over which confidence moves from even to nearly sure."),
     double_param(keys::kFloorPitchStart, 20.0, 0.0, 90.0, "deg",
@@ -43,10 +51,11 @@ constexpr std::array kParams{
 };
 
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
-    "appearance_variation", "Appearance variation", "1.0.0",
-    "Low gray-level entropy in the central region ahead means a close, feature-poor "
-    "obstacle (a wall). Reports where the low-variation area is, and lowers its "
-    "confidence when the camera is known to look down at the floor.",
+    "appearance_variation", "Appearance variation", "2.0.0",
+    "A plain surface ahead (low gray entropy and few edges) and how near it is: from "
+    "where it meets the floor with the frame's camera, carried forward or from its "
+    "growth when the contact is out of view. Reports distance, TTC and region; "
+    "without a camera only the plain-view proxy, with low confidence.",
     kParams);
 
 }  // namespace

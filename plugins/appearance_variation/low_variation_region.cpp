@@ -2,23 +2,38 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
 namespace monocle::agents::appearance_variation {
 
 namespace {
 
-constexpr uint8_t kBarrier = 1;
+constexpr int kNotPlain = 0;
+constexpr int kUnvisited = 1;
 constexpr int kFirstSurface = 2;
-constexpr int kLastSurface = 255;  // floodFill mask labels are 8-bit
+// Two cells of one surface have gradient energies within this ratio (after
+// adding kGradientFloor to both, so that two nearly flat cells always match):
+// a wall's noise is alike everywhere, a texture's is not.
+constexpr double kGradientRatio = 2.0;
+constexpr double kGradientFloor = 0.15;
+// Sobel's 3x3 kernels sum to 8 per unit gray step: divide so that the
+// magnitude reads in gray levels per pixel.
+constexpr double kSobelNorm = 1.0 / 8.0;
 
 }  // namespace
 
-LowVariationRegionFinder::LowVariationRegionFinder(int columns, int rows, double surface_step)
+LowVariationRegionFinder::LowVariationRegionFinder(int columns, int rows, PlainCellRule rule)
     : columns_(columns),
       rows_(rows),
-      surface_step_(surface_step),
+      rule_(rule),
       cell_means_(rows, columns, CV_32FC1),
+      cell_gradient_(rows, columns, CV_32FC1),
       central_mask_(rows, columns, CV_8UC1),
-      surface_labels_(rows + 2, columns + 2, CV_8UC1) {}
+      labels_(rows, columns, CV_32SC1),
+      surface_mask_(rows, columns, CV_8UC1, cv::Scalar(0)) {}
 
 cv::Rect LowVariationRegionFinder::cell_rect(const cv::Size& image, int column, int row) const {
   const int x0 = column * image.width / columns_;
@@ -32,57 +47,114 @@ bool LowVariationRegionFinder::is_central(const cv::Rect& cell, const cv::Rect& 
   return 2 * (cell & central).area() >= cell.area();
 }
 
+bool LowVariationRegionFinder::is_plain(int column, int row) const {
+  return labels_.at<int>(row, column) != kNotPlain;
+}
+
+bool LowVariationRegionFinder::is_central_column(int column) const {
+  for (int row = 0; row < rows_; ++row) {
+    if (central_mask_.at<uint8_t>(row, column) != 0) return true;
+  }
+  return false;
+}
+
+void LowVariationRegionFinder::grow(int column, int row, int label, cv::Rect& cells, int& area) {
+  std::vector<cv::Point> queue{{column, row}};
+  labels_.at<int>(row, column) = label;
+  int x0 = column;
+  int x1 = column;
+  int y0 = row;
+  int y1 = row;
+  area = 0;
+  for (size_t next = 0; next < queue.size(); ++next) {
+    const cv::Point at = queue[next];
+    ++area;
+    x0 = std::min(x0, at.x);
+    x1 = std::max(x1, at.x);
+    y0 = std::min(y0, at.y);
+    y1 = std::max(y1, at.y);
+    const double mean = cell_means_.at<float>(at);
+    const double gradient = cell_gradient_.at<float>(at) + kGradientFloor;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const cv::Point to(at.x + dx, at.y + dy);
+        if (to.x < 0 || to.y < 0 || to.x >= columns_ || to.y >= rows_) continue;
+        if (labels_.at<int>(to) != kUnvisited) continue;
+        const double other = cell_gradient_.at<float>(to) + kGradientFloor;
+        const bool alike_gray =
+            std::fabs(cell_means_.at<float>(to) - mean) <= rule_.surface_step_gray;
+        const bool alike_texture =
+            std::max(gradient, other) <= kGradientRatio * std::min(gradient, other);
+        if (!alike_gray || !alike_texture) continue;
+        labels_.at<int>(to) = label;
+        queue.push_back(to);
+      }
+    }
+  }
+  cells = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
 std::optional<LowVariationArea> LowVariationRegionFinder::find(
-    const cv::Mat& gray, plugins::common::GrayEntropy& entropy, double threshold_bits,
-    const cv::Rect& central) {
+    const cv::Mat& gray, plugins::common::GrayEntropy& entropy, const cv::Rect& central) {
   low_cells_ = 0;
+  surface_mask_.setTo(0);
   if (gray.cols < columns_ || gray.rows < rows_) return std::nullopt;
-  surface_labels_.setTo(kBarrier);
+  cv::Mat dx;
+  cv::Mat dy;
+  cv::Sobel(gray, dx, CV_32F, 1, 0, 3, kSobelNorm);
+  cv::Sobel(gray, dy, CV_32F, 0, 1, 3, kSobelNorm);
+  cv::magnitude(dx, dy, gradient_);
   int central_total = 0;
   for (int row = 0; row < rows_; ++row) {
     for (int column = 0; column < columns_; ++column) {
       const cv::Rect cell = cell_rect(gray.size(), column, row);
       const cv::Mat pixels = gray(cell);
       cell_means_.at<float>(row, column) = static_cast<float>(cv::mean(pixels)[0]);
+      const double gradient = cv::mean(gradient_(cell))[0];
+      cell_gradient_.at<float>(row, column) = static_cast<float>(gradient);
       const bool central_cell = is_central(cell, central);
       central_mask_.at<uint8_t>(row, column) = central_cell ? 1 : 0;
       central_total += central_cell ? 1 : 0;
-      if (entropy.bits(pixels) < threshold_bits) {
-        surface_labels_.at<uint8_t>(row + 1, column + 1) = 0;
-        ++low_cells_;
-      }
+      const bool plain = gradient < rule_.gradient_threshold_gray &&
+                         entropy.bits(pixels) < rule_.entropy_threshold_bits;
+      labels_.at<int>(row, column) = plain ? kUnvisited : kNotPlain;
+      low_cells_ += plain ? 1 : 0;
     }
   }
   if (low_cells_ == 0 || central_total == 0) return std::nullopt;
 
-  // Grow one surface from every central low cell not yet reached; keep the
-  // one with most central cells.
+  // Grow one surface from every central plain cell not yet reached; keep
+  // the one with most central cells.
   std::optional<LowVariationArea> best;
+  int best_label = 0;
   int next_label = kFirstSurface;
-  const cv::Scalar step(surface_step_);
-  for (int row = 0; row < rows_ && next_label <= kLastSurface; ++row) {
-    for (int column = 0; column < columns_ && next_label <= kLastSurface; ++column) {
+  for (int row = 0; row < rows_; ++row) {
+    for (int column = 0; column < columns_; ++column) {
       if (central_mask_.at<uint8_t>(row, column) == 0 ||
-          surface_labels_.at<uint8_t>(row + 1, column + 1) != 0) {
+          labels_.at<int>(row, column) != kUnvisited) {
         continue;
       }
       cv::Rect cells;
-      const int flags = 8 | cv::FLOODFILL_MASK_ONLY | (next_label << 8);
-      const int area = cv::floodFill(cell_means_, surface_labels_, cv::Point(column, row),
-                                     cv::Scalar(), &cells, step, step, flags);
-      // Central cells of this surface: its labels over the central mask.
-      const cv::Mat labels = surface_labels_(cv::Rect(1, 1, columns_, rows_));
-      const int central_cells = cv::countNonZero((labels == next_label) & (central_mask_ != 0));
+      int area = 0;
+      grow(column, row, next_label, cells, area);
+      const cv::Mat members = labels_ == next_label;
+      const int central_cells = cv::countNonZero(members & (central_mask_ != 0));
       if (!best.has_value() || central_cells > best->central_cells) {
         const cv::Rect first = cell_rect(gray.size(), cells.x, cells.y);
         const cv::Rect last =
             cell_rect(gray.size(), cells.x + cells.width - 1, cells.y + cells.height - 1);
-        best = LowVariationArea{first | last, area, central_cells,
-                                static_cast<double>(central_cells) / central_total};
+        best = LowVariationArea{first | last,
+                                cells,
+                                area,
+                                central_cells,
+                                static_cast<double>(central_cells) / central_total,
+                                cv::mean(cell_means_, members)[0]};
+        best_label = next_label;
       }
       ++next_label;
     }
   }
+  if (best.has_value()) surface_mask_ = labels_ == best_label;
   return best;
 }
 

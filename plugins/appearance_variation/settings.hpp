@@ -17,6 +17,9 @@ struct Settings {
   int grid_columns;
   int grid_rows;
   double surface_step_gray;
+  double plain_gradient_gray;
+  double track_window_s;
+  double carry_forward_s;
   double softness_bits;
   double floor_pitch_start_deg;
   double floor_pitch_full_deg;

@@ -1,0 +1,46 @@
+// Where the plain surface stands on the floor, in metres.
+//
+// A wall or a box rests on the floor: the bottom edge of its plain region,
+// when the floor below it is visible (and not part of the region), is a floor
+// point, and the frame's camera turns its image row into a distance
+// (plugins/common/floor_geometry.hpp; Ulrich and Nourbakhsh 2000). The edge is
+// found per central cell column, refined to a working-image row at the
+// strongest gray step between the region's lowest cell and the one below.
+// When the region reaches the bottom of the image in most central columns
+// the contact is out of view, and all that is known is that the surface is
+// nearer than the floor seen at the bottom row.
+#ifndef MONOCLE_APPEARANCE_VARIATION_FLOOR_CONTACT_HPP
+#define MONOCLE_APPEARANCE_VARIATION_FLOOR_CONTACT_HPP
+
+#include "low_variation_region.hpp"
+
+#include <monocle/plugins/common/floor_geometry.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+namespace monocle::agents::appearance_variation {
+
+struct FloorContact {
+  // Distance of the contact seen in the central columns (their lower
+  // quartile: the nearer part of the surface ahead); +inf when the bottom
+  // edge is at or above the horizon (sky, ceiling, a surface far away).
+  std::optional<double> distance_m;
+  // The floor distance at the bottom image row: an upper bound of the
+  // surface's distance when its contact is out of view.
+  double bottom_bound_m = 0.0;
+  int visible_columns = 0;       // central columns whose contact is seen
+  int central_columns = 0;       // central columns the surface occupies
+  double contact_row_px = -1.0;  // source row of the reported contact (diagnostic)
+};
+
+// `source_size` is the frame's gray size; `working` the working image the
+// finder's last find() ran on.
+[[nodiscard]] FloorContact find_floor_contact(const LowVariationRegionFinder& finder,
+                                              const cv::Mat& working, const cv::Size& source_size,
+                                              const plugins::common::FloorCamera& camera);
+
+}  // namespace monocle::agents::appearance_variation
+
+#endif

@@ -1,0 +1,113 @@
+#include "surface_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace monocle::agents::appearance_variation {
+
+namespace {
+
+// Slower than this the surface is not closing in (no TTC).
+constexpr double kMinClosingSpeed = 0.05;
+// A slope needs this many samples spanning this much time to mean anything.
+constexpr size_t kMinSamples = 5;
+constexpr double kMinSpan = 0.5;
+// ln-size growth per second below which the surface is not growing.
+constexpr double kMinGrowthRate = 0.02;
+
+// Theil-Sen slope of value over time (the median of the pairwise slopes), or
+// nullopt with too few samples. Robust where a least-squares line is not:
+// the first samples of a surface coming into view during a turn change
+// faster than the approach, and a few of them would tilt the whole line.
+std::optional<double> slope_of(const std::deque<std::pair<double, double>>& samples) {
+  if (samples.size() < kMinSamples || samples.back().first - samples.front().first < kMinSpan) {
+    return std::nullopt;
+  }
+  std::vector<double> slopes;
+  slopes.reserve(samples.size() * (samples.size() - 1) / 2);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    for (size_t j = i + 1; j < samples.size(); ++j) {
+      const double dt = samples[j].first - samples[i].first;
+      if (dt > 1e-6) slopes.push_back((samples[j].second - samples[i].second) / dt);
+    }
+  }
+  if (slopes.empty()) return std::nullopt;
+  const auto middle = slopes.begin() + static_cast<std::ptrdiff_t>(slopes.size() / 2);
+  std::nth_element(slopes.begin(), middle, slopes.end());
+  return *middle;
+}
+
+}  // namespace
+
+SurfaceTrack::SurfaceTrack(double window_s, double carry_s)
+    : window_s_(window_s), carry_s_(carry_s) {}
+
+void SurfaceTrack::reset() {
+  distances_.clear();
+  log_sizes_.clear();
+  last_contact_.reset();
+  last_speed_mps_ = 0.0;
+}
+
+void SurfaceTrack::prune(double t_s) {
+  // A time going backwards (a new run, a seek) drops everything.
+  if ((!distances_.empty() && distances_.back().first > t_s) ||
+      (!log_sizes_.empty() && log_sizes_.back().first > t_s) ||
+      (last_contact_.has_value() && last_contact_->first > t_s)) {
+    reset();
+  }
+  while (!distances_.empty() && distances_.front().first < t_s - window_s_) distances_.pop_front();
+  while (!log_sizes_.empty() && log_sizes_.front().first < t_s - window_s_) log_sizes_.pop_front();
+}
+
+SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& observation) {
+  prune(t_s);
+  SurfaceEstimate estimate;
+  if (observation.size_px.has_value() && *observation.size_px > 0.0) {
+    log_sizes_.emplace_back(t_s, std::log(*observation.size_px));
+  } else {
+    log_sizes_.clear();
+  }
+
+  if (observation.contact_distance_m.has_value()) {
+    const double distance = *observation.contact_distance_m;
+    estimate.source = EstimateSource::kContact;
+    estimate.distance_m = distance;
+    if (!std::isfinite(distance)) {
+      // At or above the horizon: far away, and no speed to learn from it.
+      distances_.clear();
+      last_contact_.reset();
+      return estimate;
+    }
+    distances_.emplace_back(t_s, distance);
+    last_contact_ = std::make_pair(t_s, distance);
+    const std::optional<double> slope = slope_of(distances_);
+    last_speed_mps_ =
+        observation.speed_mps >= 0.0 ? observation.speed_mps : (slope.has_value() ? -*slope : 0.0);
+    estimate.closing_speed_mps = last_speed_mps_;
+    if (last_speed_mps_ > kMinClosingSpeed) estimate.ttc_s = distance / last_speed_mps_;
+    return estimate;
+  }
+
+  if (last_contact_.has_value() && t_s - last_contact_->first <= carry_s_) {
+    const double speed = observation.speed_mps >= 0.0 ? observation.speed_mps : last_speed_mps_;
+    double distance = last_contact_->second - std::max(speed, 0.0) * (t_s - last_contact_->first);
+    if (observation.bound_m.has_value()) distance = std::min(distance, *observation.bound_m);
+    distance = std::max(distance, 0.0);
+    estimate.source = EstimateSource::kExtrapolated;
+    estimate.distance_m = distance;
+    estimate.closing_speed_mps = speed;
+    if (speed > kMinClosingSpeed) estimate.ttc_s = distance / speed;
+    return estimate;
+  }
+
+  const std::optional<double> growth = slope_of(log_sizes_);
+  if (growth.has_value() && *growth > kMinGrowthRate) {
+    estimate.source = EstimateSource::kGrowth;
+    estimate.ttc_s = 1.0 / *growth;
+  }
+  return estimate;
+}
+
+}  // namespace monocle::agents::appearance_variation

@@ -1,0 +1,68 @@
+// How near the plain surface is over time: distance and time to contact
+// from the frames so far.
+//
+// - While the floor contact is seen, its distance is the answer and the
+//   closing speed is the slope of a least-squares line through the recent
+//   distances (or the host's speed, when it knows it): TTC = d / v.
+// - When the contact leaves the view (the camera is close to the wall) the
+//   last distance is carried forward at the last closing speed, for at most
+//   the track window: dead reckoning, bounded by the floor seen at the
+//   bottom row.
+// - With no contact ever seen, a surface seen whole (not cut by the image
+//   border) still has an apparent size s: TTC = s / (ds/dt), the slope of
+//   log s over the recent frames (Paparazzi's size divergence).
+#ifndef MONOCLE_APPEARANCE_VARIATION_SURFACE_TRACK_HPP
+#define MONOCLE_APPEARANCE_VARIATION_SURFACE_TRACK_HPP
+
+#include <deque>
+#include <optional>
+#include <utility>
+
+namespace monocle::agents::appearance_variation {
+
+enum class EstimateSource {
+  kNone,          // nothing known about the distance
+  kContact,       // the floor contact is in view
+  kExtrapolated,  // carried forward from a contact seen shortly before
+  kGrowth,        // TTC from the apparent growth of the surface only
+};
+
+struct SurfaceEstimate {
+  std::optional<double> distance_m;
+  std::optional<double> ttc_s;
+  EstimateSource source = EstimateSource::kNone;
+  double closing_speed_mps = 0.0;  // diagnostic; 0 when unknown
+};
+
+struct SurfaceObservation {
+  std::optional<double> contact_distance_m;  // contact in view (may be +inf)
+  std::optional<double> bound_m;             // contact out of view: nearer than this
+  std::optional<double> size_px;             // apparent size of a surface seen whole
+  double speed_mps = -1.0;                   // the host's forward speed, < 0 unknown
+};
+
+class SurfaceTrack {
+ public:
+  // `window_s`: the history the slopes are fitted over; `carry_s`: how long
+  // a contact out of view is carried forward.
+  SurfaceTrack(double window_s, double carry_s);
+
+  // One frame at time `t_s`; frames come in time order.
+  [[nodiscard]] SurfaceEstimate observe(double t_s, const SurfaceObservation& observation);
+  // No plain surface ahead: forget it.
+  void reset();
+
+ private:
+  void prune(double t_s);
+
+  double window_s_;
+  double carry_s_;
+  std::deque<std::pair<double, double>> distances_;  // (t, metres)
+  std::deque<std::pair<double, double>> log_sizes_;  // (t, ln px)
+  std::optional<std::pair<double, double>> last_contact_;
+  double last_speed_mps_ = 0.0;
+};
+
+}  // namespace monocle::agents::appearance_variation
+
+#endif
