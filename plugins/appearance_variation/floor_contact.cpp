@@ -58,7 +58,13 @@ FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv
     }
     if (lowest < 0) continue;
     ++contact.central_columns;
-    if (lowest == finder.rows() - 1) continue;  // reaches the image bottom: contact out of view
+    if (lowest == finder.rows() - 1) {
+      // Reaches the image bottom: the contact is out of view, nearer than
+      // the bottom row. Counted as that bound, so that a surface met at a
+      // slant (its contact a diagonal) is as near as its nearer part.
+      distances.emplace_back(contact.bottom_bound_m, static_cast<double>(source_size.height));
+      continue;
+    }
     ++contact.visible_columns;
     const cv::Rect cell = finder.cell_rect(working.size(), column, lowest);
     const double u = (cell.x + cell.width / 2.0) * scale_x;

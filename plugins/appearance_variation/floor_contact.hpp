@@ -23,9 +23,11 @@
 namespace monocle::agents::appearance_variation {
 
 struct FloorContact {
-  // Distance of the contact seen in the central columns (their lower
-  // quartile: the nearer part of the surface ahead); +inf when the bottom
-  // edge is at or above the horizon (sky, ceiling, a surface far away).
+  // Distance of the contact in the central columns (their lower quartile:
+  // the nearer part of the surface ahead; a column whose contact is below
+  // the image counts as the bottom bound); +inf when the bottom edge is at
+  // or above the horizon (sky, ceiling, a surface far away). Set when the
+  // contact is seen in at least half the columns.
   std::optional<double> distance_m;
   // The floor distance at the bottom image row: an upper bound of the
   // surface's distance when its contact is out of view.

@@ -17,8 +17,8 @@ constexpr int kFirstSurface = 2;
 // Two cells of one surface have gradient energies within this ratio (after
 // adding kGradientFloor to both, so that two nearly flat cells always match):
 // a wall's noise is alike everywhere, a texture's is not.
-constexpr double kGradientRatio = 2.0;
-constexpr double kGradientFloor = 0.15;
+constexpr double kGradientRatio = 2.5;
+constexpr double kGradientFloor = 0.3;
 // Sobel's 3x3 kernels sum to 8 per unit gray step: divide so that the
 // magnitude reads in gray levels per pixel.
 constexpr double kSobelNorm = 1.0 / 8.0;

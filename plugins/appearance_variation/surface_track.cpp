@@ -93,7 +93,6 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
   if (last_contact_.has_value() && t_s - last_contact_->first <= carry_s_) {
     const double speed = observation.speed_mps >= 0.0 ? observation.speed_mps : last_speed_mps_;
     double distance = last_contact_->second - std::max(speed, 0.0) * (t_s - last_contact_->first);
-    if (observation.bound_m.has_value()) distance = std::min(distance, *observation.bound_m);
     distance = std::max(distance, 0.0);
     estimate.source = EstimateSource::kExtrapolated;
     estimate.distance_m = distance;

@@ -2,12 +2,13 @@
 // from the frames so far.
 //
 // - While the floor contact is seen, its distance is the answer and the
-//   closing speed is the slope of a least-squares line through the recent
-//   distances (or the host's speed, when it knows it): TTC = d / v.
+//   closing speed is the robust (Theil-Sen) slope of the recent distances
+//   (or the host's speed, when it knows it): TTC = d / v.
 // - When the contact leaves the view (the camera is close to the wall) the
 //   last distance is carried forward at the last closing speed, for at most
-//   the track window: dead reckoning, bounded by the floor seen at the
-//   bottom row.
+//   carry_forward_s: dead reckoning. Not clamped to the floor seen at the
+//   bottom row: a contact that vanishes far above it was not passed but
+//   lost (the floor merged into the surface), and the track knows better.
 // - With no contact ever seen, a surface seen whole (not cut by the image
 //   border) still has an apparent size s: TTC = s / (ds/dt), the slope of
 //   log s over the recent frames (Paparazzi's size divergence).

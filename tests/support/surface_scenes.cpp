@@ -174,4 +174,41 @@ FloorScene floor_from_above(double pitch_deg, FloorStyle style, bool with_object
   return scene;
 }
 
+cv::Mat wall_above_textured_floor(double contact_row, uint8_t level, uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat image(kSceneSize, CV_8UC3, cv::Scalar::all(level));
+  darken_radially(image, 0.1, {kSceneWidth / 2.0, kSceneHeight / 2.0});
+  const cv::Mat floor = floor_texture(FloorStyle::kCarpet, kSceneSize, rng);
+  // Antialiased foot: the row holding the edge mixes wall and floor by the
+  // share of the pixel below the edge.
+  const int first = std::clamp(static_cast<int>(std::floor(contact_row)), 0, kSceneHeight);
+  for (int y = first; y < kSceneHeight; ++y) {
+    const double floor_share = std::clamp(y + 1.0 - contact_row, 0.0, 1.0);
+    cv::addWeighted(floor.row(y), floor_share, image.row(y), 1.0 - floor_share, 0.0, image.row(y));
+  }
+  add_sensor_noise(image, 3.0, rng);
+  return image;
+}
+
+cv::Mat hazy_foliage(uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat leaves(kSceneSize, CV_32FC1, cv::Scalar(0.0));
+  // Overlapping leaf-sized ellipses, each a little lighter or darker.
+  for (int i = 0; i < 2500; ++i) {
+    const cv::Point centre(rng.uniform(0, kSceneWidth), rng.uniform(0, kSceneHeight));
+    const cv::Size axes(rng.uniform(4, 12), rng.uniform(2, 6));
+    cv::ellipse(leaves, centre, axes, rng.uniform(0.0, 180.0), 0.0, 360.0,
+                cv::Scalar(rng.uniform(-1.0, 1.0)), cv::FILLED, cv::LINE_AA);
+  }
+  cv::GaussianBlur(leaves, leaves, cv::Size(), 0.8);
+  // Haze: the leaves span only about +-12 gray levels around a light green-gray.
+  cv::Mat gray;
+  leaves.convertTo(gray, CV_8UC1, 12.0, 130.0);
+  const cv::Mat channels[] = {gray - 15, gray, gray - 5};
+  cv::Mat image;
+  cv::merge(channels, 3, image);
+  add_sensor_noise(image, 2.0, rng);
+  return image;
+}
+
 }  // namespace monocle::test

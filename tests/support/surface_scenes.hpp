@@ -34,6 +34,17 @@ cv::Mat textured_scene(uint64_t seed);
 // textured (shelves, posters): the whole frame varies, the centre does not.
 cv::Mat wall_with_side_clutter(double clutter_share, uint64_t seed);
 
+// A plain wall (gray `level`, sensor noise, slight vignetting) standing on a
+// textured floor: rows above `contact_row` (source pixels, continuous
+// coordinates) are wall, rows below are carpet-like floor. The caller puts
+// the row where its camera sees the wall's foot. BGR.
+cv::Mat wall_above_textured_floor(double contact_row, uint8_t level, uint64_t seed);
+
+// Foliage-like low-contrast texture filling the view: leaf-sized blobs a few
+// gray levels apart over a hazy mid-gray, so that the histogram is narrow
+// (low entropy) while the picture is full of small edges. BGR.
+cv::Mat hazy_foliage(uint64_t seed);
+
 enum class FloorStyle {
   kPlain,   // uniform floor paint with sensor noise and lighting falloff
   kCarpet,  // fine random texture

@@ -1,6 +1,7 @@
-// appearance_variation on generated scenes: plain walls are close obstacles,
-// clutter is not, and a floor view seen with a known downward pitch is not
-// the agent's scene.
+// appearance_variation on generated scenes without a camera (no distance can
+// be known: the proxy answer, said weakly): a plain view ahead is the proxy
+// obstacle, clutter is not, and a floor view seen with a known downward
+// pitch is not the agent's scene. With a camera: test_appearance_distance.
 #include "appearance_variation_agent.hpp"
 #include "descriptor.hpp"
 #include "surface_scenes.hpp"
@@ -43,12 +44,16 @@ Outcome run(const cv::Mat& image, std::optional<float> pitch = std::nullopt,
   return outcome;
 }
 
-TEST(AppearanceVariation, NoisyVignettedPlainWallIsAConfidentObstacle) {
+// Without a camera a plain wall may be 5 m or 0.5 m away: obstacle (the
+// paper's cue) with a confidence that says so, above a varied view's.
+TEST(AppearanceVariation, NoisyVignettedPlainWallIsTheProxyObstacleWithoutACamera) {
   for (const uint64_t seed : {1U, 2U, 3U}) {
     const Outcome outcome = run(monocle::test::plain_wall(170, 4.0, 0.25, seed));
     EXPECT_EQ(outcome.result.obstacle, 1) << "seed " << seed;
-    EXPECT_GE(outcome.result.confidence, 0.7F) << "seed " << seed;
-    EXPECT_GE(outcome.cheap_confidence, 0.7F) << "seed " << seed;
+    EXPECT_GT(outcome.result.confidence, 0.25F) << "seed " << seed;
+    EXPECT_LE(outcome.result.confidence, 0.3F) << "seed " << seed;
+    EXPECT_FLOAT_EQ(outcome.cheap_confidence, outcome.result.confidence) << "seed " << seed;
+    EXPECT_EQ(outcome.result.has_distance, 0) << "seed " << seed;
     EXPECT_LT(value_of(outcome.result, "entropy_central_bits"),
               value_of(outcome.result, "threshold_bits"));
     // The whole view is plain, so the region covers most of the frame.
@@ -71,7 +76,7 @@ TEST(AppearanceVariation, TexturedSceneIsNotAConfidentObstacle) {
 TEST(AppearanceVariation, JudgesTheCentreAheadNotTheWholeFrame) {
   const Outcome outcome = run(monocle::test::wall_with_side_clutter(0.25, 7));
   EXPECT_EQ(outcome.result.obstacle, 1);
-  EXPECT_GE(outcome.result.confidence, 0.7F);
+  EXPECT_GT(outcome.result.confidence, 0.25F);
   // A whole-frame histogram would have been fooled by the clutter.
   EXPECT_GT(value_of(outcome.result, "entropy_whole_bits"),
             value_of(outcome.result, "threshold_bits"));
@@ -109,7 +114,8 @@ TEST(AppearanceVariation, ConfidenceFallsAsCentralEntropyRises) {
   float previous = 1.0F;
   for (double bits = 0.0; bits <= 5.0; bits += 0.25) {
     const float confidence = av::appearance_confidence(
-        settings, av::plain_surface_support(settings, bits, 0.0), std::nullopt);
+        settings, av::proxy_confidence(av::plain_surface_support(settings, bits, 0.0)),
+        std::nullopt);
     EXPECT_LT(confidence, previous) << bits << " bits";
     previous = confidence;
   }
