@@ -145,9 +145,7 @@ void AppearanceVariationAgent::judge_with_camera(const monocle_frame& frame,
     analysis_.scene_confidence = kVariedViewConfidence;
     return;
   }
-  const cv::Mat& working = working_.gray();
-  const cv::Size source = sdk::gray_of(frame).size();
-  analysis_.contact = find_floor_contact(region_finder_, working, source, camera);
+  analysis_.contact = find_floor_contact(region_finder_, sdk::gray_of(frame), camera);
   SurfaceObservation observation;
   observation.contact_distance_m = analysis_.contact->distance_m;
   if (!analysis_.contact->distance_m.has_value()) {

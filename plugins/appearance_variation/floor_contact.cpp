@@ -1,5 +1,7 @@
 #include "floor_contact.hpp"
 
+#include <opencv2/core.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,43 +11,109 @@ namespace monocle::agents::appearance_variation {
 
 namespace {
 
-// Below this gray step (per 2 working px) the edge is too faint to place
-// within the cell, and the cell boundary is taken instead.
-constexpr double kFaintEdgeGray = 1.5;
+// A row has left the surface when its mean gray or its texture (mean
+// |horizontal difference|) is this many spreads away from the surface's
+// own rows, plus a floor in gray levels for a spread of nearly zero.
+constexpr double kSpreads = 4.0;
+constexpr double kMeanFloorGray = 2.0;
+constexpr double kTextureFloorGray = 1.5;
 
-// Working-image row (continuous coordinates) of the bottom edge between the
-// region's cell `row` and the cell below, in the pixel columns `columns`.
-double refine_edge_row(const LowVariationRegionFinder& finder, const cv::Mat& working, int column,
-                       int row) {
-  const cv::Rect lower = finder.cell_rect(working.size(), column, row);
-  const cv::Rect below = finder.cell_rect(working.size(), column, row + 1);
-  const int top = lower.y;
-  const int bottom = below.y + below.height;  // exclusive
-  std::vector<double> profile(static_cast<size_t>(bottom - top));
-  for (int y = top; y < bottom; ++y) {
-    profile[static_cast<size_t>(y - top)] =
-        cv::mean(working(cv::Rect(lower.x, y, lower.width, 1)))[0];
+// Median and median absolute deviation of `values`.
+std::pair<double, double> median_and_spread(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  const double median = *middle;
+  for (double& value : values) value = std::fabs(value - median);
+  std::nth_element(values.begin(), middle, values.end());
+  return {median, *middle};
+}
+
+// Rows either side of the first differing row searched for the gray step.
+constexpr size_t kStepReach = 3;
+// Below this step of the row means (across 2 rows) there is no step to
+// place the foot on, and the first differing row stands.
+constexpr double kFaintStepGray = 2.0;
+
+// Where near row `first` the row means step most (the rendered or optical
+// blur makes the first differing row a little early), to a fraction of a
+// row by a parabola through the step and its neighbours; `first` when the
+// surface and what is below differ in texture only. In continuous
+// coordinates relative to the first row of `means`.
+double refine_at_step(const std::vector<double>& means, size_t first) {
+  const auto step_at = [&](size_t i) {
+    return (i == 0 || i + 1 >= means.size()) ? 0.0 : std::fabs(means[i + 1] - means[i - 1]);
+  };
+  size_t best = first;
+  const size_t from = first > kStepReach ? first - kStepReach : 1;
+  for (size_t i = from; i <= first + kStepReach && i + 1 < means.size(); ++i) {
+    if (step_at(i) > step_at(best)) best = i;
   }
-  double best_step = 0.0;
-  double best_row = static_cast<double>(below.y);
-  for (size_t i = 1; i + 1 < profile.size(); ++i) {
-    const double step = std::fabs(profile[i + 1] - profile[i - 1]);
-    if (step > best_step) {
-      best_step = step;
-      best_row = static_cast<double>(top) + static_cast<double>(i) + 0.5;
+  if (step_at(best) < kFaintStepGray) return static_cast<double>(first);
+  const double left = step_at(best - 1);
+  const double middle = step_at(best);
+  const double right = step_at(best + 1);
+  const double curvature = left - 2.0 * middle + right;
+  const double offset =
+      curvature < 0.0 ? std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5) : 0.0;
+  // The step centred on row i lies between rows i - 1 and i + 1: on the
+  // boundary i + 0.5 in continuous coordinates.
+  return static_cast<double>(best) + offset + 0.5;
+}
+
+// Source row (continuous coordinates) where the surface ends below its
+// lowest plain cell `row`, in the pixel columns of `column`: the first of
+// two consecutive rows that no longer look like the surface's own rows, in
+// mean gray or in texture. Both matter: a floor may be as bright as the
+// wall and differ only in its grain, or be as smooth and differ in tone.
+// Full resolution, since at 5 m one working pixel is several centimetres.
+double find_foot_row(const LowVariationRegionFinder& finder, const cv::Mat& source, int column,
+                     int row) {
+  const cv::Rect lower = finder.cell_rect(source.size(), column, row);
+  // Down to the end of the second cell below: a foot lying on the boundary
+  // of a cell spoils that cell (it is no longer plain) although the step
+  // itself is in the next one.
+  const cv::Rect last =
+      finder.cell_rect(source.size(), column, std::min(row + 2, finder.rows() - 1));
+  const int top = lower.y;
+  const int bottom = last.y + last.height;  // exclusive
+  const int reference_rows = std::max(2, lower.height / 2);
+  std::vector<double> means;
+  std::vector<double> textures;
+  for (int y = top; y < bottom; ++y) {
+    const cv::Mat line = source(cv::Rect(lower.x, y, lower.width, 1));
+    means.push_back(cv::mean(line)[0]);
+    const cv::Mat left = line.colRange(0, line.cols - 1);
+    const cv::Mat right = line.colRange(1, line.cols);
+    cv::Mat difference;
+    cv::absdiff(left, right, difference);
+    textures.push_back(cv::mean(difference)[0]);
+  }
+  // The surface's own rows: the upper half of its lowest cell.
+  const auto [mean_ref, mean_spread] =
+      median_and_spread(std::vector<double>(means.begin(), means.begin() + reference_rows));
+  const auto [texture_ref, texture_spread] =
+      median_and_spread(std::vector<double>(textures.begin(), textures.begin() + reference_rows));
+  const double mean_limit = kSpreads * mean_spread + kMeanFloorGray;
+  const double texture_limit = kSpreads * texture_spread + kTextureFloorGray;
+  const auto differs = [&](size_t i) {
+    return std::fabs(means[i] - mean_ref) > mean_limit || textures[i] - texture_ref > texture_limit;
+  };
+  for (size_t i = static_cast<size_t>(reference_rows); i + 1 < means.size(); ++i) {
+    if (differs(i) && differs(i + 1)) {
+      return static_cast<double>(top) + refine_at_step(means, i);
     }
   }
-  return best_step >= kFaintEdgeGray ? best_row : static_cast<double>(below.y);
+  // Nothing differs in the window: the surface goes on at least to its end
+  // (to the image bottom, when the foot is just below the view).
+  return static_cast<double>(bottom);
 }
 
 }  // namespace
 
-FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv::Mat& working,
-                                const cv::Size& source_size,
+FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv::Mat& source,
                                 const plugins::common::FloorCamera& camera) {
   FloorContact contact;
-  const double scale_x = static_cast<double>(source_size.width) / working.cols;
-  const double scale_y = static_cast<double>(source_size.height) / working.rows;
+  const cv::Size source_size = source.size();
   contact.bottom_bound_m = plugins::common::floor_distance_m(
       camera, {source_size.width / 2.0, static_cast<double>(source_size.height)});
   const cv::Mat& mask = finder.surface_mask();
@@ -66,9 +134,9 @@ FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv
       continue;
     }
     ++contact.visible_columns;
-    const cv::Rect cell = finder.cell_rect(working.size(), column, lowest);
-    const double u = (cell.x + cell.width / 2.0) * scale_x;
-    const double v = refine_edge_row(finder, working, column, lowest) * scale_y;
+    const cv::Rect cell = finder.cell_rect(source_size, column, lowest);
+    const double u = cell.x + cell.width / 2.0;
+    const double v = find_foot_row(finder, source, column, lowest);
     distances.emplace_back(plugins::common::floor_distance_m(camera, {u, v}), v);
   }
   // Seen in at least half the columns: a surface standing on the floor, not

@@ -4,8 +4,9 @@
 // when the floor below it is visible (and not part of the region), is a floor
 // point, and the frame's camera turns its image row into a distance
 // (plugins/common/floor_geometry.hpp; Ulrich and Nourbakhsh 2000). The edge is
-// found per central cell column, refined to a working-image row at the
-// strongest gray step between the region's lowest cell and the one below.
+// found per central cell column, refined on the full-resolution gray plane
+// to the first rows below the region's lowest cell that no longer look like
+// the surface (mean gray or texture).
 // When the region reaches the bottom of the image in most central columns
 // the contact is out of view, and all that is known is that the surface is
 // nearer than the floor seen at the bottom row.
@@ -37,10 +38,10 @@ struct FloorContact {
   double contact_row_px = -1.0;  // source row of the reported contact (diagnostic)
 };
 
-// `source_size` is the frame's gray size; `working` the working image the
-// finder's last find() ran on.
+// `source` is the frame's gray plane; the finder's last find() ran on the
+// working image made from it (the cells cover the same share of both).
 [[nodiscard]] FloorContact find_floor_contact(const LowVariationRegionFinder& finder,
-                                              const cv::Mat& working, const cv::Size& source_size,
+                                              const cv::Mat& source,
                                               const plugins::common::FloorCamera& camera);
 
 }  // namespace monocle::agents::appearance_variation

@@ -38,6 +38,18 @@ std::optional<double> slope_of(const std::deque<std::pair<double, double>>& samp
   return *middle;
 }
 
+// The distance now (at the last sample's time) on the line of slope
+// -speed through the samples: the median of each sample moved to now.
+double fitted_now(const std::deque<std::pair<double, double>>& samples, double speed) {
+  const double now = samples.back().first;
+  std::vector<double> moved;
+  moved.reserve(samples.size());
+  for (const auto& [t, distance] : samples) moved.push_back(distance - speed * (now - t));
+  const auto middle = moved.begin() + static_cast<std::ptrdiff_t>(moved.size() / 2);
+  std::nth_element(moved.begin(), middle, moved.end());
+  return *middle;
+}
+
 }  // namespace
 
 SurfaceTrack::SurfaceTrack(double window_s, double carry_s)
@@ -81,10 +93,13 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
       return estimate;
     }
     distances_.emplace_back(t_s, distance);
-    last_contact_ = std::make_pair(t_s, distance);
     const std::optional<double> slope = slope_of(distances_);
     last_speed_mps_ =
         observation.speed_mps >= 0.0 ? observation.speed_mps : (slope.has_value() ? -*slope : 0.0);
+    // Carried forward from the line through the recent contacts, not from
+    // the last one alone: the last foot seen sits on the image's bottom
+    // rows, where it is measured worst.
+    last_contact_ = std::make_pair(t_s, fitted_now(distances_, last_speed_mps_));
     estimate.closing_speed_mps = last_speed_mps_;
     if (last_speed_mps_ > kMinClosingSpeed) estimate.ttc_s = distance / last_speed_mps_;
     return estimate;
