@@ -148,6 +148,7 @@ void AppearanceVariationAgent::judge_with_camera(const monocle_frame& frame,
   analysis_.contact = find_floor_contact(region_finder_, sdk::gray_of(frame), camera);
   SurfaceObservation observation;
   observation.contact_distance_m = analysis_.contact->distance_m;
+  observation.moving_distance_m = analysis_.contact->seen_distance_m;
   if (!analysis_.contact->distance_m.has_value()) {
     observation.bound_m = analysis_.contact->bottom_bound_m;
   }
@@ -177,7 +178,13 @@ void AppearanceVariationAgent::judge_with_camera(const monocle_frame& frame,
   }
   analysis_.obstacle =
       plugins::common::is_dangerous(rule, analysis_.estimate.distance_m, analysis_.estimate.ttc_s);
-  analysis_.scene_confidence = estimate_confidence(analysis_.estimate, rule, analysis_.obstacle);
+  // A distance that is only the bottom row's bound is an inference, however
+  // the track got it: as sure as a distance carried forward.
+  SurfaceEstimate judged = analysis_.estimate;
+  if (judged.source == EstimateSource::kContact && analysis_.contact->bounded) {
+    judged.source = EstimateSource::kExtrapolated;
+  }
+  analysis_.scene_confidence = estimate_confidence(judged, rule, analysis_.obstacle);
 }
 
 bool AppearanceVariationAgent::analyse(const monocle_frame& frame) {
@@ -257,6 +264,7 @@ void AppearanceVariationAgent::process(const monocle_frame& frame, sdk::Result& 
     result.add_value("bottom_bound_m", contact.bottom_bound_m);
     result.add_value("contact_row_px", contact.contact_row_px);
     result.add_value("closing_speed_mps", estimate.closing_speed_mps);
+    result.add_value("foot_bounded", contact.bounded ? 1.0 : 0.0);
   }
 }
 

@@ -118,6 +118,7 @@ FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv
       camera, {source_size.width / 2.0, static_cast<double>(source_size.height)});
   const cv::Mat& mask = finder.surface_mask();
   std::vector<std::pair<double, double>> distances;  // (metres, source row)
+  std::vector<double> seen;                          // metres, feet in view only
   for (int column = 0; column < finder.columns(); ++column) {
     if (!finder.is_central_column(column)) continue;
     int lowest = -1;
@@ -138,6 +139,7 @@ FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv
     const double u = cell.x + cell.width / 2.0;
     const double v = find_foot_row(finder, source, column, lowest);
     distances.emplace_back(plugins::common::floor_distance_m(camera, {u, v}), v);
+    seen.push_back(distances.back().first);
   }
   // Seen in at least half the columns: a surface standing on the floor, not
   // one hanging into the bottom of the view.
@@ -148,6 +150,9 @@ FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv
   const auto& quartile = distances[distances.size() / 4];
   contact.distance_m = quartile.first;
   contact.contact_row_px = quartile.second;
+  contact.bounded = quartile.second >= static_cast<double>(source_size.height);
+  std::sort(seen.begin(), seen.end());
+  contact.seen_distance_m = seen[seen.size() / 4];
   return contact;
 }
 

@@ -33,6 +33,12 @@ struct FloorContact {
   // The floor distance at the bottom image row: an upper bound of the
   // surface's distance when its contact is out of view.
   double bottom_bound_m = 0.0;
+  // The same over the columns whose foot is in view only: what moves with
+  // the approach, for the closing speed (the bound does not move).
+  std::optional<double> seen_distance_m;
+  // The quartile is a column below the view: the distance is a bound (the
+  // surface is at most that far), not a measurement.
+  bool bounded = false;
   int visible_columns = 0;       // central columns whose contact is seen
   int central_columns = 0;       // central columns the surface occupies
   double contact_row_px = -1.0;  // source row of the reported contact (diagnostic)

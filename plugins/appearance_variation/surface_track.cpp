@@ -57,6 +57,7 @@ SurfaceTrack::SurfaceTrack(double window_s, double carry_s)
 
 void SurfaceTrack::reset() {
   distances_.clear();
+  moving_.clear();
   log_sizes_.clear();
   last_contact_.reset();
   last_speed_mps_ = 0.0;
@@ -70,6 +71,7 @@ void SurfaceTrack::prune(double t_s) {
     reset();
   }
   while (!distances_.empty() && distances_.front().first < t_s - window_s_) distances_.pop_front();
+  while (!moving_.empty() && moving_.front().first < t_s - window_s_) moving_.pop_front();
   while (!log_sizes_.empty() && log_sizes_.front().first < t_s - window_s_) log_sizes_.pop_front();
 }
 
@@ -89,11 +91,14 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
     if (!std::isfinite(distance)) {
       // At or above the horizon: far away, and no speed to learn from it.
       distances_.clear();
+      moving_.clear();
       last_contact_.reset();
       return estimate;
     }
     distances_.emplace_back(t_s, distance);
-    const std::optional<double> slope = slope_of(distances_);
+    const double moving = observation.moving_distance_m.value_or(distance);
+    if (std::isfinite(moving)) moving_.emplace_back(t_s, moving);
+    const std::optional<double> slope = slope_of(moving_);
     last_speed_mps_ =
         observation.speed_mps >= 0.0 ? observation.speed_mps : (slope.has_value() ? -*slope : 0.0);
     // Carried forward from the line through the recent contacts, not from

@@ -3,7 +3,9 @@
 //
 // - While the floor contact is seen, its distance is the answer and the
 //   closing speed is the robust (Theil-Sen) slope of the recent distances
-//   (or the host's speed, when it knows it): TTC = d / v.
+//   of the feet in view (or the host's speed, when it knows it): TTC = d / v.
+//   Feet below the view count in the distance as the bottom row's floor
+//   distance, which does not move, so they are kept out of the slope.
 // - When the contact leaves the view (the camera is close to the wall) the
 //   last distance is carried forward at the last closing speed, for at most
 //   carry_forward_s: dead reckoning. Not clamped to the floor seen at the
@@ -37,9 +39,12 @@ struct SurfaceEstimate {
 
 struct SurfaceObservation {
   std::optional<double> contact_distance_m;  // contact in view (may be +inf)
-  std::optional<double> bound_m;             // contact out of view: nearer than this
-  std::optional<double> size_px;             // apparent size of a surface seen whole
-  double speed_mps = -1.0;                   // the host's forward speed, < 0 unknown
+  // The part of it that moves with the approach (feet in view only), for
+  // the closing speed; the contact distance when absent.
+  std::optional<double> moving_distance_m;
+  std::optional<double> bound_m;  // contact out of view: nearer than this
+  std::optional<double> size_px;  // apparent size of a surface seen whole
+  double speed_mps = -1.0;        // the host's forward speed, < 0 unknown
 };
 
 class SurfaceTrack {
@@ -59,6 +64,7 @@ class SurfaceTrack {
   double window_s_;
   double carry_s_;
   std::deque<std::pair<double, double>> distances_;  // (t, metres)
+  std::deque<std::pair<double, double>> moving_;     // (t, metres), for the speed
   std::deque<std::pair<double, double>> log_sizes_;  // (t, ln px)
   std::optional<std::pair<double, double>> last_contact_;
   double last_speed_mps_ = 0.0;
