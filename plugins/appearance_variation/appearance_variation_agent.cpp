@@ -169,6 +169,11 @@ void AppearanceVariationAgent::judge_with_camera(const monocle_frame& frame,
       *observation.bound_m < rule.distance_m && down_deg < settings_.floor_pitch_start_deg) {
     analysis_.estimate.distance_m = *observation.bound_m;
     analysis_.estimate.source = EstimateSource::kExtrapolated;
+    // Plain also above the horizon: not the floor but an upright surface,
+    // so "nearer than the bound" is as good as a measurement.
+    const cv::Rect box = working_.to_source(analysis_.area->box);
+    analysis_.upright_within_bound =
+        box.y < plugins::common::horizon_row(camera, sdk::gray_of(frame).cols / 2.0);
   }
   if (analysis_.estimate.source == EstimateSource::kNone) {
     // A plain surface ahead, distance unknown: the proxy answer, said weakly.
@@ -184,6 +189,7 @@ void AppearanceVariationAgent::judge_with_camera(const monocle_frame& frame,
   if (judged.source == EstimateSource::kContact && analysis_.contact->bounded) {
     judged.source = EstimateSource::kExtrapolated;
   }
+  if (analysis_.upright_within_bound) judged.source = EstimateSource::kContact;
   analysis_.scene_confidence = estimate_confidence(judged, rule, analysis_.obstacle);
 }
 

@@ -34,6 +34,9 @@ struct Analysis {
   bool has_camera = false;
   std::optional<FloorContact> contact;  // with a camera and a plain surface ahead
   SurfaceEstimate estimate;
+  // The distance is the bottom row's bound, and the surface rises above the
+  // horizon (an upright surface, not the floor, nearer than the bound).
+  bool upright_within_bound = false;
   bool obstacle = false;
   // The probability the answer is right before the view's pitch is weighed.
   double scene_confidence = 0.0;

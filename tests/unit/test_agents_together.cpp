@@ -16,7 +16,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <map>
+#include <numbers>
 
 namespace {
 
@@ -44,15 +46,19 @@ class AgentsTogether : public ::testing::Test {
     scheduler_ = monocle::make_sequential_scheduler(agents_);
   }
 
-  // Runs every agent on every frame (full estimation each time) and decides.
+  // Runs every agent on every frame (full estimation each time) and decides;
+  // with `camera`, every frame carries it (and the default danger rule).
   std::vector<FrameOutcome> run(const std::vector<cv::Mat>& images, double fps,
-                                std::optional<float> pitch) {
+                                std::optional<float> pitch,
+                                const monocle_camera* camera = nullptr) {
     std::vector<FrameOutcome> outcomes;
     std::vector<monocle::AgentFrameReport> reports;
     monocle::Arbiter arbiter(0.05);
     for (size_t i = 0; i < images.size(); ++i) {
-      const monocle::test::TestFrame frame(images[i], i, static_cast<double>(i) / fps, pitch);
-      scheduler_->run_frame(frame.frame(), {}, reports);
+      const monocle::test::TestFrame test_frame(images[i], i, static_cast<double>(i) / fps, pitch);
+      monocle_frame frame = test_frame.frame();
+      frame.camera = camera;
+      scheduler_->run_frame(frame, {}, reports);
       FrameOutcome outcome;
       for (const auto& report : reports) {
         EXPECT_TRUE(report.error.empty()) << report.agent_id << ": " << report.error;
@@ -78,9 +84,20 @@ class AgentsTogether : public ::testing::Test {
   std::unique_ptr<monocle::Scheduler> scheduler_;
 };
 
+// A plain wall filling the view of a level camera 0.3 m high (60 degree
+// field of view): the floor at the bottom row is 0.69 m ahead, so the wall
+// is nearer than that. Without a camera appearance_variation could not
+// know it is near (test_appearance_variation: proxy, confidence <= 0.3).
 TEST_F(AgentsTogether, PlainWallCloseAheadIsAppearanceVariations) {
+  monocle_camera camera{};
+  camera.struct_size = sizeof(camera);
+  camera.height_m = 0.3;
+  camera.fx = 320.0 / std::tan(30.0 * std::numbers::pi / 180.0);
+  camera.fy = camera.fx;
+  camera.cx = 320.0;
+  camera.cy = 240.0;
   const auto frames = monocle::test::plain_wall_sequence({640, 480}, 12, 30.0, 2.0, 7);
-  const auto outcomes = run(images_of(frames), 30.0, 0.0F);
+  const auto outcomes = run(images_of(frames), 30.0, 0.0F, &camera);
   for (size_t i = 2; i < outcomes.size(); ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
     EXPECT_EQ(outcomes[i].decision.agent.value_or(""), "appearance_variation");

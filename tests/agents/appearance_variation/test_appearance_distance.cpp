@@ -178,6 +178,33 @@ TEST(AppearanceDistance, ApproachKeepsDistanceAndTtcOnceTheFootLeavesTheView) {
   }
 }
 
+// Plain everywhere, above the horizon too, with the floor at the bottom row
+// 0.69 m ahead: an upright surface nearer than that, as sure as a foot seen.
+TEST(AppearanceDistance, PlainViewOfALowCameraIsANearWall) {
+  const monocle_camera camera = level_camera(0.3);
+  const monocle_danger rule = danger(1.0, 2.0);
+  AgentRun run;
+  const monocle_result result =
+      run.step(monocle::test::plain_wall(170, 4.0, 0.25, 15), 0.0, &camera, &rule);
+  EXPECT_EQ(result.obstacle, 1);
+  EXPECT_GE(result.confidence, 0.7F);
+  ASSERT_EQ(result.has_distance, 1);
+  EXPECT_LE(result.distance_m, 0.7);
+}
+
+// The same view from 1 m up: the floor at the bottom row is 2.3 m ahead, so
+// the wall may be anywhere nearer; with nothing seen before, the agent says
+// it does not know (the proxy answer, weakly).
+TEST(AppearanceDistance, PlainViewOfAHighCameraIsUnknownDistance) {
+  const monocle_camera camera = level_camera(1.0);
+  const monocle_danger rule = danger(1.0, 2.0);
+  AgentRun run;
+  const monocle_result result =
+      run.step(monocle::test::plain_wall(170, 4.0, 0.25, 16), 0.0, &camera, &rule);
+  EXPECT_EQ(result.has_distance, 0);
+  EXPECT_LE(result.confidence, 0.3F);
+}
+
 TEST(AppearanceDistance, HazyFoliageIsNotOnePlainSurface) {
   const monocle_camera camera = level_camera(1.0);
   const monocle_danger rule = danger(1.0, 2.0);
