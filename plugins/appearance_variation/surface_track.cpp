@@ -13,6 +13,9 @@ constexpr double kMinClosingSpeed = 0.05;
 // A slope needs this many samples spanning this much time to mean anything.
 constexpr size_t kMinSamples = 5;
 constexpr double kMinSpan = 0.5;
+// A foot seen again after being carried forward restarts the track when it
+// is further than this share from where the dead reckoning put it.
+constexpr double kReacquireTolerance = 0.25;
 // ln-size growth per second below which the surface is not growing.
 constexpr double kMinGrowthRate = 0.02;
 
@@ -61,6 +64,7 @@ void SurfaceTrack::reset() {
   log_sizes_.clear();
   last_contact_.reset();
   last_speed_mps_ = 0.0;
+  carrying_ = false;
 }
 
 void SurfaceTrack::prune(double t_s) {
@@ -95,6 +99,18 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
       last_contact_.reset();
       return estimate;
     }
+    if (carrying_ && last_contact_.has_value()) {
+      // The foot is back after being carried forward: if it is not where
+      // the dead reckoning put it, the motion changed (a stop, a turn), and
+      // the old samples would only bend the new slope.
+      const double predicted =
+          last_contact_->second - std::max(last_speed_mps_, 0.0) * (t_s - last_contact_->first);
+      if (std::fabs(distance - predicted) > kReacquireTolerance * std::max(predicted, 0.1)) {
+        distances_.clear();
+        moving_.clear();
+      }
+    }
+    carrying_ = false;
     distances_.emplace_back(t_s, distance);
     const double moving = observation.moving_distance_m.value_or(distance);
     if (std::isfinite(moving)) moving_.emplace_back(t_s, moving);
@@ -116,6 +132,7 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
     distance = std::max(distance, 0.0);
     estimate.source = EstimateSource::kExtrapolated;
     estimate.distance_m = distance;
+    carrying_ = true;
     estimate.closing_speed_mps = speed;
     if (speed > kMinClosingSpeed) estimate.ttc_s = distance / speed;
     return estimate;

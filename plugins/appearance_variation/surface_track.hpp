@@ -68,6 +68,7 @@ class SurfaceTrack {
   std::deque<std::pair<double, double>> log_sizes_;  // (t, ln px)
   std::optional<std::pair<double, double>> last_contact_;
   double last_speed_mps_ = 0.0;
+  bool carrying_ = false;  // the last estimate was carried forward
 };
 
 }  // namespace monocle::agents::appearance_variation
