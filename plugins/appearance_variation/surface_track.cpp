@@ -16,6 +16,10 @@ constexpr double kMinSpan = 0.5;
 // A foot seen again after being carried forward restarts the track when it
 // is further than this share from where the dead reckoning put it.
 constexpr double kReacquireTolerance = 0.25;
+// A measured foot further than this share from an established track's line
+// is an outlier; this many in a row mean the scene changed (restart).
+constexpr double kGateTolerance = 0.3;
+constexpr int kOutliersToRestart = 3;
 // ln-size growth per second below which the surface is not growing.
 constexpr double kMinGrowthRate = 0.02;
 
@@ -65,6 +69,7 @@ void SurfaceTrack::reset() {
   last_contact_.reset();
   last_speed_mps_ = 0.0;
   carrying_ = false;
+  outliers_ = 0;
 }
 
 void SurfaceTrack::prune(double t_s) {
@@ -111,6 +116,27 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
       }
     }
     carrying_ = false;
+    if (distances_.size() >= kMinSamples && last_contact_.has_value()) {
+      // An established track gates single measurements: a foot far from the
+      // line through the recent ones (a patch of floor merged into the
+      // surface for a frame or two) is not taken until it persists.
+      const double speed = std::max(last_speed_mps_, 0.0);
+      const double predicted =
+          std::max(last_contact_->second - speed * (t_s - last_contact_->first), 0.0);
+      if (std::fabs(distance - predicted) > kGateTolerance * std::max(predicted, 0.1) &&
+          ++outliers_ < kOutliersToRestart) {
+        estimate.source = EstimateSource::kExtrapolated;
+        estimate.distance_m = predicted;
+        estimate.closing_speed_mps = speed;
+        if (speed > kMinClosingSpeed) estimate.ttc_s = predicted / speed;
+        return estimate;
+      }
+      if (outliers_ >= kOutliersToRestart) {
+        distances_.clear();
+        moving_.clear();
+      }
+      outliers_ = 0;
+    }
     distances_.emplace_back(t_s, distance);
     const double moving = observation.moving_distance_m.value_or(distance);
     if (std::isfinite(moving)) moving_.emplace_back(t_s, moving);

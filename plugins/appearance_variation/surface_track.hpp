@@ -11,6 +11,10 @@
 //   carry_forward_s: dead reckoning. Not clamped to the floor seen at the
 //   bottom row: a contact that vanishes far above it was not passed but
 //   lost (the floor merged into the surface), and the track knows better.
+// - An established track gates the feet it is given: one far from its line
+//   is replaced by the line's value until three in a row say the scene
+//   changed (a patch of floor merged into the surface for a frame flips the
+//   distance to the bottom row's bound and back).
 // - With no contact ever seen, a surface seen whole (not cut by the image
 //   border) still has an apparent size s: TTC = s / (ds/dt), the slope of
 //   log s over the recent frames (Paparazzi's size divergence).
@@ -69,6 +73,7 @@ class SurfaceTrack {
   std::optional<std::pair<double, double>> last_contact_;
   double last_speed_mps_ = 0.0;
   bool carrying_ = false;  // the last estimate was carried forward
+  int outliers_ = 0;       // measured feet in a row off the track's line
 };
 
 }  // namespace monocle::agents::appearance_variation
