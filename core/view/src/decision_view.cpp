@@ -1,5 +1,6 @@
 #include "monocle/view/decision_view.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -23,7 +24,9 @@ DecisionView decision_view_of(const FrameRecord& record) {
   DecisionView view;
   view.frame = record.frame;
   view.t = record.t;
+  view.known = decision.known;
   view.obstacle = decision.obstacle;
+  view.distance_m = decision.distance_m;
   view.agent = decision.agent;
   view.confidence = decision.confidence;
   view.ttc_s = decision.ttc_s;
@@ -39,10 +42,16 @@ DecisionView decision_view_of(const FrameRecord& record) {
         agent.region =
             cv::Rect(result.region.x, result.region.y, result.region.width, result.region.height);
       }
-      const std::optional<double> foe_x = named_value(result, kFocusOfExpansionX);
-      const std::optional<double> foe_y = named_value(result, kFocusOfExpansionY);
-      if (foe_x && foe_y) agent.focus_of_expansion = cv::Point2d(*foe_x, *foe_y);
-      if (decision.agent == report.agent_id) view.distance_m = named_value(result, kDistanceValue);
+      if (result.has_foe != 0 && std::isfinite(result.foe_x) && std::isfinite(result.foe_y)) {
+        agent.focus_of_expansion = cv::Point2d(result.foe_x, result.foe_y);
+      } else {
+        const std::optional<double> foe_x = named_value(result, kFocusOfExpansionX);
+        const std::optional<double> foe_y = named_value(result, kFocusOfExpansionY);
+        if (foe_x && foe_y) agent.focus_of_expansion = cv::Point2d(*foe_x, *foe_y);
+      }
+      const uint32_t bins =
+          std::min<uint32_t>(result.free_space_count, MONOCLE_MAX_FREE_SPACE_BINS);
+      agent.free_space_m.assign(result.free_space_m, result.free_space_m + bins);
     }
     view.agents.push_back(std::move(agent));
   }

@@ -72,16 +72,56 @@ void draw_decision_banner(cv::Mat& image, const DecisionView& view, double scale
   if (view.distance_m) first += fmt::format("  {:.1f} m", *view.distance_m);
   const int thickness = scale >= 2.0 ? 2 : 1;
   put_text(image, first, {scaled(4, scale), scaled(14, scale)}, 0.4 * scale, kInkWhite, thickness);
-  put_text(image, view.obstacle ? "OBSTACLE" : "clear", {scaled(4, scale), scaled(29, scale)},
-           0.45 * scale, decision_colour(view.obstacle), thickness);
+  const std::string answer = !view.known ? "unknown" : view.obstacle ? "OBSTACLE" : "clear";
+  put_text(image, answer, {scaled(4, scale), scaled(29, scale)}, 0.45 * scale,
+           view.known ? decision_colour(view.obstacle) : kUnknownGray, thickness);
   if (!note.empty()) {
     put_text(image, note, {scaled(110, scale), scaled(29, scale)}, 0.4 * scale, kInkWhite,
              thickness);
   }
 }
 
+namespace {
+
+cv::Scalar free_space_colour(float metres) {
+  if (!(metres >= 4.0F)) {
+    if (metres < 1.0F) return kObstacleRed;
+    return metres < 2.0F ? kNearOrange : kMiddleYellow;
+  }
+  return kClearGreen;
+}
+
+// The boundary of the agent drawn along the bottom edge of `image`.
+void draw_free_space(cv::Mat& image, const std::vector<float>& bins, const cv::Scalar& outline,
+                     double line_scale) {
+  const int height = scaled(7, line_scale);
+  const int top = image.rows - height;
+  const auto count = static_cast<int>(bins.size());
+  for (int i = 0; i < count; ++i) {
+    const int left = i * image.cols / count;
+    const int right = (i + 1) * image.cols / count;
+    const cv::Rect cell(left, top, std::max(1, right - left), height);
+    cv::rectangle(image, cell, free_space_colour(bins[static_cast<size_t>(i)]), cv::FILLED);
+    cv::rectangle(image, cell, outline, 1);
+  }
+}
+
+}  // namespace
+
 void draw_agent_marks(cv::Mat& image, const DecisionView& view, AgentMarks which,
                       double pixel_scale, double line_scale) {
+  const AgentView* boundary = nullptr;
+  for (size_t i = 0; i < view.agents.size(); ++i) {
+    const AgentView& agent = view.agents[i];
+    if (agent.free_space_m.empty()) continue;
+    if (view.agent == agent.id || (boundary == nullptr && which == AgentMarks::every_agent)) {
+      boundary = &agent;
+    }
+  }
+  if (boundary != nullptr) {
+    const auto index = static_cast<size_t>(boundary - view.agents.data());
+    draw_free_space(image, boundary->free_space_m, agent_colour(index), line_scale);
+  }
   for (size_t i = 0; i < view.agents.size(); ++i) {
     const AgentView& agent = view.agents[i];
     const bool chosen = view.agent == agent.id;

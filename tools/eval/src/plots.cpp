@@ -38,8 +38,10 @@ DecisionView decision_view_of(const FrameTrace& frame, const std::vector<std::st
   DecisionView view;
   view.frame = frame.frame;
   view.t = frame.t;
+  view.known = frame.known;
   view.obstacle = frame.obstacle;
   view.agent = frame.agent;
+  view.distance_m = frame.distance_m;
   view.confidence = frame.confidence;
   view.ttc_s = frame.ttc_s;
   for (const std::string& id : agent_ids) {
@@ -53,6 +55,9 @@ DecisionView decision_view_of(const FrameTrace& frame, const std::vector<std::st
         const auto& r = *it->second.region;
         agent.region = cv::Rect(r[0], r[1], r[2], r[3]);
       }
+      if (it->second.foe)
+        agent.focus_of_expansion = cv::Point2d((*it->second.foe)[0], (*it->second.foe)[1]);
+      agent.free_space_m = it->second.free_space_m;
     }
     view.agents.push_back(std::move(agent));
   }

@@ -3,6 +3,7 @@
 #include "monocle/base/diagnostics.hpp"
 
 #include <fstream>
+#include <limits>
 
 namespace monocle {
 namespace {
@@ -22,6 +23,15 @@ AgentTrace agent_of(const nlohmann::json& json) {
   if (const auto it = json.find("region"); it != json.end() && it->is_array() && it->size() == 4) {
     agent.region = std::array<int, 4>{(*it)[0].get<int>(), (*it)[1].get<int>(), (*it)[2].get<int>(),
                                       (*it)[3].get<int>()};
+  }
+  if (const auto it = json.find("foe"); it != json.end() && it->is_array() && it->size() == 2) {
+    agent.foe = std::array<double, 2>{(*it)[0].get<double>(), (*it)[1].get<double>()};
+  }
+  if (const auto it = json.find("free_space_m"); it != json.end() && it->is_array()) {
+    for (const auto& bin : *it) {
+      agent.free_space_m.push_back(bin.is_number() ? bin.get<float>()
+                                                   : std::numeric_limits<float>::infinity());
+    }
   }
   return agent;
 }

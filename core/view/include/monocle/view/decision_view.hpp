@@ -22,12 +22,16 @@ struct AgentView {
   bool ran = false;         // a fresh result this frame (else carried, or none)
   std::optional<bool> obstacle;
   std::optional<cv::Rect> region;                 // frame pixels
-  std::optional<cv::Point2d> focus_of_expansion;  // frame pixels (optical_flow's foe_x, foe_y)
+  std::optional<cv::Point2d> focus_of_expansion;  // frame pixels
+  // The free-space boundary, metres per column bin left to right
+  // (+infinity: free as far as the agent can tell); empty when not reported.
+  std::vector<float> free_space_m;
 };
 
 struct DecisionView {
   uint64_t frame = 0;
   double t = 0.0;
+  bool known = true;  // false: the decision was "unknown" (no agent had an estimate)
   bool obstacle = false;
   std::optional<std::string> agent;  // whose result was taken
   double confidence = 0.0;
@@ -41,9 +45,8 @@ inline constexpr const char* kFocusOfExpansionX = "foe_x";
 inline constexpr const char* kFocusOfExpansionY = "foe_y";
 inline constexpr const char* kDistanceValue = "distance_m";
 
-// The view of one frame. The distance comes from the chosen result's
-// "distance_m" value (floor_detection reports one); when monocle_result
-// gains a distance of its own, this is the one place to read it.
+// The view of one frame: the decision's typed distance, each result's typed
+// focus of expansion (else its foe_x/foe_y values) and free-space boundary.
 DecisionView decision_view_of(const FrameRecord& record);
 
 }  // namespace monocle

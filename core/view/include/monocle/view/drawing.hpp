@@ -56,8 +56,11 @@ int decision_banner_height(double scale);
 
 enum class AgentMarks { chosen_only, every_agent };
 
-// Agents' regions, each in its agent's colour (the chosen one thicker), and
-// the focus of expansion where an agent reports one. Coordinates are frame
+// Agents' regions, each in its agent's colour (the chosen one thicker), the
+// focus of expansion where an agent reports one, and along the bottom edge
+// the free-space boundary of the chosen agent (else the first that reports
+// one): one cell per column bin, red nearer than 1 m, orange than 2 m,
+// yellow than 4 m, green beyond, outlined in the agent's colour. Coordinates are frame
 // pixels times `pixel_scale` (the image may be a resized frame).
 void draw_agent_marks(cv::Mat& image, const DecisionView& view, AgentMarks which,
                       double pixel_scale = 1.0, double line_scale = 1.0);

@@ -16,6 +16,9 @@ inline const cv::Scalar kInkWhite(255, 255, 255);
 inline const cv::Scalar kGridGrey(220, 220, 220);
 inline const cv::Scalar kObstacleRed(40, 40, 220);
 inline const cv::Scalar kClearGreen(60, 170, 60);
+inline const cv::Scalar kUnknownGray(160, 160, 160);
+inline const cv::Scalar kNearOrange(0, 140, 255);
+inline const cv::Scalar kMiddleYellow(0, 220, 255);
 
 // The colour an agent gets in every picture, by its position in the ontology.
 cv::Scalar agent_colour(size_t index);

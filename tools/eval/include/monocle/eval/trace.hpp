@@ -21,6 +21,8 @@ struct AgentTrace {
   bool ran = false;
   std::optional<bool> obstacle;
   std::optional<std::array<int, 4>> region;  // x, y, width, height in frame pixels
+  std::optional<std::array<double, 2>> foe;  // focus of expansion, frame pixels
+  std::vector<float> free_space_m;           // +infinity where the line has null
 };
 
 struct FrameTrace {
