@@ -77,6 +77,26 @@ constexpr std::array kParams{
                  "looking at the floor, flow sees the floor pass by, not an obstacle ahead"),
     double_param(keys::kFloorPitchFull, 45.0, 0.0, 90.0, "deg",
                  "downward camera pitch at which confidence reaches confidence_floor"),
+    double_param(keys::kFloorMaxDistance, 6.0, 0.5, 100.0, "m",
+                 "floor speed: tracked points whose floor position is farther than this are "
+                 "not used (one pixel there is too much floor)"),
+    int_param(keys::kFloorMinPoints, 12, 3, 1000, "points",
+              "floor speed: fewer floor points agreeing on one planar motion means no speed"),
+    double_param(keys::kFloorTolerance, 0.25, 0.01, 2.0, "share",
+                 "floor speed: a floor point agrees when its displacement is within this share "
+                 "of the forward displacement (plus tracking noise) of the fitted motion"),
+    double_param(keys::kFloorNoise, 1.0, 0.0, 20.0, "px",
+                 "floor speed: tracking error allowed on top of floor_tolerance, as the floor "
+                 "distance it makes at each point"),
+    double_param(keys::kFloorSpeedWindow, 0.6, 0.0, 10.0, "s",
+                 "floor speed: median of the measurements over this window"),
+    double_param(keys::kMinMovingSpeed, 0.05, 0.0, 10.0, "m/s",
+                 "below this floor speed the camera counts as stopped: no distance from TTC"),
+    int_param(keys::kFloorFullSupport, 60, 3, 2000, "points",
+              "floor points at which a floor speed is as good as a measured one for confidence"),
+    double_param(keys::kNoDistanceConfidence, 1.0, 0.0, 1.0, "factor",
+                 "confidence is scaled by this when flow has no distance (no speed, no floor "
+                 "speed), rising to 1 with the floor speed's support"),
 };
 
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
@@ -85,7 +105,8 @@ constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descripto
     "time to contact from the expansion of the flow field: per expanding region (the one on the "
     "path that is soonest reached, with its focus of expansion), one robust similarity fit of "
     "the whole field, or the paper's per-vector TTC about the image centre; obstacle by the "
-    "frame's danger rule (distance = speed x TTC when the speed is known). Confident "
+    "frame's danger rule (distance = speed x TTC, the speed measured or, without it, from "
+    "the floor's flow and the camera height). Confident "
     "in well-textured scenes where tracking succeeds; not on plain walls.",
     kParams);
 

@@ -32,6 +32,14 @@ inline constexpr const char* kConfidenceFloor = "confidence_floor";
 inline constexpr const char* kConfidenceCeiling = "confidence_ceiling";
 inline constexpr const char* kFloorPitchStart = "floor_pitch_start_deg";
 inline constexpr const char* kFloorPitchFull = "floor_pitch_full_deg";
+inline constexpr const char* kFloorMaxDistance = "floor_max_distance_m";
+inline constexpr const char* kFloorMinPoints = "floor_min_points";
+inline constexpr const char* kFloorTolerance = "floor_tolerance";
+inline constexpr const char* kFloorNoise = "floor_noise_px";
+inline constexpr const char* kFloorSpeedWindow = "floor_speed_window_s";
+inline constexpr const char* kMinMovingSpeed = "min_moving_speed_mps";
+inline constexpr const char* kFloorFullSupport = "floor_full_support_points";
+inline constexpr const char* kNoDistanceConfidence = "no_distance_confidence";
 }  // namespace monocle::agents::optical_flow::keys
 
 // The choices of keys::kTtcMethod.

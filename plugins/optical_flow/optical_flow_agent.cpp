@@ -3,6 +3,7 @@
 #include "flow_confidence.hpp"
 
 #include <monocle/plugins/common/danger_rule.hpp>
+#include <monocle/plugins/common/floor_geometry.hpp>
 #include <monocle/sdk/opencv.hpp>
 
 #include <algorithm>
@@ -45,12 +46,39 @@ std::optional<cv::Rect> around_focus(const cv::Point2d& foe, const cv::Size& ima
   return clipped;
 }
 
-// Metres to contact along the path when the speed is known: the TTC is the
-// time left at the current speed, so distance = speed x TTC.
-std::optional<double> distance_of(const monocle_frame& frame, double ttc_s) {
-  const double speed = sdk::speed_of(frame);
-  if (!(speed > 0.0) || !std::isfinite(ttc_s)) return std::nullopt;
-  return speed * ttc_s;
+// The forward speed that turns a TTC into metres: the frame's measured speed
+// (odometry, --speed) when there is one, else the floor speed when enough
+// floor points support it and the camera is moving at all.
+struct PathSpeed {
+  std::optional<double> speed_mps;
+  double support = 0.0;  // 1: measured; a floor speed's share of full support
+};
+
+PathSpeed path_speed_of(const monocle_frame& frame, const FloorSpeed& floor,
+                        const Settings& settings) {
+  const double measured = sdk::speed_of(frame);
+  if (measured >= 0.0) return {measured, 1.0};
+  if (!floor.known || floor.floor_points < settings.floor.speed.min_points) return {};
+  const double support = std::min(
+      1.0, static_cast<double>(floor.floor_points) / settings.confidence.floor_full_support_points);
+  if (floor.speed_mps < settings.floor.min_moving_speed_mps) return {std::nullopt, support};
+  return {floor.speed_mps, support};
+}
+
+// Metres to contact along the path: the TTC is the time left at the current
+// speed, so distance = speed x TTC. None when stopped or not closing.
+std::optional<double> distance_of(const PathSpeed& speed, double ttc_s) {
+  if (!speed.speed_mps.has_value() || !(*speed.speed_mps > 0.0) || !std::isfinite(ttc_s)) {
+    return std::nullopt;
+  }
+  return *speed.speed_mps * ttc_s;
+}
+
+// A stated distance founds the answer; without one flow knows when, not how
+// near, and says so by no_distance_confidence.
+double distance_grounding(const PathSpeed& speed, const Settings& settings) {
+  const double without = settings.confidence.no_distance_confidence;
+  return without + (1.0 - without) * std::clamp(speed.support, 0.0, 1.0);
 }
 
 }  // namespace
@@ -68,7 +96,8 @@ OpticalFlowAgent::OpticalFlowAgent(const sdk::Host& host, const sdk::Params& par
           .max_ttc_s = settings_.max_ttc_s,
       }),
       centre_voter_(settings_.min_centre_radius_px, settings_.max_ttc_s),
-      anchors_(settings_.baseline_s, settings_.min_inliers) {}
+      anchors_(settings_.baseline_s, settings_.min_inliers),
+      floor_speed_(settings_.floor.speed) {}
 
 double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv::Mat& gray) {
   if (measured_sequence_ != frame.sequence) {
@@ -102,6 +131,7 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
     // Nothing to compare with yet: no estimate.
     tracker_.start(gray);
     anchors_.restart(tracker_, frame.timestamp_s);
+    floor_speed_.reset();
     reference_time_s_ = frame.timestamp_s;
     result.set_obstacle(false);
     result.set_confidence(kNoEstimateConfidence);
@@ -114,9 +144,9 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
   reference_time_s_ = frame.timestamp_s;
   const double baseline_s = anchors_.pairs(tracker_, frame.timestamp_s, dt_s, pair_from_, pair_to_);
   result.add_value("tracked", static_cast<double>(tracker_.matched_to().size()));
-  result.add_value("attempted", static_cast<double>(tracker_.attempted()));
   result.add_value("dt_s", dt_s);
   result.add_value("baseline_s", baseline_s);
+  const FloorSpeed floor_speed = floor_speed_of(frame, baseline_s, result);
 
   const plugins::common::DangerRule rule = plugins::common::danger_rule_of(frame);
   const Estimate estimate = settings_.method == TtcMethod::kPerObject
@@ -132,7 +162,6 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
   const double tracking_q =
       tracking_quality(tracker_.attempted(), agreeing_points, settings_.confidence);
   result.add_value("tracking_quality", tracking_q);
-  result.add_value("fast_threshold", static_cast<double>(tracker_.fast_threshold()));
   if (!estimate.known) {
     result.set_obstacle(false);
     result.set_ttc(kNoTtc);
@@ -140,7 +169,8 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
     return;
   }
 
-  const std::optional<double> distance = distance_of(frame, estimate.ttc_s);
+  const PathSpeed speed = path_speed_of(frame, floor_speed, settings_);
+  const std::optional<double> distance = distance_of(speed, estimate.ttc_s);
   if (distance.has_value()) result.set_distance(*distance);
   const bool by_vectors = estimate.vector_vote.value_or(false);
   result.set_obstacle(by_vectors || plugins::common::is_dangerous(rule, distance, estimate.ttc_s));
@@ -154,7 +184,20 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
                                   static_cast<float>(estimate.focus_of_expansion->y));
   }
   result.set_confidence(
-      static_cast<float>(result_confidence(texture_q, tracking_q, settings_.confidence)));
+      static_cast<float>(result_confidence(texture_q, tracking_q, settings_.confidence) *
+                         distance_grounding(speed, settings_)));
+}
+
+FloorSpeed OpticalFlowAgent::floor_speed_of(const monocle_frame& frame, double baseline_s,
+                                            sdk::Result& result) {
+  const std::optional<plugins::common::FloorCamera> camera =
+      plugins::common::floor_camera_of(frame);
+  if (!camera.has_value()) return {};
+  const FloorSpeed speed =
+      floor_speed_.update(*camera, pair_from_, pair_to_, baseline_s, frame.timestamp_s);
+  result.add_value("floor_speed_mps", speed.known ? speed.speed_mps : kNoTtc);
+  result.add_value("floor_points", static_cast<double>(speed.floor_points));
+  return speed;
 }
 
 OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::Size& image_size,

@@ -8,6 +8,7 @@
 #include "expanding_regions.hpp"
 #include "expansion_fit.hpp"
 #include "feature_tracker.hpp"
+#include "floor_speed.hpp"
 #include "settings.hpp"
 #include "texture_meter.hpp"
 #include "track_anchors.hpp"
@@ -46,6 +47,9 @@ class OpticalFlowAgent final : public sdk::Agent {
   // evaluate_confidence() and process() ask for it.
   double textured_share_of(const monocle_frame& frame, const cv::Mat& gray);
   Estimate per_object(double dt_s, const cv::Size& image_size, sdk::Result& result);
+  // The floor speed from this frame's pairs, when the frame has a camera
+  // (also reported as diagnostic values).
+  FloorSpeed floor_speed_of(const monocle_frame& frame, double baseline_s, sdk::Result& result);
   Estimate whole_frame(double dt_s, const cv::Size& image_size, double ttc_rule_s,
                        sdk::Result& result);
 
@@ -57,6 +61,7 @@ class OpticalFlowAgent final : public sdk::Agent {
   ExpandingRegionFinder region_finder_;
   CentreVoter centre_voter_;
   TrackAnchors anchors_;
+  FloorSpeedEstimator floor_speed_;
   // The pairs TTC is measured on: anchored positions and positions now.
   std::vector<cv::Point2f> pair_from_;
   std::vector<cv::Point2f> pair_to_;

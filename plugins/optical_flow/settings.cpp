@@ -51,6 +51,20 @@ Settings read_settings(const sdk::Params& params) {
               .ceiling = params.number(keys::kConfidenceCeiling),
               .floor_pitch_start_deg = params.number(keys::kFloorPitchStart),
               .floor_pitch_full_deg = params.number(keys::kFloorPitchFull),
+              .floor_full_support_points = params.integer(keys::kFloorFullSupport),
+              .no_distance_confidence = params.number(keys::kNoDistanceConfidence),
+          },
+      .floor =
+          {
+              .speed =
+                  {
+                      .max_distance_m = params.number(keys::kFloorMaxDistance),
+                      .min_points = params.integer(keys::kFloorMinPoints),
+                      .tolerance = params.number(keys::kFloorTolerance),
+                      .noise_px = params.number(keys::kFloorNoise),
+                      .window_s = params.number(keys::kFloorSpeedWindow),
+                  },
+              .min_moving_speed_mps = params.number(keys::kMinMovingSpeed),
           },
   };
   if (settings.confidence.floor_pitch_full_deg < settings.confidence.floor_pitch_start_deg) {

@@ -3,6 +3,8 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_SETTINGS_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_SETTINGS_HPP
 
+#include "floor_speed.hpp"
+
 #include <monocle/sdk/agent_plugin.hpp>
 
 namespace monocle::agents::optical_flow {
@@ -33,6 +35,18 @@ struct ConfidenceSettings {
   // floor value between these downward pitches (the floor agent's scene).
   double floor_pitch_start_deg;
   double floor_pitch_full_deg;
+  // How well the answer is founded on a distance: a distance from a measured
+  // speed, or a floor speed with floor_full_support_points agreeing points,
+  // keeps the confidence; no distance at all scales it by
+  // no_distance_confidence (flow then knows when, not how near).
+  int floor_full_support_points;
+  double no_distance_confidence;
+};
+
+// Distance without a speed sensor: the forward speed from the floor's flow.
+struct FloorDistanceSettings {
+  FloorSpeedSettings speed;
+  double min_moving_speed_mps;  // slower: stopped, no distance from TTC
 };
 
 struct Settings {
@@ -49,6 +63,7 @@ struct Settings {
   TrackerSettings tracker;
   TextureSettings texture;
   ConfidenceSettings confidence;
+  FloorDistanceSettings floor;
 };
 
 // Throws std::invalid_argument for combinations the per-value ranges cannot
