@@ -71,6 +71,34 @@ void fill_face(cv::Mat& image, const FloorCamera& camera, const std::array<cv::V
   cv::fillConvexPoly(image, polygon, colour, cv::LINE_AA);
 }
 
+// Mottles the box's front face (the plane Z = front_m): each pixel inside
+// the face gets the value noise of the face point its ray meets, so the face
+// moves as a surface would. Rays as floor_geometry.cpp builds them (pitch
+// about the camera's x axis, no roll).
+void texture_front_face(cv::Mat& image, const FloorCamera& camera, const cv::Mat& face_mask,
+                        double front_m, double scale, uint64_t seed) {
+  const double down = -camera.pitch_rad;
+  const double cp = std::cos(down);
+  const double sp = std::sin(down);
+  for (int y = 0; y < image.rows; ++y) {
+    const auto* inside = face_mask.ptr<uint8_t>(y);
+    auto* row = image.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < image.cols; ++x) {
+      if (inside[x] == 0) continue;
+      const double rx = ((x + 0.5) / scale - camera.cx) / camera.fx;
+      const double ry = ((y + 0.5) / scale - camera.cy) / camera.fy;
+      const double world_y = ry * cp + sp;
+      const double world_z = -ry * sp + cp;
+      if (!(world_z > 1e-9)) continue;
+      const double reach = front_m / world_z;
+      const double shade = 0.45 + 0.55 * value_noise(rx * reach, world_y * reach, 0.05, seed + 29);
+      row[x] = cv::Vec3b(cv::saturate_cast<uint8_t>(row[x][0] * shade),
+                         cv::saturate_cast<uint8_t>(row[x][1] * shade),
+                         cv::saturate_cast<uint8_t>(row[x][2] * shade));
+    }
+  }
+}
+
 }  // namespace
 
 monocle_camera camera_for(cv::Size size, double height_m, double hfov_deg) {
@@ -85,7 +113,7 @@ monocle_camera camera_for(cv::Size size, double height_m, double hfov_deg) {
 }
 
 cv::Mat floor_plane_scene(const monocle_camera& abi, cv::Size size, double pitch_deg,
-                          const std::optional<BoxOnFloor>& box, uint64_t seed) {
+                          const std::optional<BoxOnFloor>& box, uint64_t seed, double travel_m) {
   // Rendered at twice the size and area-averaged down: the far floor then
   // blurs as a real camera's would instead of aliasing.
   constexpr int kSupersample = 2;
@@ -103,8 +131,9 @@ cv::Mat floor_plane_scene(const monocle_camera& abi, cv::Size size, double pitch
                            cv::saturate_cast<uint8_t>(v - 20));
         continue;
       }
-      const double coarse = value_noise(floor->x, floor->y, 0.12, seed);
-      const double fine = value_noise(floor->x, floor->y, 0.03, seed + 7);
+      const double along = floor->y + travel_m;
+      const double coarse = value_noise(floor->x, along, 0.12, seed);
+      const double fine = value_noise(floor->x, along, 0.03, seed + 7);
       const double v = 70.0 + 90.0 * coarse + 40.0 * fine;
       row[x] = cv::Vec3b(cv::saturate_cast<uint8_t>(v), cv::saturate_cast<uint8_t>(v + 2),
                          cv::saturate_cast<uint8_t>(v + 4));
@@ -122,10 +151,15 @@ cv::Mat floor_plane_scene(const monocle_camera& abi, cv::Size size, double pitch
               {cv::Vec3d(left, front, top), cv::Vec3d(right, front, top),
                cv::Vec3d(right, back, top), cv::Vec3d(left, back, top)},
               cv::Scalar(60, 150, 235), scale);
-    fill_face(large, camera,
-              {cv::Vec3d(left, front, 0.0), cv::Vec3d(right, front, 0.0),
-               cv::Vec3d(right, front, top), cv::Vec3d(left, front, top)},
-              cv::Scalar(30, 110, 220), scale);
+    const std::array<cv::Vec3d, 4> front_face{
+        cv::Vec3d(left, front, 0.0), cv::Vec3d(right, front, 0.0), cv::Vec3d(right, front, top),
+        cv::Vec3d(left, front, top)};
+    fill_face(large, camera, front_face, cv::Scalar(30, 110, 220), scale);
+    if (box->textured) {
+      cv::Mat face_mask = cv::Mat::zeros(large.size(), CV_8UC1);
+      fill_face(face_mask, camera, front_face, cv::Scalar(255), scale);
+      texture_front_face(large, camera, face_mask, front, scale, seed);
+    }
   }
   cv::Mat image;
   cv::resize(large, image, size, 0.0, 0.0, cv::INTER_AREA);

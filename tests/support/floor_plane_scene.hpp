@@ -20,6 +20,8 @@ struct BoxOnFloor {
   double width_m;
   double height_m;
   double depth_m;
+  // Its front face mottled (for tracking) instead of one flat colour.
+  bool textured = false;
 };
 
 // The camera a host derives from `camera: {height_m, hfov_deg}` for a
@@ -27,10 +29,12 @@ struct BoxOnFloor {
 monocle_camera camera_for(cv::Size size, double height_m, double hfov_deg);
 
 // BGR image of a gray, mottled floor (with a far plain wall beyond the
-// horizon) seen by `camera` pitched `pitch_deg`, with `box` (a saturated,
-// textured orange) on it.
+// horizon) seen by `camera` pitched `pitch_deg`, with `box` (a saturated
+// orange) on it. `travel_m`: how far the camera has moved forward over the
+// floor (its texture slides past; the box's distance is from the camera).
 cv::Mat floor_plane_scene(const monocle_camera& camera, cv::Size size, double pitch_deg,
-                          const std::optional<BoxOnFloor>& box, uint64_t seed);
+                          const std::optional<BoxOnFloor>& box, uint64_t seed,
+                          double travel_m = 0.0);
 
 }  // namespace monocle::test
 

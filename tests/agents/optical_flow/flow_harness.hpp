@@ -54,6 +54,8 @@ struct FlowStep {
 struct FlowContext {
   std::optional<monocle_danger> danger;  // nullopt: as from a revision-1 host
   std::optional<double> speed_mps;       // nullopt: speed unknown
+  std::optional<monocle_camera> camera;  // nullopt: no camera section
+  std::optional<float> pitch_deg;        // nullopt: orientation unknown
 };
 
 inline std::vector<FlowStep> run_flow(const std::vector<SceneFrame>& frames,
@@ -65,8 +67,9 @@ inline std::vector<FlowStep> run_flow(const std::vector<SceneFrame>& frames,
   std::vector<FlowStep> steps;
   steps.reserve(frames.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    const TestFrame test_frame(frames[k].image, k, frames[k].timestamp_s);
+    const TestFrame test_frame(frames[k].image, k, frames[k].timestamp_s, context.pitch_deg);
     monocle_frame frame = test_frame.frame();
+    if (context.camera.has_value()) frame.camera = &*context.camera;
     if (context.danger.has_value()) frame.danger = &*context.danger;
     frame.speed_known = context.speed_mps.has_value() ? 1 : 0;
     frame.speed_mps = context.speed_mps.value_or(0.0);

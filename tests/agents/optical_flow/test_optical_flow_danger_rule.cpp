@@ -15,7 +15,8 @@ constexpr double kSpeedMps = 1.0;  // approach_sequence's default
 TEST(OpticalFlowDangerRule, TtcRuleComesFromTheFrame) {
   // From 3 m at 1 m/s: TTC falls from 3 s to 1 s; with danger.ttc_s = 2.5
   // the obstacle starts about 0.5 s in, not at 2 s as without a rule.
-  const FlowContext context{monocle_danger{sizeof(monocle_danger), 0.1, 2.5}, std::nullopt};
+  const FlowContext context{monocle_danger{sizeof(monocle_danger), 0.1, 2.5}, std::nullopt,
+                            std::nullopt, std::nullopt};
   const auto estimates = estimates_of(run_flow(approach_sequence({}), FlowParams{}, 1, context));
   for (const FlowStep& step : estimates) {
     SCOPED_TRACE("frame " + std::to_string(step.frame));
@@ -32,7 +33,8 @@ TEST(OpticalFlowDangerRule, TtcRuleComesFromTheFrame) {
 TEST(OpticalFlowDangerRule, KnownSpeedGivesDistanceAndTheDistanceRule) {
   // No TTC rule (ttc_s 0), obstacle nearer than 1.5 m: with the speed known,
   // distance = speed x TTC decides.
-  const FlowContext context{monocle_danger{sizeof(monocle_danger), 1.5, 0.0}, kSpeedMps};
+  const FlowContext context{monocle_danger{sizeof(monocle_danger), 1.5, 0.0}, kSpeedMps,
+                            std::nullopt, std::nullopt};
   const auto estimates = estimates_of(run_flow(approach_sequence({}), FlowParams{}, 1, context));
   ASSERT_GE(estimates.size(), 30U);
   for (const FlowStep& step : estimates) {
@@ -50,7 +52,8 @@ TEST(OpticalFlowDangerRule, KnownSpeedGivesDistanceAndTheDistanceRule) {
 }
 
 TEST(OpticalFlowDangerRule, WithoutSpeedOrTtcRuleNothingIsAnObstacle) {
-  const FlowContext context{monocle_danger{sizeof(monocle_danger), 1.5, 0.0}, std::nullopt};
+  const FlowContext context{monocle_danger{sizeof(monocle_danger), 1.5, 0.0}, std::nullopt,
+                            std::nullopt, std::nullopt};
   const auto estimates = estimates_of(run_flow(approach_sequence({}), FlowParams{}, 1, context));
   for (const FlowStep& step : estimates) {
     EXPECT_EQ(step.result.obstacle, 0);
