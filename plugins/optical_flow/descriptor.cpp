@@ -94,9 +94,9 @@ constexpr std::array kParams{
                  "below this floor speed the camera counts as stopped: no distance from TTC"),
     int_param(keys::kFloorFullSupport, 60, 3, 2000, "points",
               "floor points at which a floor speed is as good as a measured one for confidence"),
-    double_param(keys::kNoDistanceConfidence, 1.0, 0.0, 1.0, "factor",
-                 "confidence is scaled by this when flow has no distance (no speed, no floor "
-                 "speed), rising to 1 with the floor speed's support"),
+    double_param(keys::kDistanceConfidenceGain, 0.3, 0.0, 1.0, "share",
+                 "with a distance (a measured speed, or a fully supported floor speed) "
+                 "confidence closes this share of its gap to confidence_ceiling"),
 };
 
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(

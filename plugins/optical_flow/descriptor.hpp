@@ -39,7 +39,7 @@ inline constexpr const char* kFloorNoise = "floor_noise_px";
 inline constexpr const char* kFloorSpeedWindow = "floor_speed_window_s";
 inline constexpr const char* kMinMovingSpeed = "min_moving_speed_mps";
 inline constexpr const char* kFloorFullSupport = "floor_full_support_points";
-inline constexpr const char* kNoDistanceConfidence = "no_distance_confidence";
+inline constexpr const char* kDistanceConfidenceGain = "distance_confidence_gain";
 }  // namespace monocle::agents::optical_flow::keys
 
 // The choices of keys::kTtcMethod.

@@ -36,18 +36,24 @@ FloorSpeed FloorSpeedEstimator::update(const FloorCamera& camera,
                                        const std::vector<cv::Point2f>& to, double baseline_s,
                                        double time_s) {
   const FloorSpeed now = measure(camera, from, to, baseline_s);
-  if (now.known) window_.push_back({time_s, now.speed_mps, now.floor_points});
+  if (now.known) {
+    window_.push_back({time_s, now.speed_mps, now.floor_points, now.standard_error_mps});
+  }
   while (!window_.empty() && time_s - window_.front().time_s > settings_.window_s) {
     window_.pop_front();
   }
   FloorSpeed smoothed;
   smoothed.floor_points = now.floor_points;
+  smoothed.standard_error_mps = now.standard_error_mps;
   if (window_.empty()) return smoothed;
   sorted_.clear();
   for (const Sample& sample : window_) sorted_.push_back(sample.speed_mps);
   smoothed.known = true;
   smoothed.speed_mps = median_of(sorted_);
-  if (!now.known) smoothed.floor_points = window_.back().floor_points;
+  if (!now.known) {
+    smoothed.floor_points = window_.back().floor_points;
+    smoothed.standard_error_mps = window_.back().standard_error_mps;
+  }
   return smoothed;
 }
 
@@ -93,7 +99,22 @@ FloorSpeed FloorSpeedEstimator::measure(const FloorCamera& camera,
   speed.known = true;
   speed.speed_mps = motion.tz_m / baseline_s;
   speed.floor_points = agreeing;
+  speed.standard_error_mps = forward_standard_error_m(motion, agreeing) / baseline_s;
   return speed;
+}
+
+double FloorSpeedEstimator::forward_standard_error_m(const Motion& motion, int agreeing) const {
+  constexpr int kUnknowns = 3;
+  if (agreeing <= kUnknowns) return 0.0;
+  double squares = 0.0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (agreeing_[k] == 0) continue;
+    const FloorPair& pair = pairs_[k];
+    const double error = pair.dz_m - (motion.yaw_rad * pair.then_m.x + motion.tz_m);
+    squares += error * error;
+  }
+  const double spread = std::sqrt(squares / static_cast<double>(agreeing - kUnknowns));
+  return spread / std::sqrt(static_cast<double>(agreeing));
 }
 
 bool FloorSpeedEstimator::agrees(const FloorPair& pair, const Motion& motion,

@@ -40,6 +40,10 @@ struct FloorSpeed {
   bool known = false;
   double speed_mps = 0.0;  // forward, over the floor; negative: backing away
   int floor_points = 0;    // points that agreed in the latest measurement
+  // Standard error of the latest measurement (the agreeing points' spread
+  // over the root of their number): a speed within a few of these of zero is
+  // not told from standing still.
+  double standard_error_mps = 0.0;
 };
 
 class FloorSpeedEstimator {
@@ -71,6 +75,7 @@ class FloorSpeedEstimator {
     double time_s;
     double speed_mps;
     int floor_points;
+    double standard_error_mps;
   };
 
   [[nodiscard]] FloorSpeed measure(const plugins::common::FloorCamera& camera,
@@ -79,6 +84,8 @@ class FloorSpeedEstimator {
   // Within the tolerance (times `widening`) of the motion, laterally and forward.
   [[nodiscard]] bool agrees(const FloorPair& pair, const Motion& motion, double widening) const;
   [[nodiscard]] bool fit(Motion& motion) const;
+  // Forward residual spread of the agreeing points over sqrt(their number).
+  [[nodiscard]] double forward_standard_error_m(const Motion& motion, int agreeing) const;
 
   FloorSpeedSettings settings_;
   std::deque<Sample> window_;

@@ -23,6 +23,8 @@ constexpr float kNoEstimateConfidence = 0.0F;
 // The region reported for the whole-frame fit: the surface we are heading for
 // is the one around the focus of expansion, half the image in each direction.
 constexpr int kWholeFrameRegionFraction = 4;
+// A floor speed within this many standard errors of zero counts as stopped.
+constexpr double kStillStandardErrors = 3.0;
 
 cv::Mat checked_gray(const monocle_frame& frame) {
   cv::Mat gray = sdk::gray_of(frame);
@@ -61,7 +63,10 @@ PathSpeed path_speed_of(const monocle_frame& frame, const FloorSpeed& floor,
   if (!floor.known || floor.floor_points < settings.floor.speed.min_points) return {};
   const double support = std::min(
       1.0, static_cast<double>(floor.floor_points) / settings.confidence.floor_full_support_points);
-  if (floor.speed_mps < settings.floor.min_moving_speed_mps) return {std::nullopt, support};
+  // Stopped, or a speed tracking noise cannot tell from standing still.
+  const double moving_from = std::max(settings.floor.min_moving_speed_mps,
+                                      kStillStandardErrors * floor.standard_error_mps);
+  if (floor.speed_mps < moving_from) return {std::nullopt, support};
   return {floor.speed_mps, support};
 }
 
@@ -74,11 +79,15 @@ std::optional<double> distance_of(const PathSpeed& speed, double ttc_s) {
   return *speed.speed_mps * ttc_s;
 }
 
-// A stated distance founds the answer; without one flow knows when, not how
-// near, and says so by no_distance_confidence.
-double distance_grounding(const PathSpeed& speed, const Settings& settings) {
-  const double without = settings.confidence.no_distance_confidence;
-  return without + (1.0 - without) * std::clamp(speed.support, 0.0, 1.0);
+// A stated distance founds the answer better than a TTC alone (which says
+// when, not how near): confidence closes part of its gap to the ceiling, in
+// proportion to how well the speed behind the distance is supported.
+double grounded_confidence(double confidence, const PathSpeed& speed,
+                           const std::optional<double>& distance, const Settings& settings) {
+  if (!distance.has_value()) return confidence;
+  const double gap = std::max(0.0, settings.confidence.ceiling - confidence);
+  return confidence +
+         gap * settings.confidence.distance_confidence_gain * std::clamp(speed.support, 0.0, 1.0);
 }
 
 }  // namespace
@@ -183,9 +192,8 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
     result.set_focus_of_expansion(static_cast<float>(estimate.focus_of_expansion->x),
                                   static_cast<float>(estimate.focus_of_expansion->y));
   }
-  result.set_confidence(
-      static_cast<float>(result_confidence(texture_q, tracking_q, settings_.confidence) *
-                         distance_grounding(speed, settings_)));
+  result.set_confidence(static_cast<float>(grounded_confidence(
+      result_confidence(texture_q, tracking_q, settings_.confidence), speed, distance, settings_)));
 }
 
 FloorSpeed OpticalFlowAgent::floor_speed_of(const monocle_frame& frame, double baseline_s,

@@ -52,7 +52,7 @@ Settings read_settings(const sdk::Params& params) {
               .floor_pitch_start_deg = params.number(keys::kFloorPitchStart),
               .floor_pitch_full_deg = params.number(keys::kFloorPitchFull),
               .floor_full_support_points = params.integer(keys::kFloorFullSupport),
-              .no_distance_confidence = params.number(keys::kNoDistanceConfidence),
+              .distance_confidence_gain = params.number(keys::kDistanceConfidenceGain),
           },
       .floor =
           {

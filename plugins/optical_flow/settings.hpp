@@ -35,12 +35,12 @@ struct ConfidenceSettings {
   // floor value between these downward pitches (the floor agent's scene).
   double floor_pitch_start_deg;
   double floor_pitch_full_deg;
-  // How well the answer is founded on a distance: a distance from a measured
-  // speed, or a floor speed with floor_full_support_points agreeing points,
-  // keeps the confidence; no distance at all scales it by
-  // no_distance_confidence (flow then knows when, not how near).
+  // An answer founded on a distance (a measured speed, or a floor speed with
+  // floor_full_support_points agreeing floor points) is better founded than
+  // a TTC alone, which says when but not how near: its confidence closes
+  // distance_confidence_gain of the gap to the ceiling.
   int floor_full_support_points;
-  double no_distance_confidence;
+  double distance_confidence_gain;
 };
 
 // Distance without a speed sensor: the forward speed from the floor's flow.
