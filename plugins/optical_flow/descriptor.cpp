@@ -88,7 +88,7 @@ constexpr std::array kParams{
     double_param(keys::kFloorNoise, 1.0, 0.0, 20.0, "px",
                  "floor speed: tracking error allowed on top of floor_tolerance, as the floor "
                  "distance it makes at each point"),
-    double_param(keys::kFloorSpeedWindow, 0.6, 0.0, 10.0, "s",
+    double_param(keys::kFloorSpeedWindow, 0.2, 0.0, 10.0, "s",
                  "floor speed: median of the measurements over this window"),
     double_param(keys::kMinMovingSpeed, 0.05, 0.0, 10.0, "m/s",
                  "below this floor speed the camera counts as stopped: no distance from TTC"),
