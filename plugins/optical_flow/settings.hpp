@@ -3,6 +3,8 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_SETTINGS_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_SETTINGS_HPP
 
+#include "floor_speed.hpp"
+
 #include <monocle/sdk/agent_plugin.hpp>
 
 namespace monocle::agents::optical_flow {
@@ -33,6 +35,18 @@ struct ConfidenceSettings {
   // floor value between these downward pitches (the floor agent's scene).
   double floor_pitch_start_deg;
   double floor_pitch_full_deg;
+  // An answer founded on a distance (a measured speed, or a floor speed with
+  // floor_full_support_points agreeing floor points) is better founded than
+  // a TTC alone, which says when but not how near: its confidence closes
+  // distance_confidence_gain of the gap to the ceiling.
+  int floor_full_support_points;
+  double distance_confidence_gain;
+};
+
+// Distance without a speed sensor: the forward speed from the floor's flow.
+struct FloorDistanceSettings {
+  FloorSpeedSettings speed;
+  double min_moving_speed_mps;  // slower: stopped, no distance from TTC
 };
 
 struct Settings {
@@ -49,6 +63,7 @@ struct Settings {
   TrackerSettings tracker;
   TextureSettings texture;
   ConfidenceSettings confidence;
+  FloorDistanceSettings floor;
 };
 
 // Throws std::invalid_argument for combinations the per-value ranges cannot
