@@ -103,6 +103,10 @@ std::optional<cv::Point2d> project_floor_point(const FloorCamera& camera, cv::Po
   return cv::Point2d(camera.cx + camera.fx * distorted.x, camera.cy + camera.fy * distorted.y);
 }
 
+double floor_point_depth_m(const FloorCamera& camera, cv::Point2d floor_xz) {
+  return to_camera(camera, {floor_xz.x, camera.height_m, floor_xz.y})[2];
+}
+
 double horizon_row(const FloorCamera& camera, double u) {
   // The horizon is where the world ray's downward component is zero. Along
   // column u (ignoring distortion) that component is linear in the row:

@@ -52,6 +52,13 @@ struct FloorCamera {
 [[nodiscard]] std::optional<cv::Point2d> project_floor_point(const FloorCamera& camera,
                                                              cv::Point2d floor_xz);
 
+// Depth of the floor point (lateral X, forward Z) metres along the camera's
+// optical axis: how far it is in the camera's own view, the measure of a
+// depth image and of a time to contact along the axis. Equal to the forward
+// distance for a level camera; a camera looking down sees the floor at least
+// its height times the sine of the pitch away.
+[[nodiscard]] double floor_point_depth_m(const FloorCamera& camera, cv::Point2d floor_xz);
+
 // The image row of the horizon at column `u` (the limit of the floor), which
 // may lie outside the image.
 [[nodiscard]] double horizon_row(const FloorCamera& camera, double u);
