@@ -26,6 +26,15 @@ cv::Size frame_size(const monocle_frame& frame) {
   return {frame.gray.width, frame.gray.height};
 }
 
+// How far the floor contact seen at `pixel` (frame pixels) is: its depth
+// along the optical axis, the measure of the danger rule's distance and of a
+// time to contact (the same as the forward distance for a level camera).
+double contact_depth_m(const plugins::common::FloorCamera& camera, cv::Point2d pixel) {
+  const auto point = plugins::common::floor_point_m(camera, pixel);
+  if (!point.has_value()) return kInfinity;
+  return plugins::common::floor_point_depth_m(camera, *point);
+}
+
 }  // namespace
 
 double path_weight(cv::Point2d centre, cv::Size grid) {
@@ -116,8 +125,25 @@ void FloorDetectionAgent::classify_cells(const monocle_frame& frame) {
   // is floor by assumption; afterwards a strip cell unlike the remembered
   // floor is an obstacle just ahead (floor_exemplar_model.hpp).
   if (!model_.reference_checked()) not_floor_.setTo(0, reference_mask_);
-  cv::dilate(not_floor_, near_not_floor_, cv::Mat());
-  model_.remember(near_not_floor_);
+  // Not learnt as floor: cells that are not clearly floor (above half the
+  // threshold: the blurred, pooled edge of an approaching obstacle is a
+  // mixture that stays under the threshold) and their neighbours, whose
+  // pooled descriptors share their pixels. Learnt, each would bring the
+  // obstacle's look a little into the floor model, frame after frame.
+  cv::compare(model_.novelty_z(), 0.5 * settings_.novelty_threshold, unsure_, cv::CMP_GT);
+  if (!model_.reference_checked()) unsure_.setTo(0, reference_mask_);
+  cv::dilate(unsure_, near_not_floor_, cv::Mat());
+  model_.remember(near_not_floor_, view_explained_by_memory());
+}
+
+bool FloorDetectionAgent::view_explained_by_memory() const {
+  // Half the cells outside the strip floor-like: the model still describes
+  // the floor the robot is on.
+  const int outside = not_floor_.size().area() - cv::countNonZero(reference_mask_);
+  if (outside <= 0) return false;
+  const int unlike_outside =
+      cv::countNonZero(not_floor_) - cv::countNonZero(not_floor_ & reference_mask_);
+  return 2 * unlike_outside < outside;
 }
 
 float FloorDetectionAgent::evaluate_confidence(const monocle_frame& frame) {
@@ -181,22 +207,23 @@ void FloorDetectionAgent::report_with_camera(const monocle_frame& frame,
   // The distance ahead, and its track over time. When the nearest blocked
   // cell is in the bottom row the contact point is below the image: the
   // obstacle is at most that near, and nearer by the track's closing speed.
-  double distance = free.ahead_m;
+  double distance = kInfinity;
   const bool contact_below_image = free.ahead_cell.y == grid.height - 1;
-  if (std::isfinite(distance) && !contact_below_image) {
-    // The cell grid knows the contact to a cell; the colour step near the
-    // blocked cell's bottom edge knows it to a row.
-    const ContactSearch search{.left = free.ahead_cell.x * cell,
-                               .right = (free.ahead_cell.x + 1) * cell,
-                               .coarse_row = (free.ahead_cell.y + 1) * cell,
-                               .above = 2 * cell,
-                               .below = cell / 2,
-                               .half_window = std::max(1, cell / 4)};
-    const cv::Mat& image = colour_.empty() ? working_.gray() : colour_;
-    const int row = refine_contact_row(image, search);
-    const double refined = plugins::common::floor_distance_m(
-        camera, {(free.ahead_cell.x + 0.5) * cell * scale.x, row * scale.y});
-    if (std::isfinite(refined)) distance = refined;
+  if (free.ahead_cell.x >= 0) {
+    int row = (free.ahead_cell.y + 1) * cell;
+    if (!contact_below_image) {
+      // The cell grid knows the contact to a cell; the colour step near the
+      // blocked cell's bottom edge knows it to a row.
+      const ContactSearch search{.left = free.ahead_cell.x * cell,
+                                 .right = (free.ahead_cell.x + 1) * cell,
+                                 .coarse_row = row,
+                                 .above = 2 * cell,
+                                 .below = cell / 2,
+                                 .half_window = std::max(1, cell / 4)};
+      const cv::Mat& image = colour_.empty() ? working_.gray() : colour_;
+      row = refine_contact_row(image, search);
+    }
+    distance = contact_depth_m(camera, {(free.ahead_cell.x + 0.5) * cell * scale.x, row * scale.y});
   }
   if (!std::isfinite(distance)) {
     track_.clear();

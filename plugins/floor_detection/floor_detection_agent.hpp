@@ -42,6 +42,8 @@ class FloorDetectionAgent final : public sdk::Agent {
   // Describes the working image and judges every cell against the floor
   // model; afterwards not_floor_ holds the cells unlike the floor.
   void classify_cells(const monocle_frame& frame);
+  // Most cells outside the reference strip look like the floor model.
+  [[nodiscard]] bool view_explained_by_memory() const;
   // The frame's colour image reduced to the working size, as HSV; empty for
   // a gray source or without hue bins.
   void update_hsv(const monocle_frame& frame);
@@ -69,7 +71,8 @@ class FloorDetectionAgent final : public sdk::Agent {
   cv::Mat colour_, hsv_;
   cv::Mat reference_mask_;  // per cell, 255 = inside the reference strip
   cv::Mat not_floor_;       // per cell, 255 = unlike every floor exemplar
-  cv::Mat near_not_floor_;  // not_floor_ grown by one cell: not learnt as floor
+  cv::Mat unsure_;          // per cell, 255 = not clearly floor (z above half the threshold)
+  cv::Mat near_not_floor_;  // unsure_ grown by one cell: not learnt as floor
   cv::Mat below_horizon_;   // per cell, 255 = its bottom edge sees the floor
   cv::Mat labels_, stats_, centroids_;
 };

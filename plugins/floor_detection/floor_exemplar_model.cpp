@@ -11,6 +11,9 @@ namespace {
 // MAD of a normal distribution times this is its standard deviation.
 constexpr double kMadToSigma = 1.4826;
 constexpr float kNone = std::numeric_limits<float>::max();
+// Share of the outlier z within which the memory clearly knows a strip cell:
+// only such cells are exemplars for this frame and kept for later ones.
+constexpr double kVouchShare = 0.5;
 
 float median_of(std::vector<float>& values) {
   if (values.empty()) return 0.0F;
@@ -56,6 +59,7 @@ void FloorExemplarModel::scale_from_reference() {
 
 void FloorExemplarModel::check_reference_against_memory() {
   clean_.assign(static_cast<size_t>(current_.rows), 1);
+  vouches_.assign(static_cast<size_t>(current_.rows), 1);
   memory_novelty_.assign(static_cast<size_t>(current_.rows), 0.0F);
   reference_outliers_ = 0;
   reference_checked_ = std::any_of(history_.begin(), history_.end(),
@@ -71,10 +75,17 @@ void FloorExemplarModel::check_reference_against_memory() {
       best = std::min(best, nearest_distance(current_.ptr<float>(row), kept, -1));
     }
     memory_novelty_[static_cast<size_t>(row)] = best;
-    if ((best - floor_median_) / floor_spread_ > settings_.outlier_z) {
+    const double memory_z = (best - floor_median_) / floor_spread_;
+    if (memory_z > settings_.outlier_z) {
       clean_[static_cast<size_t>(row)] = 0;
       ++reference_outliers_;
     }
+    // A cell part floor, part obstacle (the pooled cells at an obstacle's
+    // edge as it enters the strip) stays under the threshold, and as an
+    // exemplar it would vouch for cells a little more obstacle, those for
+    // the next: a chain of mixtures that makes the whole obstacle floor.
+    // Only cells the memory clearly knows vouch for others.
+    if (memory_z > kVouchShare * settings_.outlier_z) vouches_[static_cast<size_t>(row)] = 0;
   }
   // Mostly floor: this strip's scale is the floor's; otherwise keep the
   // last floor's scale for every z-score of this frame.
@@ -115,7 +126,7 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
       // outlier's likes in the strip would vouch for it.
       best = memory_novelty_[static_cast<size_t>(own)];
     } else {
-      best = nearest_distance(descriptors.ptr<float>(index), current_, own, &clean_);
+      best = nearest_distance(descriptors.ptr<float>(index), current_, own, &vouches_);
       for (const cv::Mat& kept : history_) {
         best = std::min(best, nearest_distance(descriptors.ptr<float>(index), kept, -1));
       }
@@ -126,12 +137,19 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
   novelty_.convertTo(novelty_z_, CV_32F, 1.0 / spread_, -median_ / spread_);
 }
 
-void FloorExemplarModel::remember(const cv::Mat& exclude) {
+bool FloorExemplarModel::strip_mostly_unlike() const noexcept {
+  return reference_checked_ && 4 * reference_outliers_ > current_.rows;
+}
+
+void FloorExemplarModel::remember(const cv::Mat& exclude, bool view_explained) {
   // An obstacle reaching the strip must not become "floor" for the frames
-  // after. When the whole strip stays unlike the memory for memory_frames
-  // frames, the memory runs empty and the strip is floor again (the robot
-  // has driven onto a new floor).
+  // after. When the strip stays unlike the memory for memory_frames frames
+  // while the rest of the view is unlike it too, the memory runs empty and
+  // the strip is floor again (a new floor, or new light). While the memory
+  // still explains the rest of the view, an obstacle covers the strip: the
+  // memory is held as it is.
   if (settings_.memory_frames <= 0) return;
+  if (strip_mostly_unlike() && view_explained) return;
   cv::Mat kept(0, current_.cols, CV_32F);
   for (int row = 0; row < current_.rows; ++row) {
     const auto r = static_cast<size_t>(row);
@@ -141,7 +159,7 @@ void FloorExemplarModel::remember(const cv::Mat& exclude) {
     }
     const double own_z = (reference_novelty_[r] - median_) / spread_;
     const double memory_z = reference_checked_ ? (memory_novelty_[r] - median_) / spread_ : 0.0;
-    if (own_z <= settings_.outlier_z && memory_z <= 0.5 * settings_.outlier_z) {
+    if (own_z <= settings_.outlier_z && memory_z <= kVouchShare * settings_.outlier_z) {
       kept.push_back(current_.row(row));
     }
   }

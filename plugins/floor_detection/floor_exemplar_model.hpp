@@ -48,7 +48,12 @@ class FloorExemplarModel {
   // the neighbours of non-floor cells, whose pooled descriptors hold part
   // of the obstacle: learnt, they would let it creep into the floor model
   // frame after frame as it approaches.
-  void remember(const cv::Mat& exclude);
+  // `view_explained`: most cells outside the strip look like the floor
+  // model; then a strip mostly unlike the memory holds an obstacle, and the
+  // memory is kept unchanged instead of running empty.
+  void remember(const cv::Mat& exclude, bool view_explained);
+  // More than a quarter of this frame's strip is unlike the memory.
+  [[nodiscard]] bool strip_mostly_unlike() const noexcept;
 
   [[nodiscard]] const cv::Mat& novelty_z() const noexcept { return novelty_z_; }
   // Median and robust spread of the reference cells' novelty: how well the
@@ -75,6 +80,7 @@ class FloorExemplarModel {
   cv::Mat current_;                    // this frame's reference descriptors
   cv::Mat current_index_;              // their cell indices (CV_32S)
   std::vector<uint8_t> clean_;         // per reference row, 1 = floor-like
+  std::vector<uint8_t> vouches_;       // per reference row, 1 = an exemplar this frame
   std::vector<float> memory_novelty_;  // per reference row, to the kept exemplars
   cv::Mat novelty_;                    // per cell, distance to the nearest exemplar
   cv::Mat novelty_z_;
