@@ -127,8 +127,15 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
       best = memory_novelty_[static_cast<size_t>(own)];
     } else {
       best = nearest_distance(descriptors.ptr<float>(index), current_, own, &vouches_);
-      for (const cv::Mat& kept : history_) {
-        best = std::min(best, nearest_distance(descriptors.ptr<float>(index), kept, -1));
+      // The memory where it is needed: for the strip (its guard), and for
+      // the rest of the view only while part of the strip is not floor (the
+      // floor that part would have shown comes from the memory). A whole
+      // floor strip is the floor's look now; older exemplars, from another
+      // viewpoint or light, would only let more of an obstacle match.
+      if (own >= 0 || reference_outliers_ > 0) {
+        for (const cv::Mat& kept : history_) {
+          best = std::min(best, nearest_distance(descriptors.ptr<float>(index), kept, -1));
+        }
       }
     }
     if (best == kNone) best = 0.0F;
