@@ -11,12 +11,6 @@ namespace {
 
 // A 3x3 Sobel answers 8 for a ramp of one gray level per pixel.
 constexpr float kSobelGain = 8.0F;
-// Gray level the shading-free image is scaled to where the floor is as
-// bright as its surroundings. Fixed, not the frame's mean: a light switched
-// off or on scales the whole frame, and a level that followed it would shift
-// every gray and gradient histogram, so the remembered floor would look
-// novel everywhere.
-constexpr double kShadingFreeLevel = 128.0;
 
 // Octave of a gradient magnitude above the flat level: bin 0 = flat, bin k
 // = [flat * 2^(k-1), flat * 2^k), the last bin open-ended. Octaves because
@@ -54,7 +48,12 @@ void CellDescriptors::compute(const cv::Mat& gray, const cv::Mat& hsv) {
     const double sigma = settings_.shading_sigma * grid_.width;
     cv::GaussianBlur(coarse_, coarse_, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
     cv::resize(coarse_, shading_, gray.size(), 0.0, 0.0, cv::INTER_LINEAR);
-    cv::divide(gray, shading_, normalised_, kShadingFreeLevel, CV_8U);
+    // Scaled to the frame's mean: a camera's auto-exposure follows the
+    // scene, and the flat level is a gray-level step just above the sensor
+    // noise. A light step therefore shifts the histograms; the memory copes
+    // with it (floor_exemplar_model.hpp) and the confidence says so.
+    const double overall = cv::mean(gray)[0];
+    cv::divide(gray, shading_, normalised_, overall, CV_8U);
     levels = &normalised_;
   }
   // Gradients of the shading-free image: a dimmer light lowers every

@@ -26,10 +26,18 @@ double geometric_view(double below_share) {
   return linear_ramp(below_share, 0.1, 0.4);
 }
 
+double floor_grounds(const FloorEvidence& evidence) {
+  // Hand-shaped: each weak ground roughly halves the odds the answer rests on.
+  const double memory = evidence.memory_checked ? 1.0 : 0.5;
+  const double strip = 1.0 - 0.5 * std::clamp(evidence.strip_unlike_share, 0.0, 1.0);
+  const double bound = evidence.contact_below_image ? 0.6 : 1.0;
+  return memory * strip * bound;
+}
+
 double floor_quality(const FloorEvidence& evidence) {
   const double seen = linear_ramp(evidence.floor_seen_share, 0.05, 0.25);
   return (0.3 + 0.7 * seen) * (0.5 + 0.5 * std::clamp(evidence.consistency, 0.0, 1.0)) *
-         (0.15 + 0.85 * std::clamp(evidence.distinctness, 0.0, 1.0));
+         (0.15 + 0.85 * std::clamp(evidence.distinctness, 0.0, 1.0)) * floor_grounds(evidence);
 }
 
 }  // namespace monocle::agents::floor_detection

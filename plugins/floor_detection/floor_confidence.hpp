@@ -36,12 +36,23 @@ struct FloorEvidence {
   double floor_seen_share = 0.0;  // cells seen as free floor, share of all cells
   double consistency = 1.0;       // share of the free floor without stray mismatches
   double distinctness = 1.0;      // share of the cells above the horizon unlike the floor
+  // How much the answer can rest on the floor model this frame:
+  bool memory_checked = true;        // the strip was checked against remembered floor
+  double strip_unlike_share = 0.0;   // share of the strip unlike the remembered floor
+  bool contact_below_image = false;  // the distance is only the image bottom's bound
 };
 
 // 0..1: little free floor in view, stray mismatches, or the floor model
 // also "explaining" what is above the horizon (walls as plain as the floor)
-// each lower it.
+// each lower it; so do weak grounds for the answer: a strip no memory
+// vouches for (the first frame, or just after the light or the floor
+// changed: an obstacle in the strip would be learnt as floor), a strip
+// partly unlike the remembered floor (an obstacle may stand in it), and a
+// distance that is only the bound of the image's bottom edge.
 [[nodiscard]] double floor_quality(const FloorEvidence& evidence);
+// The part of floor_quality from the grounds of the answer alone (memory,
+// strip, bound), 0.15..1.
+[[nodiscard]] double floor_grounds(const FloorEvidence& evidence);
 
 }  // namespace monocle::agents::floor_detection
 

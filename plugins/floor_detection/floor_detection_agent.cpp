@@ -254,6 +254,10 @@ void FloorDetectionAgent::report_with_camera(const monocle_frame& frame,
       .consistency =
           1.0 - static_cast<double>(stray_cells) / std::max(1, free.floor_cells + stray_cells),
       .distinctness = above_cells > 0 ? static_cast<double>(above_unlike) / above_cells : 1.0,
+      .memory_checked = model_.reference_checked(),
+      .strip_unlike_share = static_cast<double>(model_.reference_outliers()) /
+                            std::max(1, cv::countNonZero(reference_mask_)),
+      .contact_below_image = contact_below_image,
   };
   last_quality_ = floor_quality(evidence);
   const double view = geometric_view(below_horizon_share(camera, frame_size(frame)));
@@ -263,6 +267,7 @@ void FloorDetectionAgent::report_with_camera(const monocle_frame& frame,
   result.add_value("floor_seen_share", evidence.floor_seen_share);
   result.add_value("floor_consistency", evidence.consistency);
   result.add_value("floor_distinctness", evidence.distinctness);
+  result.add_value("floor_grounds", floor_grounds(evidence));
   result.add_value("closing_speed_mps", closing.value_or(0.0));
   result.add_value("contact_below_image", contact_below_image ? 1.0 : 0.0);
 }
