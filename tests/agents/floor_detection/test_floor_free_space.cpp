@@ -75,11 +75,19 @@ TEST(FloorFreeSpace, LevelCameraSaysHowFarTheBoxIs) {
   }
 }
 
+// The distance is the contact's depth along the optical axis (the labels'
+// and a TTC's measure): for a pitched camera more than the forward distance.
+double contact_depth(double height_m, double pitch_deg, double forward_m) {
+  const double down = -pitch_deg * 3.14159265358979 / 180.0;
+  return forward_m * std::cos(down) + height_m * std::sin(down);
+}
+
 TEST(FloorFreeSpace, PitchedCameraSaysHowFarTheBoxIs) {
   for (const double pitch : {-20.0, -35.0}) {
     const Outcome run = approach(0.8, pitch, 1.6, 0.0, 6, true);
+    const double depth = contact_depth(0.8, pitch, 1.6);
     ASSERT_EQ(run.result.has_distance, 1) << pitch;
-    EXPECT_NEAR(run.result.distance_m, 1.6, 0.16) << pitch;
+    EXPECT_NEAR(run.result.distance_m, depth, 0.1 * depth) << pitch;
     EXPECT_GE(run.result.confidence, 0.5F) << pitch;
   }
 }
@@ -128,6 +136,46 @@ TEST(FloorFreeSpace, BoxOffThePathLeavesThePathFreeButNotItsColumns) {
   }
   EXPECT_NEAR(left_nearest, 2.4, 0.5);
   for (uint32_t bin = 10; bin < 16; ++bin) EXPECT_TRUE(std::isinf(run.result.free_space_m[bin]));
+}
+
+TEST(FloorFreeSpace, PitchedTexturedFloorWithoutObjectIsClear) {
+  // Steeply down over a textured floor: the far floor looks finer than the
+  // strip, yet it is floor; a moving camera over a few frames.
+  for (const double pitch : {-45.0, -60.0}) {
+    const Outcome run = approach(0.9, pitch, 0.0, 0.0, 8, true);
+    EXPECT_EQ(run.result.obstacle, 0) << pitch << ": " << run.result.distance_m;
+    EXPECT_GE(run.result.confidence, 0.5F) << pitch;
+  }
+}
+
+TEST(FloorFreeSpace, WeakGroundsLowerTheConfidence) {
+  using monocle::agents::floor_detection::floor_grounds;
+  using monocle::agents::floor_detection::floor_quality;
+  const monocle::agents::floor_detection::FloorEvidence sound{.floor_seen_share = 0.5};
+  EXPECT_DOUBLE_EQ(floor_grounds(sound), 1.0);
+  auto unchecked = sound;
+  unchecked.memory_checked = false;  // first frame, or the memory just ran empty
+  auto strip = sound;
+  strip.strip_unlike_share = 0.6;  // an obstacle may stand in the strip
+  auto bound = sound;
+  bound.contact_below_image = true;  // the distance is only the image bottom's
+  for (const auto& weak : {unchecked, strip, bound}) {
+    EXPECT_LT(floor_quality(weak), 0.75 * floor_quality(sound));
+  }
+  auto all = unchecked;
+  all.strip_unlike_share = 1.0;
+  all.contact_below_image = true;
+  EXPECT_LT(floor_grounds(all), 0.2);
+}
+
+TEST(FloorFreeSpace, ObstacleBelowTheImageIsLessSure) {
+  // Level camera 0.5 m high: the image's bottom edge sees the floor 1.16 m
+  // ahead, so a box approached to 1.08 m hides its contact below the image.
+  const Outcome clear = approach(0.5, 0.0, 0.0, 0.0, 15, true);
+  const Outcome near = approach(0.5, 0.0, 2.2, 1.2, 15, true);
+  EXPECT_EQ(near.result.obstacle, 1);
+  EXPECT_LT(near.result.confidence, 0.8F * clear.result.confidence)
+      << near.result.confidence << " vs " << clear.result.confidence;
 }
 
 TEST(FloorFreeSpace, WithoutACameraThereIsNoDistance) {

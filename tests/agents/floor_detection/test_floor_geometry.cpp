@@ -12,6 +12,7 @@ namespace {
 
 using monocle::plugins::common::floor_camera_of;
 using monocle::plugins::common::floor_distance_m;
+using monocle::plugins::common::floor_point_depth_m;
 using monocle::plugins::common::floor_point_m;
 using monocle::plugins::common::FloorCamera;
 using monocle::plugins::common::horizon_row;
@@ -67,6 +68,24 @@ TEST(FloorGeometry, PitchedCameraRowGivesItsDistance) {
     EXPECT_NEAR(floor_distance_m(camera, {320.0, row}), distance, 0.02 * distance) << distance;
   }
   EXPECT_NEAR(horizon_row(camera, 320.0), 240.0 - abi.fy * std::tan(30.0 * kDegree), 1e-6);
+}
+
+// Depth along the optical axis: the forward distance when level; pitched
+// down by p, Z cos p + h sin p (the floor straight under the axis is at the
+// range h / sin p); roll does not change it.
+TEST(FloorGeometry, FloorPointDepthIsAlongTheOpticalAxis) {
+  const monocle_camera abi = camera_abi(1.2);
+  const FloorCamera level = *floor_camera_of(frame_with(abi, 0.0F, 0.0F));
+  EXPECT_NEAR(floor_point_depth_m(level, {0.3, 2.5}), 2.5, 1e-9);
+  for (const float roll : {0.0F, 10.0F}) {
+    const FloorCamera pitched = *floor_camera_of(frame_with(abi, -60.0F, roll));
+    EXPECT_NEAR(floor_point_depth_m(pitched, {0.0, 0.5}),
+                0.5 * std::cos(60.0 * kDegree) + 1.2 * std::sin(60.0 * kDegree), 1e-9)
+        << roll;
+    const double on_axis = 1.2 / std::tan(60.0 * kDegree);
+    EXPECT_NEAR(floor_point_depth_m(pitched, {0.0, on_axis}), 1.2 / std::sin(60.0 * kDegree), 1e-9)
+        << roll;
+  }
 }
 
 // Rolled by 10 degrees clockwise (and pitched): a floor point off the image
