@@ -48,6 +48,10 @@ void CellDescriptors::compute(const cv::Mat& gray, const cv::Mat& hsv) {
     const double sigma = settings_.shading_sigma * grid_.width;
     cv::GaussianBlur(coarse_, coarse_, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
     cv::resize(coarse_, shading_, gray.size(), 0.0, 0.0, cv::INTER_LINEAR);
+    // Scaled to the frame's mean: a camera's auto-exposure follows the
+    // scene, and the flat level is a gray-level step just above the sensor
+    // noise. A light step therefore shifts the histograms; the memory copes
+    // with it (floor_exemplar_model.hpp) and the confidence says so.
     const double overall = cv::mean(gray)[0];
     cv::divide(gray, shading_, normalised_, overall, CV_8U);
     levels = &normalised_;
