@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace {
@@ -49,8 +50,13 @@ FrameRecord record() {
   add_value(flow.result, "foe_x", 60.5);
   add_value(flow.result, "foe_y", 45.0);
   AgentFrameReport floor = report("floor_detection", 0.3F);
-  add_value(floor.result, "distance_m", 1.5);
+  floor.result.has_distance = 1;
+  floor.result.distance_m = 1.5;
+  floor.result.free_space_count = 2;
+  floor.result.free_space_m[0] = 1.5F;
+  floor.result.free_space_m[1] = std::numeric_limits<float>::infinity();
   frame.agents = {flow, floor};
+  frame.decision.known = true;
   frame.decision.obstacle = true;
   frame.decision.agent = "optical_flow";
   frame.decision.confidence = 0.8F;
@@ -74,9 +80,45 @@ TEST(DecisionView, TakesRegionsTheFocusOfExpansionAndTheChosenDistance) {
   EXPECT_FALSE(view.agents[1].region.has_value());
   EXPECT_FALSE(view.agents[1].focus_of_expansion.has_value());
 
+  EXPECT_TRUE(view.agents[0].free_space_m.empty());
+  ASSERT_EQ(view.agents[1].free_space_m.size(), 2U);
+  EXPECT_FLOAT_EQ(view.agents[1].free_space_m[0], 1.5F);
+
+  // The distance shown is the decision's (the arbiter copies the chosen
+  // result's typed distance into it).
   FrameRecord floor_chosen = record();
   floor_chosen.decision.agent = "floor_detection";
+  floor_chosen.decision.distance_m = 1.5;
   EXPECT_EQ(monocle::decision_view_of(floor_chosen).distance_m, 1.5);
+  EXPECT_TRUE(monocle::decision_view_of(floor_chosen).known);
+
+  // A typed focus of expansion wins over the foe_x/foe_y values.
+  FrameRecord typed = record();
+  typed.agents[0].result.has_foe = 1;
+  typed.agents[0].result.foe_x = 12.0F;
+  typed.agents[0].result.foe_y = 34.0F;
+  EXPECT_DOUBLE_EQ(monocle::decision_view_of(typed).agents[0].focus_of_expansion->x, 12.0);
+}
+
+TEST(DecisionView, UnknownDecisionIsShownAsUnknown) {
+  FrameRecord unknown = record();
+  unknown.decision = monocle::Decision{};
+  const DecisionView view = monocle::decision_view_of(unknown);
+  EXPECT_FALSE(view.known);
+  EXPECT_FALSE(view.obstacle);
+  cv::Mat image(120, 160, CV_8UC3, cv::Scalar::all(0));
+  monocle::draw_decision_banner(image, view, 1.0);
+  // The word is drawn in grey, neither the obstacle red nor the clear green.
+  const cv::Mat banner = image(cv::Rect(0, 16, 60, 18));
+  cv::Mat red;
+  cv::Mat green;
+  cv::inRange(banner, monocle::kObstacleRed, monocle::kObstacleRed, red);
+  cv::inRange(banner, monocle::kClearGreen, monocle::kClearGreen, green);
+  EXPECT_EQ(cv::countNonZero(red), 0);
+  EXPECT_EQ(cv::countNonZero(green), 0);
+  cv::Mat grey;
+  cv::inRange(banner, monocle::kUnknownGray, monocle::kUnknownGray, grey);
+  EXPECT_GT(cv::countNonZero(grey), 0);
 }
 
 TEST(Overlay, DrawsOnACopyWithAPanelBelowInEvenSizes) {
