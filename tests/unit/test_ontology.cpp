@@ -402,7 +402,8 @@ TEST(OntologyErrors, MissingFileIsNamed) {
     (void)load_ontology(file);
     FAIL() << "a missing file must be reported";
   } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()), file.string() + ": error: ontology file not found; check the path given to --config");
+    EXPECT_EQ(std::string(error.what()),
+              file.string() + ": error: ontology file not found; check the path given to --config");
   }
 }
 

@@ -43,11 +43,11 @@ nlohmann::json to_json(const RunSummary& summary) {
 
 std::string to_text(const RunSummary& summary) {
   std::string text = fmt::format(
-      "monocle: {} frames from {} ({}), {} with an obstacle, {} unknown; {:.2f} s wall, {:.1f} fps, "
+      "monocle: {} frames from {} ({}), {} with an obstacle, {} unknown; {:.2f} s wall, {:.1f} "
+      "fps, "
       "{:.2f} s CPU ({:.2f} ms/frame), peak memory {} MiB; schedule {}; decisions in {}\n",
-      summary.frames, summary.source, summary.end_reason, summary.obstacle_frames, summary.unknown_frames,
-      summary.wall_s,
-      summary.fps, summary.cpu_s,
+      summary.frames, summary.source, summary.end_reason, summary.obstacle_frames,
+      summary.unknown_frames, summary.wall_s, summary.fps, summary.cpu_s,
       summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0,
       summary.peak_rss_kib / 1024, summary.schedule, summary.output);
   for (const AgentRunStats& agent : summary.agents) {

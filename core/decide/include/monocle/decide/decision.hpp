@@ -13,8 +13,8 @@
 namespace monocle {
 
 struct Decision {
-  bool known = false;     // false: no agent has an estimate yet ("unknown")
-  bool obstacle = false;  // false when unknown
+  bool known = false;                // false: no agent has an estimate yet ("unknown")
+  bool obstacle = false;             // false when unknown
   std::optional<std::string> agent;  // whose result was taken
   float confidence = 0.0F;           // that agent's confidence
   double score = 0.0;                // confidence x weight

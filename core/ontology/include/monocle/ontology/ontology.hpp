@@ -35,16 +35,16 @@ struct HostSettings {
 // projects. With it an agent can turn an image row into metres along the
 // floor (docs/ontology.md, section 'camera').
 struct CameraSettings {
-  double height_m = 0.0;                 // optical centre above the floor
-  std::optional<double> hfov_deg;        // horizontal field of view: square pixels, centred
-  std::optional<double> fx;              // or the intrinsics, pixels at the source's size;
-  std::optional<double> fy;              //   fy defaults to fx,
-  std::optional<double> cx;              //   cx, cy to the image centre
+  double height_m = 0.0;           // optical centre above the floor
+  std::optional<double> hfov_deg;  // horizontal field of view: square pixels, centred
+  std::optional<double> fx;        // or the intrinsics, pixels at the source's size;
+  std::optional<double> fy;        //   fy defaults to fx,
+  std::optional<double> cx;        //   cx, cy to the image centre
   std::optional<double> cy;
-  double k1 = 0.0;                       // radial distortion (Brown's model), 0 = none
+  double k1 = 0.0;  // radial distortion (Brown's model), 0 = none
   double k2 = 0.0;
-  std::optional<double> pitch_deg;       // mounting pitch, used when --imu/--pitch give none
-  double roll_deg = 0.0;                 // mounting roll, with pitch_deg
+  std::optional<double> pitch_deg;  // mounting pitch, used when --imu/--pitch give none
+  double roll_deg = 0.0;            // mounting roll, with pitch_deg
 };
 
 // When something is in the way: nearer than `distance_m`, or reached sooner

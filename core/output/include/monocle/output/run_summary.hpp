@@ -34,7 +34,7 @@ struct RunSummary {
   double cpu_s = 0.0;  // whole process, user + system
   double fps = 0.0;
   long peak_rss_kib = 0;
-  std::string end_reason;     // "end of input", "interrupted", "--max-frames", "input failed: ..."
+  std::string end_reason;      // "end of input", "interrupted", "--max-frames", "input failed: ..."
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
