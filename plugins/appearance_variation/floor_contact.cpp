@@ -95,10 +95,15 @@ double find_foot_row(const LowVariationRegionFinder& finder, const cv::Mat& sour
       median_and_spread(std::vector<double>(textures.begin(), textures.begin() + reference_rows));
   const double mean_limit = kSpreads * mean_spread + kMeanFloorGray;
   const double texture_limit = kSpreads * texture_spread + kTextureFloorGray;
+  // Plain copies: a lambda capturing structured bindings is C++20 that
+  // clang-tidy's clang does not parse yet.
+  const double surface_mean = mean_ref;
+  const double surface_texture = texture_ref;
   const auto differs = [&](size_t i) {
-    return std::fabs(means[i] - mean_ref) > mean_limit || textures[i] - texture_ref > texture_limit;
+    return std::fabs(means[i] - surface_mean) > mean_limit ||
+           textures[i] - surface_texture > texture_limit;
   };
-  for (size_t i = static_cast<size_t>(reference_rows); i + 1 < means.size(); ++i) {
+  for (auto i = static_cast<size_t>(reference_rows); i + 1 < means.size(); ++i) {
     if (differs(i) && differs(i + 1)) {
       return static_cast<double>(top) + refine_at_step(means, i);
     }

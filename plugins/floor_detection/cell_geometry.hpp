@@ -29,7 +29,8 @@ class CellGeometry {
               cv::Point2d source_per_working);
 
   [[nodiscard]] const CellFloor& at(int row, int column) const {
-    return cells_[static_cast<size_t>(row * grid_.width + column)];
+    return cells_[static_cast<size_t>(row) * static_cast<size_t>(grid_.width) +
+                  static_cast<size_t>(column)];
   }
   [[nodiscard]] cv::Size grid() const noexcept { return grid_; }
   // Share of the cells whose bottom edge sees the floor.
