@@ -31,7 +31,8 @@ void CellGeometry::update(const FloorCamera& camera, cv::Size grid, int cell_px,
     for (int column = 0; column < grid.width; ++column) {
       const double left = column * cell_px * source_per_working.x;
       const double right = (column + 1) * cell_px * source_per_working.x;
-      CellFloor& cell = cells_[static_cast<size_t>(row * grid.width + column)];
+      CellFloor& cell = cells_[static_cast<size_t>(row) * static_cast<size_t>(grid.width) +
+                               static_cast<size_t>(column)];
       const auto centre = floor_point_m(camera, {0.5 * (left + right), bottom});
       const auto left_point = floor_point_m(camera, {left, bottom});
       const auto right_point = floor_point_m(camera, {right, bottom});

@@ -17,11 +17,14 @@ int refine_contact_row(const cv::Mat& image, const ContactSearch& search) {
   std::vector<cv::Vec3f> means(static_cast<size_t>(last - first));
   for (int y = first; y < last; ++y) {
     cv::Vec3f sum(0.0F, 0.0F, 0.0F);
-    const uint8_t* row = image.ptr<uint8_t>(y);
+    const auto* row = image.ptr<uint8_t>(y);
     for (int x = left; x < right; ++x) {
-      for (int c = 0; c < std::min(channels, 3); ++c) sum[c] += row[x * channels + c];
+      for (int c = 0; c < std::min(channels, 3); ++c) {
+        sum[c] += static_cast<float>(row[x * channels + c]);
+      }
     }
-    means[static_cast<size_t>(y - first)] = sum / static_cast<float>(right - left);
+    means[static_cast<size_t>(y) - static_cast<size_t>(first)] =
+        sum / static_cast<float>(right - left);
   }
   int best_row = search.coarse_row;
   float best_step = 0.0F;

@@ -44,7 +44,7 @@ std::optional<ContactTrack::Line> ContactTrack::fit() const {
     mean_t += s.time_s;
     mean_d += s.distance_m;
   }
-  const double n = static_cast<double>(samples_.size());
+  const auto n = static_cast<double>(samples_.size());
   mean_t /= n;
   mean_d /= n;
   double covariance = 0.0;

@@ -5,6 +5,7 @@
 
 #include <monocle/plugins/common/danger_rule.hpp>
 #include <monocle/plugins/common/orientation.hpp>
+#include <monocle/sdk/opencv.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -106,8 +107,7 @@ void FloorDetectionAgent::update_hsv(const monocle_frame& frame) {
     hsv_.release();
     return;
   }
-  const cv::Mat source(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.data),
-                       static_cast<size_t>(image.stride_bytes));
+  const cv::Mat source = sdk::view_of(image);  // borrowed for this call, read only
   cv::resize(source, colour_, working_.gray().size(), 0.0, 0.0, cv::INTER_AREA);
   cv::cvtColor(colour_, hsv_, cv::COLOR_BGR2HSV);
 }
