@@ -100,7 +100,7 @@ constexpr std::array kParams{
 };
 
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
-    "optical_flow", "Optical flow time to contact", "1.0.0",
+    "optical_flow", "Optical flow time to contact", "2.0.0",
     "Tracks FAST corners with pyramidal Lucas-Kanade between processed frames and estimates "
     "time to contact from the expansion of the flow field: per expanding region (the one on the "
     "path that is soonest reached, with its focus of expansion), one robust similarity fit of "
