@@ -63,7 +63,25 @@ TEST(EvalManifest, MissingSourceAndBadYamlAreErrors) {
             std::string::npos);
   EXPECT_NE(error_of([&] {
               monocle::read_manifest(dir / "absent.yaml");
-            }).find("cannot open the manifest"),
+            }).find("manifest file not found; check the path given to --manifest"),
+            std::string::npos);
+}
+
+// Bounded inputs: a manifest or a labels file that is not a regular file, or
+// is too large, is refused before any parser sees it.
+TEST(EvalManifest, NonRegularOrHugeInputsAreRefusedBeforeParsing) {
+  const TempDir dir;
+  std::filesystem::create_directories(dir / "folder.yaml");
+  EXPECT_NE(error_of([&] { monocle::read_manifest(dir / "folder.yaml"); }).find("manifest"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { monocle::read_manifest("/dev/zero"); }).find("/dev/zero"),
+            std::string::npos);
+  write_text(dir / "huge.yaml", "clips:\n" + std::string(2U << 20, '#') + "\n");
+  EXPECT_NE(error_of([&] { monocle::read_manifest(dir / "huge.yaml"); }).find("huge.yaml"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { monocle::read_labels("/dev/zero"); }).find("labels"), std::string::npos);
+  std::filesystem::create_directories(dir / "labels.csv");
+  EXPECT_NE(error_of([&] { monocle::read_labels(dir / "labels.csv"); }).find("labels"),
             std::string::npos);
 }
 

@@ -1,11 +1,12 @@
 #include "monocle/eval/labels.hpp"
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/base/input_file.hpp"
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -51,11 +52,10 @@ std::optional<double> parse_number(std::string_view text, bool& ok) {
 }  // namespace
 
 std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
-    throw InputError(
-        {Diagnostic{file, {}, "cannot open the labels file; check the path in the manifest"}});
-  }
+  // Bounded and regular like every sidecar (base/input_file.hpp), so a wrong
+  // path in a manifest can neither hang the evaluation nor fill its memory.
+  std::istringstream in(
+      read_input_file(file, "labels", "the manifest's labels key", kMaxSidecarBytes));
   Diagnostics problems;
   const auto problem = [&](int line, std::string message) {
     problems.push_back(Diagnostic{file, SourceMark{line, 0}, std::move(message)});

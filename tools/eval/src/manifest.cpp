@@ -1,6 +1,7 @@
 #include "monocle/eval/manifest.hpp"
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/base/input_file.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -33,11 +34,11 @@ class ManifestReader {
   }
 
   EvalManifest read() {
+    // Bounded and regular like the ontology (base/input_file.hpp).
+    const std::string text = read_input_file(file_, "manifest", "--manifest", kMaxConfigBytes);
     YAML::Node root;
     try {
-      root = YAML::LoadFile(file_.string());
-    } catch (const YAML::BadFile&) {
-      throw InputError({Diagnostic{file_, {}, "cannot open the manifest; check the path"}});
+      root = YAML::Load(text);
     } catch (const YAML::Exception& error) {
       throw InputError({Diagnostic{file_, SourceMark{error.mark.line + 1, error.mark.column + 1},
                                    "not valid YAML: " + error.msg}});
