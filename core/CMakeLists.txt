@@ -71,3 +71,12 @@ file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/
 add_executable(monocle ${MONOCLE_APP_SOURCES})
 target_compile_options(monocle PRIVATE ${MONOCLE_WARNINGS})
 target_link_libraries(monocle PRIVATE monocle_run monocle_eval Boost::program_options)
+# What `monocle --version` names: the project version and, from a git
+# checkout, the commit it was configured at (nothing is fetched).
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
+  OUTPUT_VARIABLE MONOCLE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MONOCLE_GIT_COMMIT)
+  set(MONOCLE_GIT_COMMIT "unknown")
+endif()
+target_compile_definitions(monocle PRIVATE MONOCLE_VERSION="${PROJECT_VERSION}"
+  MONOCLE_GIT_COMMIT="${MONOCLE_GIT_COMMIT}")

@@ -10,6 +10,7 @@
 #include <boost/algorithm/string/classification.hpp>
 #include <boost/algorithm/string/split.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace monocle::app {
@@ -57,6 +58,22 @@ int eval_command(const std::vector<std::string>& args) {
                  tally.frames > 0 ? tally.cpu_ms / static_cast<double>(tally.frames) : 0.0);
   }
   std::fprintf(stderr, "report: %s\n", (options.out_dir / "report.md").string().c_str());
+  // A manifest whose clips are all missing measured nothing: an error, not
+  // an empty report that reads like a result (the generated suite is made
+  // by scenegen, the real clips live beside the repository).
+  const bool every_clip_skipped =
+      !report.clips.empty() &&
+      std::all_of(report.clips.begin(), report.clips.end(),
+                  [](const ClipResult& clip) { return clip.skipped.has_value(); });
+  if (every_clip_skipped) {
+    std::fprintf(stderr,
+                 "%s: error: none of its %zu clips could be run (the first: %s); make the "
+                 "generated suite with 'build/bin/scenegen --out build/scenarios', or check "
+                 "that ../shared/data is beside the repository\n",
+                 options.manifest.string().c_str(), report.clips.size(),
+                 report.clips.front().skipped->c_str());
+    return kExitBadInput;
+  }
   return kExitOk;
 }
 

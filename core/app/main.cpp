@@ -3,10 +3,13 @@
 
 #include <monocle/base/diagnostics.hpp>
 #include <monocle/base/status_line.hpp>
+#include <monocle/plugin/plugin_library.hpp>
 #include <monocle/run/session.hpp>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <boost/program_options/errors.hpp>
+#include <opencv2/core/version.hpp>
 
 #include <malloc.h>
 
@@ -29,7 +32,8 @@ constexpr const char* kUsage =
     "  plugins  list the agent plugins found, with their parameters\n"
     "  eval     score the system and each agent alone against labelled clips\n"
     "\n"
-    "'monocle <command> --help' shows the command's options.\n";
+    "'monocle <command> --help' shows the command's options; 'monocle --version' the\n"
+    "version, commit, agent ABI revisions and OpenCV this build has.\n";
 
 extern "C" void on_stop_signal(int signal) {
   received_stop_signal.store(signal);
@@ -75,6 +79,15 @@ int main(int argc, char** argv) {
     if (command == "check") return monocle::app::check_command(args);
     if (command == "plugins") return monocle::app::plugins_command(args);
     if (command == "eval") return monocle::app::eval_command(args);
+    if (command == "--version" || command == "version") {
+      // The commit is the one the build was configured at.
+      std::fputs(fmt::format("monocle {} (commit {}), agent ABI revisions {}..{}, OpenCV {}\n",
+                             MONOCLE_VERSION, MONOCLE_GIT_COMMIT, monocle::kHostAbiMin,
+                             monocle::kHostAbiMax, CV_VERSION)
+                     .c_str(),
+                 stdout);
+      return monocle::app::kExitOk;
+    }
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return monocle::app::kExitOk;

@@ -145,6 +145,19 @@ TEST_F(EvalFixture, AbsentSourceIsSkippedWithANote) {
   EXPECT_NE(read_text(dir / "out" / "report.md").find("Skipped: source"), std::string::npos);
 }
 
+// A manifest that measured nothing (the generated suite not made yet, the
+// real clips absent) is an error, not an empty report that reads like a result.
+TEST_F(EvalFixture, EveryClipMissingIsAnError) {
+  const auto run = eval(
+      "clips:\n  - name: gone\n    source: nowhere.avi\n"
+      "  - name: also_gone\n    source: elsewhere.avi\n",
+      {"--modes", "adaptive", "--no-pictures"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("error: none of its 2 clips could be run"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("scenegen"), std::string::npos) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report.md"));  // still written
+}
+
 TEST_F(EvalFixture, ManifestErrorsExitNonZeroWithFileAndLine) {
   const auto run = eval("clips:\n  - name: dark\n    source: dark.avi\n    lables: dark.csv\n");
   EXPECT_EQ(run.exit_code, 2);
