@@ -74,6 +74,9 @@ int eval_command(const std::vector<std::string>& args) {
                  report.clips.front().skipped->c_str());
     return kExitBadInput;
   }
+  // Interrupted: the report holds the clips finished so far; say so the way
+  // `monocle run` does (128 + the signal, as shells report it).
+  if (const int signal = stop_signal(); signal != 0) return kExitSignalBase + signal;
   return kExitOk;
 }
 
