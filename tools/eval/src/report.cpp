@@ -56,6 +56,39 @@ DetectionMetrics pooled_metrics(const EvalReport& report, const std::string& mod
   return pool(clips);
 }
 
+nlohmann::json calibration_json(const CalibrationMetrics& c) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const CalibrationBin& bin : c.bins) {
+    bins.push_back(
+        {{"count", bin.count},
+         {"mean_confidence",
+          bin.count > 0 ? nlohmann::json(bin.confidence_sum / static_cast<double>(bin.count))
+                        : nlohmann::json(nullptr)},
+         {"share_right", bin.count > 0
+                             ? nlohmann::json(bin.right_sum / static_cast<double>(bin.count))
+                             : nlohmann::json(nullptr)}});
+  }
+  return {{"samples", c.samples()},
+          {"brier", optional_json(c.brier())},
+          {"expected_calibration_error", optional_json(c.expected_calibration_error())},
+          {"bins", std::move(bins)}};
+}
+
+// Every clip's calibration of `agent` under `mode`, pooled.
+CalibrationMetrics pooled_calibration(const EvalReport& report, const std::string& mode,
+                                      const std::string& agent) {
+  CalibrationMetrics pooled;
+  for (const ClipResult& clip : report.clips) {
+    for (const ModeResult& result : clip.modes) {
+      if (result.mode.name != mode) continue;
+      if (const auto it = result.calibration.find(agent); it != result.calibration.end()) {
+        pooled.add(it->second);
+      }
+    }
+  }
+  return pooled;
+}
+
 std::string distance_cell(const DetectionMetrics& m) {
   if (!m.distance_median_abs_error_m) return "— (0)";
   return fmt::format("{:.2f} m, {:.0f} % ({})", *m.distance_median_abs_error_m,
@@ -150,6 +183,11 @@ nlohmann::json to_json(const EvalReport& report) {
                                  {"wall_s", result.wall_s},
                                  {"chosen", result.chosen},
                                  {"metrics", metrics_json(result.metrics)}};
+      nlohmann::json calibration = nlohmann::json::object();
+      for (const auto& [agent, metrics] : result.calibration) {
+        calibration[agent] = calibration_json(metrics);
+      }
+      modes[result.mode.name]["calibration"] = std::move(calibration);
     }
     entry["modes"] = std::move(modes);
     clips.push_back(std::move(entry));
@@ -235,6 +273,22 @@ std::string to_markdown(const EvalReport& report) {
                       m.positives() + m.negatives(), cell(m.f1), cell(m.precision), cell(m.recall),
                       cell(m.false_alarm_rate), cell(m.ttc_median_relative_error), m.ttc_frames,
                       distance_cell(m), cell(m.unknown_share));
+  }
+  md += "\n## Confidence against outcome\n\n";
+  md +=
+      "Each agent's confidence is meant as the probability that its obstacle answer is right "
+      "(docs/agents.md). Over the frames it answered afresh, pooled: the Brier score (mean of "
+      "(confidence − right)², 0 is perfect) and the expected calibration error over "
+      "10 confidence bins (0 = it means what it says).\n\n";
+  md += "| mode | agent | answers | Brier | calibration error |\n|---|---|---|---|---|\n";
+  for (const EvalMode& mode : report.modes) {
+    for (const std::string& agent : report.agent_ids) {
+      if (mode.only && *mode.only != agent) continue;
+      const CalibrationMetrics c = pooled_calibration(report, mode.name, agent);
+      if (c.samples() == 0) continue;
+      md += fmt::format("| {} | {} | {} | {} | {} |\n", mode.name, agent, c.samples(),
+                        cell(c.brier(), "{:.3f}"), cell(c.expected_calibration_error(), "{:.3f}"));
+    }
   }
   md += "\n## Overall\n\n| quantity | value |\n|---|---|\n";
   if (overall.system_detected)

@@ -88,6 +88,9 @@ ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const 
     if (frame.agent) ++result.chosen[*frame.agent];
   }
   result.metrics = score_clip(labels, outcomes_of(trace));
+  for (const std::string& id : session.agent_ids()) {
+    result.calibration[id] = calibration_of(labels, trace, id);
+  }
   return result;
 }
 

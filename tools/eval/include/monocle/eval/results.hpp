@@ -4,6 +4,7 @@
 #ifndef MONOCLE_EVAL_RESULTS_HPP
 #define MONOCLE_EVAL_RESULTS_HPP
 
+#include "monocle/eval/calibration.hpp"
 #include "monocle/eval/manifest.hpp"
 #include "monocle/eval/metrics.hpp"
 #include "monocle/ontology/ontology.hpp"
@@ -34,6 +35,8 @@ struct ModeResult {
   double wall_s = 0.0;
   DetectionMetrics metrics;
   std::map<std::string, uint64_t> chosen;  // frames each agent's answer was taken
+  // Per agent of the run: its confidence against whether it was right.
+  std::map<std::string, CalibrationMetrics> calibration;
 };
 
 struct ClipResult {
