@@ -108,6 +108,8 @@ TEST_F(EvalFixture, MatchingLabelsScorePerfectly) {
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "dark.only-test_good.jsonl"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "dark.confidence.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "bright.contact.jpg"));
+  // The reliability diagram of each agent's confidence, pooled over the clips.
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "reliability.test_good.png"));
   EXPECT_NE(read_text(dir / "out" / "report.md").find("| **detected** | **2 / 2** |"),
             std::string::npos);
 }

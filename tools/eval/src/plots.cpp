@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace monocle {
 namespace {
@@ -192,6 +194,51 @@ cv::Mat draw_contact_sheet(const SourceOptions& source, const std::vector<FrameT
     tiles[i](cv::Rect(0, 0, target.cols, target.rows)).copyTo(target);
   }
   return sheet;
+}
+
+cv::Mat draw_reliability_diagram(const std::string& title, const CalibrationMetrics& calibration,
+                                 const cv::Scalar& colour) {
+  constexpr int kSide = 300;   // the square plot, pixels
+  constexpr int kMargin = 50;  // left and top
+  constexpr int kCounts = 60;  // the count strip below the plot
+  cv::Mat canvas(kMargin + kSide + kCounts + 40, kMargin + kSide + 30, CV_8UC3,
+                 cv::Scalar::all(255));
+  const auto at = [&](double confidence, double share) {
+    return cv::Point(kMargin + static_cast<int>(std::lround(confidence * kSide)),
+                     kMargin + kSide - static_cast<int>(std::lround(share * kSide)));
+  };
+  cv::rectangle(canvas, at(0.0, 1.0), at(1.0, 0.0), kGridGrey, 1);
+  cv::line(canvas, at(0.0, 0.0), at(1.0, 1.0), kGridGrey, 1, cv::LINE_AA);  // calibrated
+  put_text(canvas, title, {kMargin, 20}, 0.45);
+  const std::optional<double> error = calibration.expected_calibration_error();
+  put_text(canvas,
+           fmt::format("{} answers, calibration error {}, Brier {}", calibration.samples(),
+                       error ? fmt::format("{:.3f}", *error) : "-",
+                       calibration.brier() ? fmt::format("{:.3f}", *calibration.brier()) : "-"),
+           {kMargin, 40}, 0.38);
+  put_text(canvas, "share right", {kMargin + 4, kMargin + 14}, 0.35);
+  put_text(canvas, "confidence", {kMargin + kSide / 2 - 30, kMargin + kSide + kCounts + 30}, 0.35);
+  uint64_t largest = 1;
+  for (const CalibrationBin& bin : calibration.bins) largest = std::max(largest, bin.count);
+  const int bin_width = kSide / static_cast<int>(kCalibrationBins);
+  std::optional<cv::Point> previous;
+  for (size_t i = 0; i < kCalibrationBins; ++i) {
+    const CalibrationBin& bin = calibration.bins[i];
+    const int left = kMargin + static_cast<int>(i) * bin_width;
+    const int height = static_cast<int>(std::lround(static_cast<double>(bin.count) /
+                                                    static_cast<double>(largest) * (kCounts - 14)));
+    const int base = kMargin + kSide + kCounts;
+    cv::rectangle(canvas, cv::Rect(left + 2, base - height, bin_width - 4, std::max(height, 0)),
+                  colour, cv::FILLED);
+    if (bin.count == 0) continue;
+    put_text(canvas, std::to_string(bin.count), {left + 2, base - height - 3}, 0.3);
+    const auto count = static_cast<double>(bin.count);
+    const cv::Point point = at(bin.confidence_sum / count, bin.right_sum / count);
+    if (previous) cv::line(canvas, *previous, point, colour, 1, cv::LINE_AA);
+    cv::circle(canvas, point, 4, colour, cv::FILLED, cv::LINE_AA);
+    previous = point;
+  }
+  return canvas;
 }
 
 }  // namespace monocle

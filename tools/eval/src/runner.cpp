@@ -10,6 +10,7 @@
 #include "monocle/output/decision_json.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
+#include "monocle/view/palette.hpp"
 
 #include <spdlog/spdlog.h>
 #include <opencv2/imgcodecs.hpp>
@@ -120,6 +121,31 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
   cv::imwrite((options.out_dir / sheet).string(),
               draw_contact_sheet(source, trace, labels, agent_ids), {cv::IMWRITE_JPEG_QUALITY, 85});
   clip.pictures.push_back(sheet);
+}
+
+// One diagram per agent, its answers pooled over every clip of the system's
+// run (adaptive, else the first mode run), beside the report.
+void draw_reliability_diagrams(const EvalOptions& options, const EvalReport& report) {
+  if (report.modes.empty()) return;
+  const auto adaptive = std::find_if(report.modes.begin(), report.modes.end(),
+                                     [](const EvalMode& m) { return m.name == "adaptive"; });
+  const EvalMode& shown = adaptive != report.modes.end() ? *adaptive : report.modes.front();
+  for (size_t i = 0; i < report.agent_ids.size(); ++i) {
+    const std::string& agent = report.agent_ids[i];
+    CalibrationMetrics pooled;
+    for (const ClipResult& clip : report.clips) {
+      for (const ModeResult& result : clip.modes) {
+        if (result.mode.name != shown.name) continue;
+        if (const auto it = result.calibration.find(agent); it != result.calibration.end()) {
+          pooled.add(it->second);
+        }
+      }
+    }
+    if (pooled.samples() == 0) continue;
+    cv::imwrite((options.out_dir / ("reliability." + agent + ".png")).string(),
+                draw_reliability_diagram(agent + " (" + shown.name + ")", pooled, agent_colour(i)),
+                {cv::IMWRITE_PNG_COMPRESSION, 9});
+  }
 }
 
 }  // namespace
@@ -238,6 +264,7 @@ EvalReport run_evaluation(const EvalOptions& options) {
       break;
     }
   }
+  if (options.pictures) draw_reliability_diagrams(options, report);
   return report;
 }
 

@@ -5,6 +5,7 @@
 #ifndef MONOCLE_EVAL_PLOTS_HPP
 #define MONOCLE_EVAL_PLOTS_HPP
 
+#include "monocle/eval/calibration.hpp"
 #include "monocle/eval/labels.hpp"
 #include "monocle/eval/trace.hpp"
 #include "monocle/hardware/frame_source.hpp"
@@ -30,6 +31,12 @@ cv::Mat draw_confidence_plot(const std::string& title, const std::vector<FrameTr
 cv::Mat draw_contact_sheet(const SourceOptions& source, const std::vector<FrameTrace>& trace,
                            const std::vector<FrameLabel>& labels,
                            const std::vector<std::string>& agent_ids, int count = 12);
+
+// The reliability diagram of one agent's confidence: per confidence bin, the
+// share of its answers that were right against their mean confidence (a
+// calibrated agent lies on the diagonal), with each bin's count below.
+cv::Mat draw_reliability_diagram(const std::string& title, const CalibrationMetrics& calibration,
+                                 const cv::Scalar& colour);
 
 }  // namespace monocle
 
