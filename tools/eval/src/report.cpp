@@ -74,7 +74,14 @@ nlohmann::json calibration_json(const CalibrationMetrics& c) {
           {"bins", std::move(bins)}};
 }
 
-// Every clip's calibration of `agent` under `mode`, pooled.
+std::string distance_cell(const DetectionMetrics& m) {
+  if (!m.distance_median_abs_error_m) return "— (0)";
+  return fmt::format("{:.2f} m, {:.0f} % ({})", *m.distance_median_abs_error_m,
+                     100.0 * *m.distance_median_relative_error, m.distance_frames);
+}
+
+}  // namespace
+
 CalibrationMetrics pooled_calibration(const EvalReport& report, const std::string& mode,
                                       const std::string& agent) {
   CalibrationMetrics pooled;
@@ -88,14 +95,6 @@ CalibrationMetrics pooled_calibration(const EvalReport& report, const std::strin
   }
   return pooled;
 }
-
-std::string distance_cell(const DetectionMetrics& m) {
-  if (!m.distance_median_abs_error_m) return "— (0)";
-  return fmt::format("{:.2f} m, {:.0f} % ({})", *m.distance_median_abs_error_m,
-                     100.0 * *m.distance_median_relative_error, m.distance_frames);
-}
-
-}  // namespace
 
 OverallSummary summarize(const EvalReport& report) {
   OverallSummary overall;

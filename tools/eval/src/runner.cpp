@@ -132,15 +132,7 @@ void draw_reliability_diagrams(const EvalOptions& options, const EvalReport& rep
   const EvalMode& shown = adaptive != report.modes.end() ? *adaptive : report.modes.front();
   for (size_t i = 0; i < report.agent_ids.size(); ++i) {
     const std::string& agent = report.agent_ids[i];
-    CalibrationMetrics pooled;
-    for (const ClipResult& clip : report.clips) {
-      for (const ModeResult& result : clip.modes) {
-        if (result.mode.name != shown.name) continue;
-        if (const auto it = result.calibration.find(agent); it != result.calibration.end()) {
-          pooled.add(it->second);
-        }
-      }
-    }
+    const CalibrationMetrics pooled = pooled_calibration(report, shown.name, agent);
     if (pooled.samples() == 0) continue;
     cv::imwrite((options.out_dir / ("reliability." + agent + ".png")).string(),
                 draw_reliability_diagram(agent + " (" + shown.name + ")", pooled, agent_colour(i)),

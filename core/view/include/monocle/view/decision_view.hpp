@@ -43,7 +43,6 @@ struct DecisionView {
 // The named values an agent reports that pictures use.
 inline constexpr const char* kFocusOfExpansionX = "foe_x";
 inline constexpr const char* kFocusOfExpansionY = "foe_y";
-inline constexpr const char* kDistanceValue = "distance_m";
 
 // The view of one frame: the decision's typed distance, each result's typed
 // focus of expansion (else its foe_x/foe_y values) and free-space boundary.

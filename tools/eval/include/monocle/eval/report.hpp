@@ -34,6 +34,10 @@ struct OverallSummary {
 };
 
 OverallSummary summarize(const EvalReport& report);
+// Every clip's calibration of `agent` under `mode`, pooled (the report's
+// table and the reliability diagrams).
+CalibrationMetrics pooled_calibration(const EvalReport& report, const std::string& mode,
+                                      const std::string& agent);
 nlohmann::json to_json(const EvalReport& report);
 std::string to_markdown(const EvalReport& report);
 
