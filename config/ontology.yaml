@@ -22,9 +22,21 @@ host:
   # all-threads: every enabled agent runs on every frame.
   schedule: adaptive
 
-  # How one answer is chosen: most_confident picks the agent whose
-  # confidence x weight is highest (the paper's policy).
-  arbiter: most_confident
+  # How one answer is chosen (docs/calibration.md):
+  #   most_confident: the agent whose confidence x weight is highest wins
+  #     (the paper's policy; needs no calibration);
+  #   calibrated: the answer most likely right by the calibration wins;
+  #   fused: the agents' calibrated obstacle probabilities are combined in
+  #     weighted log-odds, so agents that agree can outvote one that is wrong.
+  # fused is the default because it scored best on clips the calibration was
+  # not fitted on (docs/results.md).
+  arbiter: fused
+
+  # What each agent's confidence means, measured: written by
+  #   build/bin/monocle calibrate-confidence --manifest eval/calibration.yaml --set train --out config/calibration.yaml
+  # never by hand. Relative to this file's folder. Needed by calibrated and
+  # fused; after changing an agent or its parameters, run that again.
+  calibration: calibration.yaml
 
   # 0..1: how much higher a challenger's confidence x weight must be to take
   # over from the agent that currently wins, so the choice does not flicker.

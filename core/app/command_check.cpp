@@ -37,6 +37,13 @@ int check_command(const std::vector<std::string>& args) {
     std::cout << "  " << id << ' ' << plugin->schema().version << "  ("
               << plugin->file().filename().string() << ")\n";
   }
+  std::cout << "  arbiter " << arbiter_name(host.ontology.host.arbiter);
+  if (host.ontology.calibration.has_value()) {
+    const ConfidenceCalibration& calibration = *host.ontology.calibration;
+    std::cout << ", calibration " << calibration.file.string() << " (" << calibration.agents.size()
+              << " agent(s) calibrated, fitted on " << calibration.fitted_on.size() << " clip(s))";
+  }
+  std::cout << '\n';
   for (const PluginProblem& problem : host.catalog.problems()) {
     std::cout << "  warning: " << problem.file.string() << ": " << problem.reason << '\n';
   }

@@ -28,7 +28,9 @@ int eval_command(const std::vector<std::string>& args) {
      "ontology YAML file (default: the repository's, run from its root)")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
-     "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>")
+     "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>, "
+     "arbiter:<most_confident|calibrated|fused>")
+    ("set", po::value<std::string>(), "only the manifest's clips of this set (e.g. report)")
     ("no-pictures", "skip the confidence plots and contact sheets")
     ("log-level", po::value<std::string>()->default_value("warn"),
      "trace | debug | info | warn | error | off");
@@ -47,6 +49,7 @@ int eval_command(const std::vector<std::string>& args) {
                boost::token_compress_on);
   std::erase(options.modes, std::string());
   options.pictures = values.count("no-pictures") == 0;
+  if (values.count("set") > 0) options.set = values["set"].as<std::string>();
   // --log-level (default warn) is the eval's, not the ontology's host.log_level.
   options.log_level_from_command_line = true;
 

@@ -31,6 +31,9 @@ constexpr const char* kUsage =
     "  check    validate an ontology and the plugins it needs, without opening a source\n"
     "  plugins  list the agent plugins found, with their parameters\n"
     "  eval     score the system and each agent alone against labelled clips\n"
+    "  calibrate-confidence\n"
+    "           fit what each agent's confidence means on labelled clips, for the\n"
+    "           calibrated and fused arbiters\n"
     "\n"
     "'monocle <command> --help' shows the command's options; 'monocle --version' the\n"
     "version, commit, agent ABI revisions and OpenCV this build has.\n";
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
     if (command == "check") return monocle::app::check_command(args);
     if (command == "plugins") return monocle::app::plugins_command(args);
     if (command == "eval") return monocle::app::eval_command(args);
+    if (command == "calibrate-confidence") return monocle::app::calibrate_command(args);
     if (command == "--version" || command == "version") {
       // The commit is the one the build was configured at.
       std::fputs(fmt::format("monocle {} (commit {}), agent ABI revisions {}..{}, OpenCV {}\n",

@@ -2,7 +2,7 @@
 // folder, on the paper's scenes: the agent meant for a scene must also be
 // the most confident there, so "most confident wins" picks the right one.
 #include <monocle/agent/agent_instance.hpp>
-#include <monocle/decide/arbiter.hpp>
+#include <monocle/decide/ranking_arbiter.hpp>
 #include <monocle/ontology/ontology_bind.hpp>
 #include <monocle/ontology/ontology_parse.hpp>
 #include <monocle/plugin/plugin_catalog.hpp>
@@ -53,7 +53,7 @@ class AgentsTogether : public ::testing::Test {
                                 const monocle_camera* camera = nullptr) {
     std::vector<FrameOutcome> outcomes;
     std::vector<monocle::AgentFrameReport> reports;
-    monocle::Arbiter arbiter(0.05);
+    monocle::MostConfidentArbiter arbiter(0.05);
     for (size_t i = 0; i < images.size(); ++i) {
       const monocle::test::TestFrame test_frame(images[i], i, static_cast<double>(i) / fps, pitch);
       monocle_frame frame = test_frame.frame();

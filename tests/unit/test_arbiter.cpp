@@ -1,7 +1,9 @@
 // The paper's policy (confidence x weight wins), with hysteresis.
-#include <monocle/decide/arbiter.hpp>
+#include <monocle/decide/ranking_arbiter.hpp>
 
 #include <gtest/gtest.h>
+
+#include "agent_reports.hpp"
 
 #include <string>
 
@@ -16,16 +18,7 @@ struct Agent {
 class ArbiterTest : public ::testing::Test {
  protected:
   static monocle::AgentFrameReport report(const Agent& agent, float confidence, bool obstacle) {
-    monocle::AgentFrameReport r;
-    r.agent_id = agent.id;
-    r.weight = agent.weight;
-    r.evaluated = true;
-    r.ran = true;
-    r.has_result = true;
-    r.result.confidence = confidence;
-    r.gate_confidence = confidence;
-    r.result.obstacle = obstacle ? 1 : 0;
-    return r;
+    return monocle::test::fresh_answer(agent.id, confidence, obstacle, agent.weight);
   }
 
   const Agent a_{"a", 1.0};
@@ -34,7 +27,7 @@ class ArbiterTest : public ::testing::Test {
 };
 
 TEST_F(ArbiterTest, MostConfidentWinsAndRunnerUpIsRecorded) {
-  monocle::Arbiter arbiter(0.0);
+  monocle::MostConfidentArbiter arbiter(0.0);
   const auto decision = arbiter.decide(0, {report(a_, 0.4F, false), report(b_, 0.9F, true)});
   ASSERT_TRUE(decision.agent.has_value());
   EXPECT_EQ(*decision.agent, "b");
@@ -47,7 +40,7 @@ TEST_F(ArbiterTest, MostConfidentWinsAndRunnerUpIsRecorded) {
 // An agent that cannot tell yet (optical flow on its first frame) never wins
 // by default: until some agent has an estimate the decision is unknown.
 TEST_F(ArbiterTest, UnknownUntilSomeAgentHasAnEstimate) {
-  monocle::Arbiter arbiter(0.0);
+  monocle::MostConfidentArbiter arbiter(0.0);
   const auto start = arbiter.decide(0, {report(a_, 0.02F, true), report(b_, 0.0F, false)});
   EXPECT_FALSE(start.known);
   EXPECT_FALSE(start.obstacle);
@@ -59,14 +52,14 @@ TEST_F(ArbiterTest, UnknownUntilSomeAgentHasAnEstimate) {
 }
 
 TEST_F(ArbiterTest, WeightMultipliesConfidence) {
-  monocle::Arbiter arbiter(0.0);
+  monocle::MostConfidentArbiter arbiter(0.0);
   const auto decision = arbiter.decide(0, {report(b_, 0.9F, false), report(heavy_, 0.5F, true)});
   EXPECT_EQ(decision.agent.value_or(""), "heavy");
   EXPECT_NEAR(decision.score, 1.0, 1e-6);
 }
 
 TEST_F(ArbiterTest, NoResultsMeansNoAgentAndNoObstacle) {
-  monocle::Arbiter arbiter(0.0);
+  monocle::MostConfidentArbiter arbiter(0.0);
   monocle::AgentFrameReport pending;
   pending.agent_id = a_.id;
   const auto decision = arbiter.decide(0, {pending});
@@ -75,7 +68,7 @@ TEST_F(ArbiterTest, NoResultsMeansNoAgentAndNoObstacle) {
 }
 
 TEST_F(ArbiterTest, QuarantinedAgentsDoNotTakePart) {
-  monocle::Arbiter arbiter(0.0);
+  monocle::MostConfidentArbiter arbiter(0.0);
   auto sick = report(b_, 0.99F, true);
   sick.quarantined = true;
   const auto decision = arbiter.decide(0, {report(a_, 0.3F, false), sick});
@@ -83,7 +76,7 @@ TEST_F(ArbiterTest, QuarantinedAgentsDoNotTakePart) {
 }
 
 TEST_F(ArbiterTest, HysteresisHoldsUnderAlternatingCloseConfidences) {
-  monocle::Arbiter arbiter(0.1);
+  monocle::MostConfidentArbiter arbiter(0.1);
   std::vector<std::string> chosen;
   for (uint64_t frame = 0; frame < 20; ++frame) {
     const bool even = frame % 2 == 0;
@@ -96,7 +89,7 @@ TEST_F(ArbiterTest, HysteresisHoldsUnderAlternatingCloseConfidences) {
 }
 
 TEST_F(ArbiterTest, WithoutHysteresisTheSameInputFlickers) {
-  monocle::Arbiter arbiter(0.0);
+  monocle::MostConfidentArbiter arbiter(0.0);
   int switches = 0;
   std::string last;
   for (uint64_t frame = 0; frame < 20; ++frame) {
@@ -110,7 +103,7 @@ TEST_F(ArbiterTest, WithoutHysteresisTheSameInputFlickers) {
 }
 
 TEST_F(ArbiterTest, ClearChallengerTakesOverDespiteHysteresis) {
-  monocle::Arbiter arbiter(0.1);
+  monocle::MostConfidentArbiter arbiter(0.1);
   (void)arbiter.decide(0, {report(a_, 0.6F, false), report(b_, 0.3F, true)});
   const auto decision = arbiter.decide(1, {report(a_, 0.6F, false), report(b_, 0.75F, true)});
   EXPECT_EQ(decision.agent.value_or(""), "b");

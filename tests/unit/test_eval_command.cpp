@@ -1,11 +1,9 @@
 // `monocle eval` end to end: the real binary, the test agent through the ABI,
 // clips and labels the test controls, the report's numbers checked exactly.
 #include "host_process.hpp"
+#include "labelled_clips.hpp"
 
 #include <gtest/gtest.h>
-
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <filesystem>
 
@@ -16,23 +14,9 @@ using monocle::test::run_host;
 using monocle::test::TempDir;
 using monocle::test::write_text;
 
-constexpr int kFrames = 20;
-
-// Gray frames: the test agent reports an obstacle where the mean is below 100.
-void write_video(const std::filesystem::path& file, const std::function<bool(int)>& dark) {
-  cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
-                         cv::Size(64, 48));
-  ASSERT_TRUE(writer.isOpened());
-  for (int i = 0; i < kFrames; ++i)
-    writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(dark(i) ? 30 : 200)));
-}
-
-void write_labels(const std::filesystem::path& file, const std::function<int(int)>& obstacle) {
-  std::string text = "frame,obstacle,distance_m,ttc_s\n";
-  for (int i = 0; i < kFrames; ++i)
-    text += std::to_string(i) + "," + std::to_string(obstacle(i)) + ",,\n";
-  write_text(file, text);
-}
+constexpr int kFrames = monocle::test::kLabelledClipFrames;
+const auto& write_video = monocle::test::write_dark_bright_video;
+const auto& write_labels = monocle::test::write_obstacle_labels;
 
 constexpr const char* kOntology = R"(version: 1
 agents:

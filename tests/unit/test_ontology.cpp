@@ -248,7 +248,8 @@ TEST(OntologyErrors, UnknownTopLevelKey) {
 TEST(OntologyErrors, UnknownHostKey) {
   EXPECT_EQ(parse_errors("version: 1\nhost:\n  thread: 2\nagents: {a: {}}\n"),
             "onto.yaml:3:3: error: unknown key 'thread' in section 'host'; valid keys: "
-            "plugin_path, schedule, arbiter, hysteresis, threads, quarantine_after, log_level");
+            "plugin_path, schedule, arbiter, calibration, hysteresis, threads, quarantine_after, "
+            "log_level");
 }
 
 TEST(OntologyErrors, UnknownAgentKey) {
@@ -287,7 +288,8 @@ TEST(OntologyErrors, WrongTypes) {
 TEST(OntologyErrors, SectionsThatAreNotMappings) {
   EXPECT_EQ(parse_errors("version: 1\nhost: fast\nagents: {a: {}}\n"),
             "onto.yaml:2:7: error: section 'host' must be a mapping with keys plugin_path, "
-            "schedule, arbiter, hysteresis, threads, quarantine_after, log_level; got 'fast'");
+            "schedule, arbiter, calibration, hysteresis, threads, quarantine_after, log_level; got "
+            "'fast'");
   EXPECT_EQ(parse_errors("version: 1\nagents: [optical_flow]\n"),
             "onto.yaml:2:9: error: 'agents' must be a mapping from agent id to its settings; "
             "got a list");
@@ -420,7 +422,7 @@ TEST(OntologyErrors, EveryProblemInAFileIsReportedAtOnce) {
                   "got 0\n" +
                   prefix +
                   "5:3: error: unknown key 'schedul' in section 'host'; valid keys: "
-                  "plugin_path, schedule, arbiter, hysteresis, threads, "
+                  "plugin_path, schedule, arbiter, calibration, hysteresis, threads, "
                   "quarantine_after, log_level\n" +
                   prefix +
                   "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "

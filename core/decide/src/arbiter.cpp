@@ -1,60 +1,27 @@
 #include "monocle/decide/arbiter.hpp"
 
-#include <cmath>
+#include "monocle/decide/fused_arbiter.hpp"
+#include "monocle/decide/ranking_arbiter.hpp"
 
 namespace monocle {
 
-Decision Arbiter::decide(uint64_t frame, const std::vector<AgentFrameReport>& reports) {
-  const AgentFrameReport* best = nullptr;
-  const AgentFrameReport* second = nullptr;
-  const AgentFrameReport* current_leader = nullptr;
-  const auto score_of = [](const AgentFrameReport& report) {
-    return static_cast<double>(report.confidence()) * report.weight;
-  };
-  for (const AgentFrameReport& report : reports) {
-    if (!report.has_result || report.quarantined ||
-        report.confidence() < kLeastEstimateConfidence) {
-      continue;
-    }
-    if (leader_.has_value() && report.agent_id == *leader_) current_leader = &report;
-    if (best == nullptr || score_of(report) > score_of(*best)) {
-      second = best;
-      best = &report;
-    } else if (second == nullptr || score_of(report) > score_of(*second)) {
-      second = &report;
-    }
+bool takes_part(const AgentFrameReport& report) noexcept {
+  return report.has_result && !report.quarantined &&
+         report.confidence() >= kLeastEstimateConfidence;
+}
+
+std::unique_ptr<Arbiter> make_arbiter(const HostSettings& host,
+                                      const std::optional<ConfidenceCalibration>& calibration) {
+  switch (host.arbiter) {
+    case ArbiterKind::calibrated:
+      return std::make_unique<CalibratedArbiter>(host.hysteresis,
+                                                 calibration.value_or(ConfidenceCalibration{}));
+    case ArbiterKind::fused:
+      return std::make_unique<FusedArbiter>(host.hysteresis, calibration);
+    case ArbiterKind::most_confident:
+      break;
   }
-  Decision decision;
-  if (best == nullptr) {
-    leader_.reset();
-    return decision;
-  }
-  const AgentFrameReport* chosen = best;
-  const AgentFrameReport* other = second;
-  if (current_leader != nullptr && current_leader != best &&
-      score_of(*best) < score_of(*current_leader) + hysteresis_) {
-    chosen = current_leader;
-    other = best;
-    decision.held_by_hysteresis = true;
-  }
-  leader_ = chosen->agent_id;
-  decision.known = true;
-  decision.agent = chosen->agent_id;
-  decision.obstacle = chosen->result.obstacle != 0;
-  decision.confidence = chosen->confidence();
-  decision.score = score_of(*chosen);
-  decision.result_age = chosen->age(frame);
-  if (chosen->result.has_ttc != 0 && std::isfinite(chosen->result.ttc_s)) {
-    decision.ttc_s = chosen->result.ttc_s;
-  }
-  if (chosen->result.has_distance != 0 && std::isfinite(chosen->result.distance_m)) {
-    decision.distance_m = chosen->result.distance_m;
-  }
-  if (other != nullptr) {
-    decision.runner_up = other->agent_id;
-    decision.runner_up_score = score_of(*other);
-  }
-  return decision;
+  return std::make_unique<MostConfidentArbiter>(host.hysteresis);
 }
 
 }  // namespace monocle

@@ -4,6 +4,18 @@
 
 namespace monocle {
 
+const char* arbiter_name(ArbiterKind kind) noexcept {
+  switch (kind) {
+    case ArbiterKind::calibrated:
+      return "calibrated";
+    case ArbiterKind::fused:
+      return "fused";
+    case ArbiterKind::most_confident:
+      break;
+  }
+  return "most_confident";
+}
+
 std::vector<const AgentSettings*> Ontology::enabled_agents() const {
   std::vector<const AgentSettings*> enabled;
   for (const AgentSettings& agent : agents) {

@@ -33,18 +33,19 @@ constexpr double kMaxWeight = 100.0;
 
 constexpr std::array<std::string_view, 5> kTopLevelKeys{"version", "host", "camera", "danger",
                                                         "agents"};
-constexpr std::array<std::string_view, 7> kHostKeys{
-    "plugin_path", "schedule", "arbiter", "hysteresis", "threads", "quarantine_after", "log_level"};
+constexpr std::array<std::string_view, 8> kHostKeys{
+    "plugin_path", "schedule", "arbiter", "calibration", "hysteresis", "threads",
+    "quarantine_after", "log_level"};
 constexpr std::array<std::string_view, 4> kAgentKeys{"enabled", "weight", "period", "params"};
 constexpr std::array<std::string_view, 2> kPeriodKeys{"min", "max"};
 constexpr std::array<std::string_view, 2> kScheduleNames{"adaptive", "all-threads"};
-constexpr std::array<std::string_view, 1> kArbiterNames{"most_confident"};
+constexpr std::array<std::string_view, 3> kArbiterNames{"most_confident", "calibrated", "fused"};
 constexpr std::array<std::string_view, 6> kLogLevels{"trace", "debug", "info",
                                                      "warn",  "error", "off"};
 
 // Relative to the YAML's folder, not the working directory, so a file means
 // the same thing wherever the host is started from.
-std::filesystem::path resolve_plugin_path(const std::string& text,
+std::filesystem::path resolve_path(const std::string& text,
                                           const std::filesystem::path& file) {
   const std::filesystem::path path(text);
   if (path.is_absolute()) return path.lexically_normal();
@@ -64,6 +65,7 @@ void log_host_defaults(const std::vector<Entry>& given) {
   log_unset("plugin_path", "(the host's own plugin folder)");
   log_unset("schedule", "adaptive");
   log_unset("arbiter", "most_confident");
+  log_unset("calibration", "(none: confidences as the agents state them)");
   log_unset("hysteresis", ontology_text::format_number(defaults.hysteresis));
   log_unset("threads", std::to_string(defaults.threads));
   log_unset("quarantine_after", std::to_string(defaults.quarantine_after));
@@ -77,19 +79,27 @@ HostSettings read_host(const Entry& section, const std::filesystem::path& file, 
   }
   const Scope scope{"section 'host'"};
   const std::vector<Entry> entries = reader.entries(section.value, scope, kHostKeys);
+  SourceMark arbiter_mark;
   for (const Entry& entry : entries) {
     if (entry.key == "plugin_path") {
       if (const auto text = reader.read_text(entry, scope)) {
-        host.plugin_path = resolve_plugin_path(*text, file);
+        host.plugin_path = resolve_path(*text, file);
       }
     } else if (entry.key == "schedule") {
       if (const auto name = reader.read_choice(entry, scope, kScheduleNames)) {
         host.schedule = *name == "adaptive" ? ScheduleKind::adaptive : ScheduleKind::all_threads;
       }
     } else if (entry.key == "arbiter") {
-      // One policy so far; the key exists so files can name it explicitly.
-      if (reader.read_choice(entry, scope, kArbiterNames)) {
-        host.arbiter = ArbiterKind::most_confident;
+      if (const auto name = reader.read_choice(entry, scope, kArbiterNames)) {
+        host.arbiter = *name == "calibrated" ? ArbiterKind::calibrated
+                       : *name == "fused"    ? ArbiterKind::fused
+                                             : ArbiterKind::most_confident;
+        arbiter_mark = entry.value_mark;
+      }
+    } else if (entry.key == "calibration") {
+      if (const auto text = reader.read_text(entry, scope)) {
+        host.calibration = resolve_path(*text, file);
+        host.calibration_mark = entry.value_mark;
       }
     } else if (entry.key == "hysteresis") {
       host.hysteresis = reader.read_number(entry, scope, 0.0, 1.0).value_or(host.hysteresis);
@@ -101,6 +111,11 @@ HostSettings read_host(const Entry& section, const std::filesystem::path& file, 
     } else if (entry.key == "log_level") {
       host.log_level = reader.read_choice(entry, scope, kLogLevels).value_or(host.log_level);
     }
+  }
+  if (host.arbiter != ArbiterKind::most_confident && !host.calibration.has_value()) {
+    reader.error(arbiter_mark, std::string("arbiter '") + arbiter_name(host.arbiter) +
+                                   "' needs 'calibration: FILE' in section 'host' (write the file "
+                                   "with `monocle calibrate-confidence`), or use 'most_confident'");
   }
   log_host_defaults(entries);
   return host;

@@ -88,6 +88,7 @@ class Reader {
   std::optional<std::string> read_text(const Entry& entry, const Scope& scope);
 
   [[nodiscard]] bool has_errors() const noexcept { return !diagnostics_.empty(); }
+  [[nodiscard]] size_t error_count() const noexcept { return diagnostics_.size(); }
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
 
   // The diagnostics in file order (line, then column).

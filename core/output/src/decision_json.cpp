@@ -80,10 +80,24 @@ nlohmann::json to_json(const FrameRecord& record) {
   why["runner_up"] = decision.runner_up.has_value() ? nlohmann::json(*decision.runner_up) : nullptr;
   why["runner_up_score"] = decision.runner_up_score;
   why["held_by_hysteresis"] = decision.held_by_hysteresis;
+  why["arbiter"] = decision.arbiter;
+  if (decision.obstacle_probability.has_value()) {
+    why["obstacle_probability"] = *decision.obstacle_probability;
+    nlohmann::json contributions = nlohmann::json::object();
+    for (const AgentContribution& pull : decision.contributions) {
+      contributions[pull.agent] = pull.log_odds;
+    }
+    why["contributions"] = std::move(contributions);
+  }
   line["why"] = std::move(why);
   nlohmann::json agents = nlohmann::json::object();
-  for (const AgentFrameReport& report : record.agents) {
-    agents[report.agent_id] = agent_json(report, record.frame);
+  for (size_t i = 0; i < record.agents.size(); ++i) {
+    const AgentFrameReport& report = record.agents[i];
+    nlohmann::json agent = agent_json(report, record.frame);
+    if (i < decision.probability_right.size() && decision.probability_right[i].has_value()) {
+      agent["calibrated_confidence"] = *decision.probability_right[i];
+    }
+    agents[report.agent_id] = std::move(agent);
   }
   line["agents"] = std::move(agents);
   return line;

@@ -112,6 +112,7 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
     throw InputError({Diagnostic{
         options.config, {}, "no agent is enabled; set enabled: true on at least one agent"}});
   }
+  bind_calibration(ontology, catalog.schemas(), active);
   return PreparedHost{std::move(ontology), std::move(catalog), std::move(active)};
 }
 

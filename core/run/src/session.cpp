@@ -121,7 +121,7 @@ struct Session::State {
   std::vector<std::string> active_ids;
   std::vector<std::unique_ptr<AgentInstance>> agents;
   std::unique_ptr<Scheduler> scheduler;
-  std::optional<Arbiter> arbiter;
+  std::unique_ptr<Arbiter> arbiter;
   std::optional<uint64_t> max_frames;
   std::optional<CameraSettings> camera_settings;
   monocle_camera camera{};  // for the current frame size, when camera_settings
@@ -180,7 +180,16 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   scheduling.watchdog = watchdog_for(scheduling.frame_budget);
   state.scheduler = make_scheduler(options.schedule.value_or(host.ontology.host.schedule),
                                    state.agents, host.ontology.host, scheduling);
-  state.arbiter.emplace(host.ontology.host.hysteresis);
+  HostSettings deciding = host.ontology.host;
+  deciding.arbiter = options.arbiter.value_or(deciding.arbiter);
+  if (deciding.arbiter != ArbiterKind::most_confident && !host.ontology.calibration.has_value()) {
+    throw InputError({Diagnostic{host.ontology.file,
+                                 {},
+                                 fmt::format("arbiter '{}' needs 'calibration: FILE' in section "
+                                             "'host' (docs/calibration.md)",
+                                             arbiter_name(deciding.arbiter))}});
+  }
+  state.arbiter = make_arbiter(deciding, host.ontology.calibration);
 
   state.summary.source = state.source->describe();
   state.summary.schedule = state.scheduler->name();
@@ -189,8 +198,9 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
     stats.id = agent->id();
     state.summary.agents.push_back(std::move(stats));
   }
-  spdlog::info("run: {} agent(s) [{}], schedule {}, source {}", state.agents.size(),
-               fmt::join(state.active_ids, ", "), state.summary.schedule, state.summary.source);
+  spdlog::info("run: {} agent(s) [{}], schedule {}, arbiter {}, source {}", state.agents.size(),
+               fmt::join(state.active_ids, ", "), state.summary.schedule,
+               arbiter_name(deciding.arbiter), state.summary.source);
   state.summary.end_reason = "end of input";
   state.wall_start = std::chrono::steady_clock::now();
   state.cpu_start = process_cpu_s();

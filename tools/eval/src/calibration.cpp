@@ -41,9 +41,25 @@ void CalibrationMetrics::add(const CalibrationMetrics& other) noexcept {
   squared_error_sum += other.squared_error_sum;
 }
 
+namespace {
+
+void add_sample(CalibrationMetrics& metrics, double stated, bool right_answer) {
+  const double confidence = std::clamp(stated, 0.0, 1.0);
+  const double right = right_answer ? 1.0 : 0.0;
+  const size_t index =
+      std::min(kCalibrationBins - 1, static_cast<size_t>(confidence * kCalibrationBins));
+  CalibrationBin& bin = metrics.bins[index];
+  ++bin.count;
+  bin.confidence_sum += confidence;
+  bin.right_sum += right;
+  metrics.squared_error_sum += (confidence - right) * (confidence - right);
+}
+
+}  // namespace
+
 CalibrationMetrics calibration_of(const std::vector<FrameLabel>& labels,
-                                  const std::vector<FrameTrace>& trace,
-                                  const std::string& agent_id) {
+                                  const std::vector<FrameTrace>& trace, const std::string& agent_id,
+                                  bool calibrated) {
   CalibrationMetrics metrics;
   for (const FrameTrace& frame : trace) {
     if (frame.frame >= labels.size() || !labels[frame.frame].obstacle.has_value()) continue;
@@ -53,15 +69,20 @@ CalibrationMetrics calibration_of(const std::vector<FrameLabel>& labels,
     // Below the arbiter's least estimate confidence the agent says it cannot
     // tell yet: no answer to be right or wrong about.
     if (it->second.confidence < kLeastEstimateConfidence) continue;
-    const double confidence = std::clamp(it->second.confidence, 0.0, 1.0);
-    const double right = *it->second.obstacle == *labels[frame.frame].obstacle ? 1.0 : 0.0;
-    const size_t index =
-        std::min(kCalibrationBins - 1, static_cast<size_t>(confidence * kCalibrationBins));
-    CalibrationBin& bin = metrics.bins[index];
-    ++bin.count;
-    bin.confidence_sum += confidence;
-    bin.right_sum += right;
-    metrics.squared_error_sum += (confidence - right) * (confidence - right);
+    if (calibrated && !it->second.calibrated_confidence.has_value()) continue;
+    const double confidence =
+        calibrated ? *it->second.calibrated_confidence : it->second.confidence;
+    add_sample(metrics, confidence, *it->second.obstacle == *labels[frame.frame].obstacle);
+  }
+  return metrics;
+}
+
+CalibrationMetrics decision_calibration_of(const std::vector<FrameLabel>& labels,
+                                           const std::vector<FrameTrace>& trace) {
+  CalibrationMetrics metrics;
+  for (const FrameTrace& frame : trace) {
+    if (!frame.known || frame.frame >= labels.size() || !labels[frame.frame].obstacle) continue;
+    add_sample(metrics, frame.confidence, frame.obstacle == *labels[frame.frame].obstacle);
   }
   return metrics;
 }

@@ -1,5 +1,7 @@
 #include "monocle/eval/manifest.hpp"
 
+#include <algorithm>
+
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/input_file.hpp"
 
@@ -27,9 +29,14 @@ bool is_clip_name(const std::string& name) {
   return name != "." && name != "..";
 }
 
+// Manifests that include manifests: deep enough for a suite of suites,
+// shallow enough that a manifest including itself stops at once.
+constexpr int kMaxIncludeDepth = 4;
+
 class ManifestReader {
  public:
-  explicit ManifestReader(std::filesystem::path file) : file_(std::move(file)) {
+  explicit ManifestReader(std::filesystem::path file, int depth = 0)
+      : file_(std::move(file)), depth_(depth) {
     base_ = file_.has_parent_path() ? file_.parent_path() : std::filesystem::path(".");
   }
 
@@ -44,36 +51,90 @@ class ManifestReader {
                                    "not valid YAML: " + error.msg}});
     }
     EvalManifest manifest{file_, {}};
-    if (!root.IsMap() || !root["clips"]) {
-      error(mark_of(root), "the manifest must be a map with a 'clips:' list");
+    if (!root.IsMap() || (!root["clips"] && !root["include"])) {
+      error(mark_of(root), "the manifest must be a map with a 'clips:' list (or 'include:')");
     } else {
       for (const auto& entry : root) {
         const auto key = entry.first.as<std::string>();
-        if (key != "clips")
+        if (key != "clips" && key != "include")
           error(mark_of(entry.first),
-                "unknown key '" + key + "'; the only top-level key is 'clips'");
+                "unknown key '" + key + "'; the top-level keys are 'clips' and 'include'");
       }
-      const YAML::Node clips = root["clips"];
-      if (!clips.IsSequence() || clips.size() == 0) {
-        error(mark_of(clips), "'clips' must be a non-empty list of clips (name, source, ...)");
-      } else {
-        std::set<std::string> names;
-        for (const YAML::Node& node : clips) {
-          if (auto clip = read_clip(node)) {
-            if (!names.insert(clip->name).second) {
-              error(mark_of(node),
-                    "clip name '" + clip->name + "' is used twice; names must be unique");
-            }
-            manifest.clips.push_back(std::move(*clip));
+      if (const YAML::Node clips = root["clips"]) {
+        if (!clips.IsSequence() || clips.size() == 0) {
+          error(mark_of(clips), "'clips' must be a non-empty list of clips (name, source, ...)");
+        } else {
+          for (const YAML::Node& node : clips) {
+            if (auto clip = read_clip(node)) add(manifest, std::move(*clip), node);
           }
         }
       }
+      if (const YAML::Node includes = root["include"]) read_includes(includes, manifest);
     }
     if (!problems_.empty()) throw InputError(std::move(problems_));
     return manifest;
   }
 
  private:
+  void add(EvalManifest& manifest, EvalClip clip, const YAML::Node& node) {
+    if (!names_.insert(clip.name).second) {
+      error(mark_of(node), "clip name '" + clip.name + "' is used twice; names must be unique");
+      return;
+    }
+    manifest.clips.push_back(std::move(clip));
+  }
+
+  // include: [{manifest: other.yaml, set: train}, ...]: the other manifest's
+  // clips, each put in `set` when it is given.
+  void read_includes(const YAML::Node& includes, EvalManifest& manifest) {
+    if (!includes.IsSequence() || includes.size() == 0) {
+      error(mark_of(includes), "'include' must be a non-empty list of {manifest: FILE, set: NAME}");
+      return;
+    }
+    for (const YAML::Node& item : includes) {
+      if (!item.IsMap() || !item["manifest"]) {
+        error(mark_of(item),
+              "each 'include' entry needs 'manifest: FILE' (and may give 'set: NAME')");
+        continue;
+      }
+      std::optional<std::string> set;
+      bool valid = true;
+      for (const auto& entry : item) {
+        const auto key = entry.first.as<std::string>();
+        if (key == "set") {
+          set = scalar(entry.second, key);
+          valid = valid && set.has_value() && is_clip_name(*set);
+          if (set && !is_clip_name(*set))
+            error(mark_of(entry.second),
+                  "set name '" + *set + "' must use letters, digits, '_', '-' or '.'");
+        } else if (key != "manifest") {
+          error(mark_of(entry.first),
+                "unknown include key '" + key + "'; valid keys: manifest, set");
+          valid = false;
+        }
+      }
+      const std::optional<std::string> text = scalar(item["manifest"], "manifest");
+      if (!text || !valid) continue;
+      if (depth_ + 1 > kMaxIncludeDepth) {
+        error(
+            mark_of(item),
+            fmt::format("manifests include each other more than {} deep (does one include itself?)",
+                        kMaxIncludeDepth));
+        continue;
+      }
+      try {
+        EvalManifest included = ManifestReader(resolve(*text), depth_ + 1).read();
+        for (EvalClip& clip : included.clips) {
+          if (set) clip.set = set;
+          add(manifest, std::move(clip), item);
+        }
+      } catch (const InputError& failure) {
+        for (const Diagnostic& diagnostic : failure.diagnostics()) problems_.push_back(diagnostic);
+        error(mark_of(item), "in the manifest included here");
+      }
+    }
+  }
+
   void error(SourceMark mark, std::string message) {
     problems_.push_back(Diagnostic{file_, mark, std::move(message)});
   }
@@ -135,6 +196,16 @@ class ManifestReader {
         if (const auto text = scalar(value, key)) clip.imu = resolve(*text);
       } else if (key == "camera") {
         if (const auto text = scalar(value, key)) clip.camera = resolve(*text);
+      } else if (key == "set") {
+        if (const auto name = scalar(value, key)) {
+          if (is_clip_name(*name)) {
+            clip.set = *name;
+          } else {
+            error(mark_of(value),
+                  "set name '" + *name +
+                      "' must use letters, digits, '_', '-' or '.' (e.g. train, report)");
+          }
+        }
       } else if (key == "fps") {
         if (const auto fps = number(value, key, 0.01, 1000.0)) clip.fps = *fps;
       } else if (key == "pitch") {
@@ -143,7 +214,7 @@ class ManifestReader {
       } else {
         error(mark_of(entry.first),
               "unknown clip key '" + key +
-                  "'; valid keys: name, source, fps, labels, imu, pitch, camera");
+                  "'; valid keys: name, set, source, fps, labels, imu, pitch, camera");
       }
     }
     if (clip.name.empty() && problems_.size() == errors_before)
@@ -159,14 +230,32 @@ class ManifestReader {
   }
 
   std::filesystem::path file_;
+  int depth_ = 0;
   std::filesystem::path base_;
   Diagnostics problems_;
+  std::set<std::string> names_;
 };
 
 }  // namespace
 
 EvalManifest read_manifest(const std::filesystem::path& file) {
   return ManifestReader(file).read();
+}
+
+void keep_set(EvalManifest& manifest, const std::string& set) {
+  std::vector<std::string> sets;
+  for (const EvalClip& clip : manifest.clips) {
+    const std::string name = clip.set.value_or("(none)");
+    if (std::find(sets.begin(), sets.end(), name) == sets.end()) sets.push_back(name);
+  }
+  std::erase_if(manifest.clips, [&](const EvalClip& clip) { return clip.set != set; });
+  if (manifest.clips.empty()) {
+    throw InputError({Diagnostic{manifest.file,
+                                 {},
+                                 fmt::format("--set {}: no clip of the manifest is in that set; "
+                                             "its clips' sets: {}",
+                                             set, fmt::join(sets, ", "))}});
+  }
 }
 
 }  // namespace monocle

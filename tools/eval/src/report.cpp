@@ -83,14 +83,23 @@ std::string distance_cell(const DetectionMetrics& m) {
 }  // namespace
 
 CalibrationMetrics pooled_calibration(const EvalReport& report, const std::string& mode,
-                                      const std::string& agent) {
+                                      const std::string& agent, bool calibrated) {
   CalibrationMetrics pooled;
   for (const ClipResult& clip : report.clips) {
     for (const ModeResult& result : clip.modes) {
       if (result.mode.name != mode) continue;
-      if (const auto it = result.calibration.find(agent); it != result.calibration.end()) {
-        pooled.add(it->second);
-      }
+      const auto& by_agent = calibrated ? result.calibrated : result.calibration;
+      if (const auto it = by_agent.find(agent); it != by_agent.end()) pooled.add(it->second);
+    }
+  }
+  return pooled;
+}
+
+CalibrationMetrics pooled_decision_calibration(const EvalReport& report, const std::string& mode) {
+  CalibrationMetrics pooled;
+  for (const ClipResult& clip : report.clips) {
+    for (const ModeResult& result : clip.modes) {
+      if (result.mode.name == mode) pooled.add(result.decision_calibration);
     }
   }
   return pooled;
@@ -171,6 +180,9 @@ nlohmann::json to_json(const EvalReport& report) {
     entry["source"] = clip.clip.source.string();
     entry["labelled_frames"] = clip.labelled_frames;
     entry["skipped"] = clip.skipped ? nlohmann::json(*clip.skipped) : nlohmann::json(nullptr);
+    if (clip.withheld) {
+      entry["withheld"] = {{"modes", clip.withheld_modes}, {"reason", *clip.withheld}};
+    }
     entry["pictures"] = nlohmann::json::array();
     for (const auto& picture : clip.pictures) entry["pictures"].push_back(picture.string());
     nlohmann::json modes = nlohmann::json::object();
@@ -187,6 +199,13 @@ nlohmann::json to_json(const EvalReport& report) {
         calibration[agent] = calibration_json(metrics);
       }
       modes[result.mode.name]["calibration"] = std::move(calibration);
+      nlohmann::json calibrated = nlohmann::json::object();
+      for (const auto& [agent, metrics] : result.calibrated) {
+        calibrated[agent] = calibration_json(metrics);
+      }
+      modes[result.mode.name]["calibrated"] = std::move(calibrated);
+      modes[result.mode.name]["decision_calibration"] =
+          calibration_json(result.decision_calibration);
     }
     entry["modes"] = std::move(modes);
     clips.push_back(std::move(entry));
@@ -241,7 +260,11 @@ std::string to_markdown(const EvalReport& report) {
       const auto result =
           std::find_if(clip.modes.begin(), clip.modes.end(),
                        [&](const ModeResult& r) { return r.mode.name == mode.name; });
-      if (result == clip.modes.end()) {
+      const bool withheld = std::find(clip.withheld_modes.begin(), clip.withheld_modes.end(),
+                                      mode.name) != clip.withheld_modes.end();
+      if (withheld) {
+        md += " withheld (calibrated on it) |";
+      } else if (result == clip.modes.end()) {
         md += " skipped |";
       } else if (!result->metrics.detected) {
         md += " unlabelled |";
@@ -269,7 +292,8 @@ std::string to_markdown(const EvalReport& report) {
   for (const EvalMode& mode : report.modes) {
     const DetectionMetrics m = pooled_metrics(report, mode.name);
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} ({}) | {} | {} |\n", mode.name,
-                      m.positives() + m.negatives(), cell(m.f1), cell(m.precision), cell(m.recall),
+                      m.positives() + m.negatives(), cell(m.f1, "{:.3f}"),
+                      cell(m.precision, "{:.3f}"), cell(m.recall, "{:.3f}"),
                       cell(m.false_alarm_rate), cell(m.ttc_median_relative_error), m.ttc_frames,
                       distance_cell(m), cell(m.unknown_share));
   }
@@ -278,16 +302,48 @@ std::string to_markdown(const EvalReport& report) {
       "Each agent's confidence is meant as the probability that its obstacle answer is right "
       "(docs/agents.md). Over the frames it answered afresh, pooled: the Brier score (mean of "
       "(confidence − right)², 0 is perfect) and the expected calibration error over "
-      "10 confidence bins (0 = it means what it says).\n\n";
-  md += "| mode | agent | answers | Brier | calibration error |\n|---|---|---|---|---|\n";
+      "10 confidence bins (0 = it means what it says). Under an arbiter that calibrates, "
+      "the same of the calibrated probabilities (docs/calibration.md).\n\n";
+  md +=
+      "| mode | agent | answers | Brier | calibration error | calibrated: Brier | calibrated: "
+      "calibration error |\n|---|---|---|---|---|---|---|\n";
   for (const EvalMode& mode : report.modes) {
     for (const std::string& agent : report.agent_ids) {
       if (mode.only && *mode.only != agent) continue;
       const CalibrationMetrics c = pooled_calibration(report, mode.name, agent);
       if (c.samples() == 0) continue;
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", mode.name, agent, c.samples(),
-                        cell(c.brier(), "{:.3f}"), cell(c.expected_calibration_error(), "{:.3f}"));
+      const CalibrationMetrics k = pooled_calibration(report, mode.name, agent, true);
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", mode.name, agent, c.samples(),
+                        cell(c.brier(), "{:.3f}"), cell(c.expected_calibration_error(), "{:.3f}"),
+                        cell(k.brier(), "{:.3f}"), cell(k.expected_calibration_error(), "{:.3f}"));
     }
+  }
+  md += "\n## The chosen answer\n\n";
+  md +=
+      "The decision's own confidence against whether the decision was right, over the frames "
+      "with a known decision, pooled; and how often each agent's answer was taken (under fused: "
+      "the agent that pulled hardest for the answer).\n\n";
+  md += "| mode | decisions | Brier | calibration error | chosen |\n|---|---|---|---|---|\n";
+  for (const EvalMode& mode : report.modes) {
+    const CalibrationMetrics d = pooled_decision_calibration(report, mode.name);
+    std::map<std::string, uint64_t> chosen;
+    uint64_t frames = 0;
+    for (const ClipResult& clip : report.clips) {
+      for (const ModeResult& result : clip.modes) {
+        if (result.mode.name != mode.name) continue;
+        frames += result.frames;
+        for (const auto& [agent, count] : result.chosen) chosen[agent] += count;
+      }
+    }
+    std::string shares;
+    for (const auto& [agent, count] : chosen) {
+      shares += fmt::format(
+          "{}{} {:.0f} %", shares.empty() ? "" : ", ", agent,
+          frames > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(frames) : 0.0);
+    }
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", mode.name, d.samples(),
+                      cell(d.brier(), "{:.3f}"), cell(d.expected_calibration_error(), "{:.3f}"),
+                      shares);
   }
   md += "\n## Overall\n\n| quantity | value |\n|---|---|\n";
   if (overall.system_detected)
@@ -318,6 +374,10 @@ std::string to_markdown(const EvalReport& report) {
     if (clip.skipped) {
       md += "Skipped: " + *clip.skipped + "\n\n";
       continue;
+    }
+    if (clip.withheld) {
+      md += fmt::format("Not scored under {}: {}.\n\n", fmt::join(clip.withheld_modes, ", "),
+                        *clip.withheld);
     }
     if (!clip.labelled)
       md += "No obstacle labels: detection is not scored (TTC is, where labelled).\n\n";

@@ -2,6 +2,7 @@
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
+#include "monocle/eval/clip_run.hpp"
 #include "monocle/eval/labels.hpp"
 #include "monocle/eval/plots.hpp"
 #include "monocle/eval/report.hpp"
@@ -12,10 +13,12 @@
 #include "monocle/run/session.hpp"
 #include "monocle/view/palette.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 
 namespace monocle {
@@ -47,34 +50,17 @@ void write_reports(const EvalOptions& options, const EvalReport& report) {
 // One mode on one clip: a session on the prepared host, its decisions written
 // as JSON lines (for the reader of the report) and scored in memory.
 ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const EvalClip& clip,
-                    const CameraFile& camera, const EvalMode& mode,
-                    const std::vector<FrameLabel>& labels, std::vector<FrameTrace>& trace) {
+                    const ClipTruth& truth, const EvalMode& mode, std::vector<FrameTrace>& trace) {
   ModeResult result;
   result.mode = mode;
   result.decisions = clip.name + "." + file_stem_of(mode) + ".jsonl";
-  SourceOptions source;
-  source.source = clip.source.string();
-  source.fps = clip.fps;
-  source.imu = clip.imu;
-  source.fixed_pitch_deg = clip.pitch_deg;
   SessionOptions session_options;
   session_options.only = mode.only;
   session_options.schedule = mode.schedule;
-  // The clip's own camera and its labels' danger rule: the system answers
-  // the question the labels ask.
-  session_options.camera = camera.camera;
-  session_options.danger = camera.danger;
-
-  std::unique_ptr<FrameSource> frames = open_frame_source(source);
+  session_options.arbiter = mode.arbiter;
   JsonLinesWriter decisions((options.out_dir / result.decisions).string());
-  Session session(host, std::move(frames), session_options);
-  trace.clear();
-  while (const FrameRecord* record = session.step()) {
-    const nlohmann::json line = to_json(*record);
-    decisions.write(line);
-    trace.push_back(frame_trace_of(line));
-  }
-  const RunSummary summary = session.finish();
+  const RunSummary summary = trace_clip(host, clip, truth, session_options, trace, &decisions);
+  const std::vector<FrameLabel>& labels = truth.labels;
   result.frames = summary.frames;
   result.wall_s = summary.wall_s;
   if (summary.frames > 0) {
@@ -89,9 +75,14 @@ ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const 
     if (frame.agent) ++result.chosen[*frame.agent];
   }
   result.metrics = score_clip(labels, outcomes_of(trace));
-  for (const std::string& id : session.agent_ids()) {
+  const std::vector<std::string> ran =
+      mode.only ? std::vector<std::string>{*mode.only} : host.active_ids;
+  for (const std::string& id : ran) {
     result.calibration[id] = calibration_of(labels, trace, id);
+    CalibrationMetrics calibrated = calibration_of(labels, trace, id, true);
+    if (calibrated.samples() > 0) result.calibrated[id] = calibrated;
   }
+  result.decision_calibration = decision_calibration_of(labels, trace);
   return result;
 }
 
@@ -138,6 +129,38 @@ void draw_reliability_diagrams(const EvalOptions& options, const EvalReport& rep
                 draw_reliability_diagram(agent + " (" + shown.name + ")", pooled, agent_colour(i)),
                 {cv::IMWRITE_PNG_COMPRESSION, 9});
   }
+  // And of the calibrated probabilities, from the first mode that has them.
+  for (size_t i = 0; i < report.agent_ids.size(); ++i) {
+    const std::string& agent = report.agent_ids[i];
+    for (const EvalMode& mode : report.modes) {
+      const CalibrationMetrics calibrated = pooled_calibration(report, mode.name, agent, true);
+      if (calibrated.samples() == 0) continue;
+      cv::imwrite((options.out_dir / ("reliability." + agent + ".calibrated.png")).string(),
+                  draw_reliability_diagram(agent + ", calibrated", calibrated, agent_colour(i)),
+                  {cv::IMWRITE_PNG_COMPRESSION, 9});
+      break;
+    }
+  }
+}
+
+// Whether `mode` decides with the ontology's confidence calibration.
+bool decides_calibrated(const Ontology& ontology, const EvalMode& mode) {
+  return ontology.calibration.has_value() &&
+         mode.arbiter.value_or(ontology.host.arbiter) != ArbiterKind::most_confident;
+}
+
+// Why the modes that decide with the calibration must not score `clip`: the
+// calibration was fitted on it. Empty when they may.
+std::optional<std::string> fitted_on_it(const Ontology& ontology, const EvalClip& clip) {
+  if (!ontology.calibration.has_value()) return std::nullopt;
+  const std::vector<std::string>& fitted_on = ontology.calibration->fitted_on;
+  if (std::find(fitted_on.begin(), fitted_on.end(), clip.name) == fitted_on.end()) {
+    return std::nullopt;
+  }
+  return "the calibration " + ontology.calibration->file.string() +
+         " was fitted on this clip, so scoring it with that calibration would flatter the "
+         "result; score clips it was not fitted on (--set), or fit one without it "
+         "(monocle calibrate-confidence --set)";
 }
 
 }  // namespace
@@ -152,12 +175,12 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
   };
   for (const std::string& word : words) {
     if (word == "adaptive") {
-      add(EvalMode{"adaptive", ScheduleKind::adaptive, std::nullopt});
+      add(EvalMode{"adaptive", ScheduleKind::adaptive, std::nullopt, std::nullopt});
     } else if (word == "all-threads") {
-      add(EvalMode{"all-threads", ScheduleKind::all_threads, std::nullopt});
+      add(EvalMode{"all-threads", ScheduleKind::all_threads, std::nullopt, std::nullopt});
     } else if (word == "single") {
       for (const std::string& id : agent_ids)
-        add(EvalMode{"only:" + id, ScheduleKind::adaptive, id});
+        add(EvalMode{"only:" + id, ScheduleKind::adaptive, id, ArbiterKind::most_confident});
     } else if (word.rfind("only:", 0) == 0) {
       const std::string id = word.substr(5);
       if (std::find(agent_ids.begin(), agent_ids.end(), id) == agent_ids.end()) {
@@ -168,12 +191,27 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
         message += "' in the ontology";
         throw InputError({Diagnostic{"--modes", {}, message}});
       }
-      add(EvalMode{word, ScheduleKind::adaptive, id});
+      add(EvalMode{word, ScheduleKind::adaptive, id, ArbiterKind::most_confident});
+    } else if (word.rfind("arbiter:", 0) == 0) {
+      const std::string name = word.substr(8);
+      const std::array<ArbiterKind, 3> kinds{ArbiterKind::most_confident, ArbiterKind::calibrated,
+                                             ArbiterKind::fused};
+      const auto kind = std::find_if(kinds.begin(), kinds.end(),
+                                     [&](ArbiterKind k) { return name == arbiter_name(k); });
+      if (kind == kinds.end()) {
+        throw InputError({Diagnostic{"--modes",
+                                     {},
+                                     "'" + word +
+                                         "': unknown arbiter; use arbiter:most_confident, "
+                                         "arbiter:calibrated or arbiter:fused"}});
+      }
+      add(EvalMode{word, ScheduleKind::adaptive, std::nullopt, *kind});
     } else {
       throw InputError({Diagnostic{
           "--modes",
           {},
-          "unknown mode '" + word + "'; use adaptive, all-threads, single or only:<agent id>"}});
+          "unknown mode '" + word +
+              "'; use adaptive, all-threads, single, only:<agent id> or arbiter:<name>"}});
     }
   }
   if (modes.empty()) throw InputError({Diagnostic{"--modes", {}, "no mode to run"}});
@@ -184,7 +222,8 @@ EvalReport run_evaluation(const EvalOptions& options) {
   EvalReport report;
   report.manifest = options.manifest;
   report.config = options.config;
-  const EvalManifest manifest = read_manifest(options.manifest);
+  EvalManifest manifest = read_manifest(options.manifest);
+  if (options.set.has_value()) keep_set(manifest, *options.set);
   // Validates the ontology and plugins once, before any clip runs.
   const PreparedHost host = prepare_host(HostSetupOptions{
       options.config, options.plugin_path, std::nullopt, options.log_level_from_command_line});
@@ -193,22 +232,9 @@ EvalReport run_evaluation(const EvalOptions& options) {
   // Labels are read up front too: a malformed labels file is bad input, not
   // something to discover after an hour of runs.
   // So are the camera sidecars; a clip's labels are judged by its danger rule.
-  std::vector<std::vector<FrameLabel>> labels(manifest.clips.size());
-  std::vector<CameraFile> cameras(manifest.clips.size());
-  for (size_t i = 0; i < manifest.clips.size(); ++i) {
-    const EvalClip& clip = manifest.clips[i];
-    if (clip.labels && std::filesystem::exists(*clip.labels)) labels[i] = read_labels(*clip.labels);
-    if (clip.camera && std::filesystem::exists(*clip.camera)) {
-      cameras[i] = load_camera_file(*clip.camera);
-      if (cameras[i].danger.has_value()) {
-        const size_t changed = judge_by_danger_rule(labels[i], *cameras[i].danger);
-        if (changed > 0) {
-          spdlog::info("eval: {}: the danger rule of {} changes {} of the labels' obstacle values",
-                       clip.name, clip.camera->string(), changed);
-        }
-      }
-    }
-  }
+  std::vector<ClipTruth> truths;
+  truths.reserve(manifest.clips.size());
+  for (const EvalClip& clip : manifest.clips) truths.push_back(read_clip_truth(clip));
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) {
@@ -218,30 +244,40 @@ EvalReport run_evaluation(const EvalOptions& options) {
   for (size_t i = 0; i < manifest.clips.size(); ++i) {
     ClipResult clip;
     clip.clip = manifest.clips[i];
-    for (const FrameLabel& label : labels[i])
+    for (const FrameLabel& label : truths[i].labels)
       clip.labelled_frames += label.obstacle.has_value() ? 1 : 0;
     clip.labelled = clip.labelled_frames > 0;
-    if (!std::filesystem::exists(clip.clip.source)) {
-      clip.skipped = "source " + clip.clip.source.string() + " does not exist";
-    } else if (clip.clip.labels && !std::filesystem::exists(*clip.clip.labels)) {
-      clip.skipped = "labels " + clip.clip.labels->string() + " do not exist";
-    } else if (clip.clip.imu && !std::filesystem::exists(*clip.clip.imu)) {
-      clip.skipped = "imu " + clip.clip.imu->string() + " does not exist";
-    } else if (clip.clip.camera && !std::filesystem::exists(*clip.clip.camera)) {
-      clip.skipped = "camera " + clip.clip.camera->string() + " does not exist";
+    clip.skipped = missing_input(clip.clip);
+    std::vector<const EvalMode*> to_run;
+    if (!clip.skipped) {
+      const std::optional<std::string> fitted = fitted_on_it(host.ontology, clip.clip);
+      for (const EvalMode& mode : report.modes) {
+        if (fitted && decides_calibrated(host.ontology, mode)) {
+          clip.withheld_modes.push_back(mode.name);
+        } else {
+          to_run.push_back(&mode);
+        }
+      }
+      if (fitted && !clip.withheld_modes.empty()) clip.withheld = fitted;
+      if (to_run.empty()) clip.skipped = fitted;
     }
     if (clip.skipped) {
       spdlog::warn("eval: skipping clip '{}': {}", clip.clip.name, *clip.skipped);
     } else {
       try {
         std::vector<std::vector<FrameTrace>> traces;  // one per mode run, in memory
-        for (const EvalMode& mode : report.modes) {
-          if (stop_requested().load()) break;
-          spdlog::info("eval: {} / {}", clip.clip.name, mode.name);
-          clip.modes.push_back(run_mode(options, host, clip.clip, cameras[i], mode, labels[i],
-                                        traces.emplace_back()));
+        if (clip.withheld) {
+          spdlog::warn("eval: clip '{}': not scored under {}: {}", clip.clip.name,
+                       fmt::join(clip.withheld_modes, ", "), *clip.withheld);
         }
-        if (options.pictures) draw_pictures(options, report.agent_ids, clip, labels[i], traces);
+        for (const EvalMode* mode : to_run) {
+          if (stop_requested().load()) break;
+          spdlog::info("eval: {} / {}", clip.clip.name, mode->name);
+          clip.modes.push_back(
+              run_mode(options, host, clip.clip, truths[i], *mode, traces.emplace_back()));
+        }
+        if (options.pictures)
+          draw_pictures(options, report.agent_ids, clip, truths[i].labels, traces);
       } catch (const InputError& failure) {
         // A source that exists but does not decode: note it, go on with the others.
         clip.skipped = failure.what();

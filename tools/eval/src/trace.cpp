@@ -18,6 +18,9 @@ AgentTrace agent_of(const nlohmann::json& json) {
   AgentTrace agent;
   agent.confidence = json.value("confidence", 0.0);
   agent.ran = json.value("ran", false);
+  agent.calibrated_confidence = optional_number(json, "calibrated_confidence");
+  agent.distance_m = optional_number(json, "distance_m");
+  agent.ttc_s = optional_number(json, "ttc_s");
   if (const auto it = json.find("obstacle"); it != json.end() && it->is_boolean())
     agent.obstacle = it->get<bool>();
   if (const auto it = json.find("region"); it != json.end() && it->is_array() && it->size() == 4) {

@@ -12,18 +12,35 @@
 
 namespace monocle {
 
+// One agent's pull on a fused decision: its weighted log-odds of an obstacle
+// (positive towards obstacle, negative towards clear).
+struct AgentContribution {
+  std::string agent;
+  double log_odds = 0.0;
+};
+
 struct Decision {
-  bool known = false;                // false: no agent has an estimate yet ("unknown")
-  bool obstacle = false;             // false when unknown
-  std::optional<std::string> agent;  // whose result was taken
-  float confidence = 0.0F;           // that agent's confidence
-  double score = 0.0;                // confidence x weight
-  std::optional<double> ttc_s;       // finite TTC from the chosen agent
+  const char* arbiter = "most_confident";  // the policy that decided (static text)
+  bool known = false;                      // false: no agent has an estimate yet ("unknown")
+  bool obstacle = false;                   // false when unknown
+  std::optional<std::string> agent;  // whose result was taken (fused: the strongest in favour)
+  // most_confident: that agent's confidence; calibrated: the probability
+  // that its answer is right; fused: the probability of the decided answer.
+  float confidence = 0.0F;
+  double score = 0.0;           // what the arbiter ranked by (most_confident: confidence x weight)
+  std::optional<double> ttc_s;  // finite TTC from the chosen agent
   std::optional<double> distance_m;  // its distance to the nearest obstacle on the path
   std::optional<std::string> runner_up;
   double runner_up_score = 0.0;
   bool held_by_hysteresis = false;  // the leader kept its place within the margin
   uint64_t result_age = 0;          // frames since the chosen result was computed
+  // Per report, in the record's agent order: the calibrated probability that
+  // its answer is right; empty (or an empty entry) where no calibration applies.
+  std::vector<std::optional<double>> probability_right;
+  // fused only: the combined probability of an obstacle and each taking-part
+  // agent's contribution to its log-odds.
+  std::optional<double> obstacle_probability;
+  std::vector<AgentContribution> contributions;
 };
 
 struct FrameRecord {

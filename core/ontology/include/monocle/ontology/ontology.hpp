@@ -6,6 +6,7 @@
 #define MONOCLE_ONTOLOGY_ONTOLOGY_HPP
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/ontology/confidence_calibration.hpp"
 
 #include <monocle/agent_abi.h>
 
@@ -19,12 +20,22 @@
 namespace monocle {
 
 enum class ScheduleKind { adaptive, all_threads };
-enum class ArbiterKind { most_confident };
+// How one answer is chosen from the agents' (docs/ontology.md, 'arbiter'):
+// most_confident, the paper's highest confidence x weight; calibrated, the
+// answer most likely right by the calibration; fused, the agents' calibrated
+// obstacle probabilities combined in weighted log-odds.
+enum class ArbiterKind { most_confident, calibrated, fused };
+
+const char* arbiter_name(ArbiterKind kind) noexcept;
 
 struct HostSettings {
   std::optional<std::filesystem::path> plugin_path;  // resolved against the YAML's folder
   ScheduleKind schedule = ScheduleKind::adaptive;
   ArbiterKind arbiter = ArbiterKind::most_confident;
+  // The confidence calibration file (resolved against the YAML's folder);
+  // needed by the calibrated and fused arbiters.
+  std::optional<std::filesystem::path> calibration;
+  SourceMark calibration_mark;
   double hysteresis = 0.05;  // 0..1: margin a challenger needs to take over
   int threads = 2;           // worker threads for agents, 1..64
   int quarantine_after = 5;  // consecutive failures before an agent is quarantined
@@ -85,6 +96,9 @@ struct Ontology {
   std::optional<CameraSettings> camera;  // absent: agents cannot measure in metres
   DangerSettings danger;
   std::vector<AgentSettings> agents;  // in file order
+  // host.calibration as read and checked against the plugins by
+  // bind_calibration: entries for other plugin versions are dropped.
+  std::optional<ConfidenceCalibration> calibration;
 
   [[nodiscard]] std::vector<const AgentSettings*> enabled_agents() const;
   // The agent listed under `id`, or nullptr.

@@ -6,6 +6,7 @@
 #include "monocle/ontology/ontology.hpp"
 #include "monocle/plugin/agent_schema.hpp"
 
+#include <string>
 #include <vector>
 
 namespace monocle {
@@ -15,6 +16,15 @@ namespace monocle {
 // ranges; then fills every declared parameter, logging the defaults applied.
 // Throws InputError listing every problem found.
 void bind_agents(Ontology& ontology, const std::vector<AgentSchema>& schemas);
+
+// Reads host.calibration, when set, into ontology.calibration and checks it
+// against the plugins: an entry fitted for another version of its plugin is
+// a warning naming both versions and is dropped (that agent's confidence is
+// then used as stated); an active agent without an entry under the
+// calibrated or fused arbiter is a warning too. Throws InputError for a
+// missing or malformed file.
+void bind_calibration(Ontology& ontology, const std::vector<AgentSchema>& schemas,
+                      const std::vector<std::string>& active_ids);
 
 }  // namespace monocle
 

@@ -32,6 +32,10 @@ struct SessionOptions {
   // evaluation runs each clip with its own sidecar).
   std::optional<CameraSettings> camera;
   std::optional<DangerSettings> danger;
+  // Replaces the ontology's arbiter (the evaluation compares them; the
+  // calibration runs most_confident). calibrated and fused need the
+  // ontology's host.calibration.
+  std::optional<ArbiterKind> arbiter;
 };
 
 // Set from a signal handler to end every session after its current frame.
@@ -42,8 +46,9 @@ class Session {
   // [host-main] Creates the agents of `host` (or `options.only` alone), the
   // scheduler and the arbiter, and takes over `source`. `host` is read here
   // only; the session keeps the plugins it uses loaded by itself. Throws
-  // InputError for an `only` that is not an active agent or a message
-  // recording that cannot be written, std::runtime_error when an agent's
+  // InputError for an `only` that is not an active agent, an arbiter that
+  // needs a calibration the ontology has none of, or a message recording
+  // that cannot be written, std::runtime_error when an agent's
   // create() fails.
   Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
           const SessionOptions& options);

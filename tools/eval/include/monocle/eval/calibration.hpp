@@ -40,9 +40,16 @@ struct CalibrationMetrics {
 // Agent `agent_id` in `trace`: every frame where it ran afresh with an
 // estimate (confidence at least the arbiter's kLeastEstimateConfidence) and
 // the labels define an answer.
+// With `calibrated`, its calibrated probabilities instead of its stated
+// confidences, on the frames that have one.
 CalibrationMetrics calibration_of(const std::vector<FrameLabel>& labels,
-                                  const std::vector<FrameTrace>& trace,
-                                  const std::string& agent_id);
+                                  const std::vector<FrameTrace>& trace, const std::string& agent_id,
+                                  bool calibrated = false);
+
+// The decision's own confidence against whether the decision was right,
+// over the frames with a known decision and a label.
+CalibrationMetrics decision_calibration_of(const std::vector<FrameLabel>& labels,
+                                           const std::vector<FrameTrace>& trace);
 
 }  // namespace monocle
 

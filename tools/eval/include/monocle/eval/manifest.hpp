@@ -20,6 +20,10 @@ struct EvalClip {
   // pitch/roll and the danger rule its labels use; docs/evaluation.md).
   // Read here as a path only; the runner loads it and runs the clip with it.
   std::optional<std::filesystem::path> camera;
+  // The named set the clip belongs to ("train", "report", ...): calibration
+  // fits on one set and the evaluation scores another (--set), so no clip is
+  // scored by a calibration fitted on it.
+  std::optional<std::string> set;
   int line = 0;  // where the clip starts in the manifest
 };
 
@@ -34,6 +38,10 @@ struct EvalManifest {
 // Paths are not checked for existence here: a missing source is a skipped
 // clip, not a broken manifest.
 EvalManifest read_manifest(const std::filesystem::path& file);
+
+// Keeps the clips of set `set` only. Throws InputError naming the sets the
+// manifest has when none of its clips is in `set`.
+void keep_set(EvalManifest& manifest, const std::string& set);
 
 }  // namespace monocle
 

@@ -36,8 +36,11 @@ struct OverallSummary {
 OverallSummary summarize(const EvalReport& report);
 // Every clip's calibration of `agent` under `mode`, pooled (the report's
 // table and the reliability diagrams).
+// With `calibrated`, of its calibrated probabilities.
 CalibrationMetrics pooled_calibration(const EvalReport& report, const std::string& mode,
-                                      const std::string& agent);
+                                      const std::string& agent, bool calibrated = false);
+// The decisions' confidence against their being right, under `mode`, pooled.
+CalibrationMetrics pooled_decision_calibration(const EvalReport& report, const std::string& mode);
 nlohmann::json to_json(const EvalReport& report);
 std::string to_markdown(const EvalReport& report);
 

@@ -20,9 +20,12 @@ namespace monocle {
 
 // One way of running the host on a clip.
 struct EvalMode {
-  std::string name;  // adaptive | all-threads | only:<agent id>
+  std::string name;  // adaptive | all-threads | only:<agent id> | arbiter:<name>
   ScheduleKind schedule = ScheduleKind::adaptive;
-  std::optional<std::string> only;  // the single agent, for only:<id>
+  // The single agent, for only:<id>. It runs under most_confident, so its
+  // answers are its own.
+  std::optional<std::string> only;
+  std::optional<ArbiterKind> arbiter;  // arbiter:<name>; else the ontology's
   [[nodiscard]] bool single_agent() const noexcept { return only.has_value(); }
 };
 
@@ -37,11 +40,19 @@ struct ModeResult {
   std::map<std::string, uint64_t> chosen;  // frames each agent's answer was taken
   // Per agent of the run: its confidence against whether it was right.
   std::map<std::string, CalibrationMetrics> calibration;
+  // The same, of the calibrated probabilities (arbiters that calibrate).
+  std::map<std::string, CalibrationMetrics> calibrated;
+  // The decision's confidence against whether the decision was right.
+  CalibrationMetrics decision_calibration;
 };
 
 struct ClipResult {
   EvalClip clip;
   std::optional<std::string> skipped;  // why the clip was not run
+  // Modes not run on this clip, and why: they decide with a confidence
+  // calibration fitted on it.
+  std::vector<std::string> withheld_modes;
+  std::optional<std::string> withheld;
   bool labelled = false;               // some frame has an obstacle label
   uint64_t labelled_frames = 0;
   std::vector<ModeResult> modes;

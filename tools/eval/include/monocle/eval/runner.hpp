@@ -19,16 +19,19 @@ struct EvalOptions {
   std::filesystem::path out_dir;
   std::filesystem::path config;
   std::optional<std::filesystem::path> plugin_path;
-  // adaptive, all-threads, single (= only:<id> for every agent), only:<id>.
+  // adaptive, all-threads, single (= only:<id> for every agent), only:<id>,
+  // arbiter:<name> (adaptive with that arbiter).
   std::vector<std::string> modes{"adaptive", "single", "all-threads"};
   bool pictures = true;
+  // Only the manifest's clips of this set (EvalClip::set).
+  std::optional<std::string> set;
   // The caller set the log level (monocle eval --log-level); else the
   // ontology's host.log_level applies, as for `monocle run`.
   bool log_level_from_command_line = false;
 };
 
 // Expands the --modes words against the ontology's agents. Throws InputError
-// for an unknown word or agent.
+// for an unknown word, agent or arbiter.
 std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
                                    const std::vector<std::string>& agent_ids);
 

@@ -18,8 +18,13 @@ namespace monocle {
 
 struct AgentTrace {
   double confidence = 0.0;  // the confidence the arbiter used on this frame
+  // Under the calibrated and fused arbiters: the calibrated probability
+  // that its answer is right (absent without an entry for the agent).
+  std::optional<double> calibrated_confidence;
   bool ran = false;
   std::optional<bool> obstacle;
+  std::optional<double> distance_m;          // its latest result's, when it has one
+  std::optional<double> ttc_s;               // finite TTC of its latest result
   std::optional<std::array<int, 4>> region;  // x, y, width, height in frame pixels
   std::optional<std::array<double, 2>> foe;  // focus of expansion, frame pixels
   std::vector<float> free_space_m;           // +infinity where the line has null
