@@ -21,6 +21,18 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(MONOCLE_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/monocle/plugins)
 
+# Where an install puts things (docs/install.md). The plugins' folder is fixed
+# relative to bin/ because the host finds it from its own place, so a
+# relocated prefix works; so is the share folder with the default ontology.
+include(GNUInstallDirs)
+set(MONOCLE_INSTALL_PLUGINDIR lib/monocle/plugins)
+set(MONOCLE_INSTALL_SHAREDIR ${CMAKE_INSTALL_DATADIR}/monocle)
+set(MONOCLE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/monocle)
+# The build tree mirrors the install there too: share/monocle/config is the
+# source's config/ (a link, so an edited ontology is used without a rebuild).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/monocle)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/share/monocle/config SYMBOLIC)
+
 option(MONOCLE_BUILD_TESTS "Build the test suite" ON)
 option(MONOCLE_BUILD_BENCH "Build the benchmarks" ON)
 option(MONOCLE_WERROR "Treat warnings as errors" OFF)
@@ -55,6 +67,11 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(tools)
 
+# What a first run needs and nothing more (tools/setup.sh): the host, the
+# scene generator and the shipped agents, not the tests and benchmarks.
+get_property(_monocle_agents GLOBAL PROPERTY MONOCLE_BUILTIN_AGENTS)
+add_custom_target(host DEPENDS monocle scenegen ${_monocle_agents})
+
 if(MONOCLE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
@@ -64,3 +81,13 @@ if(MONOCLE_BUILD_BENCH)
   find_package(benchmark QUIET)
   add_subdirectory(bench)
 endif()
+
+# The default ontology (with its calibration) and the example ontologies, the
+# bundled sample clip to try it on, and the docs.
+install(DIRECTORY config/ DESTINATION ${MONOCLE_INSTALL_SHAREDIR}/config COMPONENT runtime)
+install(DIRECTORY tests/data/sample/ DESTINATION ${MONOCLE_INSTALL_SHAREDIR}/sample
+  COMPONENT runtime)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+
+include(cmake/Packaging.cmake)

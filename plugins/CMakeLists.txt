@@ -21,6 +21,9 @@ function(monocle_add_builtin_agent id)
   list(TRANSFORM ARG_OPENCV PREPEND opencv_ OUTPUT_VARIABLE _opencv)
   target_link_libraries(${_impl} PUBLIC monocle::sdk monocle_plugin_common ${_opencv})
   monocle_add_agent(monocle_agent_${id} SOURCES plugin.cpp LIBRARIES ${_impl})
+  install(TARGETS monocle_agent_${id} LIBRARY DESTINATION ${MONOCLE_INSTALL_PLUGINDIR}
+    COMPONENT runtime)
+  set_property(GLOBAL APPEND PROPERTY MONOCLE_BUILTIN_AGENTS monocle_agent_${id})
 endfunction()
 
 # Every other sub-folder with a CMakeLists.txt is one agent plugin.

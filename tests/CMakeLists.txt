@@ -87,6 +87,18 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR}
           ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)
 
+# `cmake --install` into a prefix: layout, relocation, the installed default
+# ontology, and an agent built against the installed CMake package.
+add_test(NAME Install.TreeRunsRelocatedAndBuildsAnAgent
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
+# The .deb packages: built with cpack, installed with apt-get, run, purged
+# (as root only; skipped elsewhere).
+add_test(NAME Install.DebianPackagesInstallRunAndPurge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.DebianPackagesInstallRunAndPurge PROPERTIES SKIP_RETURN_CODE 77
+  RUN_SERIAL ON)
+
 # The architecture's layering (core/CMakeLists.txt): no include runs upward,
 # sdk/ knows nothing of the host, plugins see only sdk/, plugins/common and
 # OpenCV. The second test proves the check fails when a rule is broken.

@@ -14,6 +14,8 @@ packages=(
   # Tests: decision lines are validated against docs/schema/ with the
   # jsonschema module; `script` gives the progress-line test a terminal.
   python3-jsonschema bsdutils
+  # The Debian packages: cpack needs dpkg-shlibdeps for their dependencies.
+  dpkg-dev
 )
 
 missing=()

@@ -5,7 +5,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
-tools/build.sh
+# The host and its agents only (tools/run-tests.sh builds the tests and benchmarks).
+echo "setup: building the host, scenegen and the shipped agents (Release); about 4 minutes on" \
+  "2 cores from scratch, seconds when up to date"
+start=$(date +%s)
+tools/build.sh host
+echo "setup: built in $(( $(date +%s) - start )) s; running the host on the bundled sample"
 mkdir -p out
 build/bin/monocle run --config config/ontology.yaml \
   --source tests/data/sample/video.avi --imu tests/data/sample/imu.csv \

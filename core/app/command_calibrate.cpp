@@ -2,6 +2,7 @@
 // labelled clips and write the calibration file the ontology references.
 // (Named so that nobody takes it for camera calibration.)
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/eval/calibrate_confidence.hpp>
@@ -35,8 +36,8 @@ int calibrate_command(const std::vector<std::string>& args) {
     ("manifest,m", po::value<std::string>()->required(), "YAML list of labelled clips (eval/*.yaml)")
     ("out,o", po::value<std::string>()->required(), "the calibration file to write (YAML)")
     ("set", po::value<std::string>(), "only the manifest's clips of this set (e.g. train)")
-    ("config,c", po::value<std::string>()->default_value("config/ontology.yaml"),
-     "ontology YAML file: the agents, their parameters and the schedule to fit under")
+    ("config,c", po::value<std::string>(),
+     "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("least-bin", po::value<size_t>()->default_value(30), "least answers per isotonic bin")
     ("least-samples", po::value<size_t>()->default_value(100),
@@ -50,7 +51,7 @@ int calibrate_command(const std::vector<std::string>& args) {
   CalibrateOptions options;
   options.manifest = values["manifest"].as<std::string>();
   options.out = values["out"].as<std::string>();
-  options.config = values["config"].as<std::string>();
+  options.config = choose_config(optional_text(values, "config"), false);
   if (values.count("plugin-path") > 0) {
     options.plugin_path = values["plugin-path"].as<std::string>();
   }

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/run/host_setup.hpp>
@@ -14,7 +15,7 @@ int check_command(const std::vector<std::string>& args) {
   // clang-format off
   description.add_options()
     ("help,h", "show this help")
-    ("config,c", po::value<std::string>()->required(), "ontology YAML file")
+    ("config,c", po::value<std::string>(), "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
@@ -24,7 +25,7 @@ int check_command(const std::vector<std::string>& args) {
   if (!parse_options("check", args, description, values)) return kExitOk;
 
   HostSetupOptions options;
-  options.config = values["config"].as<std::string>();
+  options.config = choose_config(optional_text(values, "config"), false);
   if (values.count("plugin-path") > 0)
     options.plugin_path = values["plugin-path"].as<std::string>();
   options.log_level_from_command_line = values.count("log-level") > 0;

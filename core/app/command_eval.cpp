@@ -1,6 +1,7 @@
 // `monocle eval`: the system against each agent alone and the all-threads
 // baseline, on the clips of a manifest, scored against their labels.
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/eval/report.hpp>
@@ -24,8 +25,8 @@ int eval_command(const std::vector<std::string>& args) {
     ("help,h", "show this help")
     ("manifest,m", po::value<std::string>()->required(), "YAML list of clips (eval/*.yaml)")
     ("out,o", po::value<std::string>()->required(), "folder for report.json, report.md, decisions, pictures")
-    ("config,c", po::value<std::string>()->default_value("config/ontology.yaml"),
-     "ontology YAML file (default: the repository's, run from its root)")
+    ("config,c", po::value<std::string>(),
+     "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
      "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>, "
@@ -41,7 +42,7 @@ int eval_command(const std::vector<std::string>& args) {
   EvalOptions options;
   options.manifest = values["manifest"].as<std::string>();
   options.out_dir = values["out"].as<std::string>();
-  options.config = values["config"].as<std::string>();
+  options.config = choose_config(optional_text(values, "config"), false);
   if (values.count("plugin-path") > 0)
     options.plugin_path = values["plugin-path"].as<std::string>();
   options.modes.clear();

@@ -1,6 +1,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 
+#include <monocle/base/diagnostics.hpp>
 #include <monocle/plugin/plugin_catalog.hpp>
 
 #include <fmt/format.h>
@@ -59,25 +60,41 @@ int plugins_command(const std::vector<std::string>& args) {
   // clang-format off
   description.add_options()
     ("help,h", "show this help")
+    ("agent", po::value<std::string>(), "show only the plugin of this agent id (also: monocle plugins ID)")
     ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
     ("json", "print as JSON")
     ("log-level", po::value<std::string>()->default_value("warn"),
      "trace | debug | info | warn | error | off");
   // clang-format on
+  po::positional_options_description positional;
+  positional.add("agent", 1);
   po::variables_map values;
-  if (!parse_options("plugins", args, description, values)) return kExitOk;
+  if (!parse_options("plugins", args, description, values, &positional)) return kExitOk;
 
   const std::filesystem::path folder =
       values.count("plugin-path") > 0
           ? std::filesystem::path(values["plugin-path"].as<std::string>())
           : default_plugin_folder();
   const PluginCatalog catalog = PluginCatalog::scan(folder);
+  std::vector<std::shared_ptr<const PluginLibrary>> shown = catalog.plugins();
+  if (const std::optional<std::string> agent = optional_text(values, "agent")) {
+    const std::shared_ptr<const PluginLibrary> plugin = catalog.find(*agent);
+    if (plugin == nullptr) {
+      std::vector<std::string> ids;
+      for (const auto& found : catalog.plugins()) ids.push_back(found->schema().id);
+      throw InputError({Diagnostic{
+          catalog.folder(),
+          {},
+          fmt::format("no plugin provides agent '{}'; agents found: {}", *agent,
+                      ids.empty() ? "none" : fmt::format("{}", fmt::join(ids, ", ")))}});
+    }
+    shown = {plugin};
+  }
   if (values.count("json") > 0) {
     nlohmann::json out = {{"folder", catalog.folder().string()},
                           {"plugins", nlohmann::json::array()},
                           {"problems", nlohmann::json::array()}};
-    for (const auto& plugin : catalog.plugins())
-      out["plugins"].push_back(to_json(plugin->schema()));
+    for (const auto& plugin : shown) out["plugins"].push_back(to_json(plugin->schema()));
     for (const PluginProblem& problem : catalog.problems()) {
       out["problems"].push_back({{"file", problem.file.string()}, {"reason", problem.reason}});
     }
@@ -85,7 +102,7 @@ int plugins_command(const std::vector<std::string>& args) {
     return catalog.problems().empty() ? kExitOk : kExitFailure;
   }
   std::cout << "plugins in " << catalog.folder().string() << ":\n";
-  for (const auto& plugin : catalog.plugins()) {
+  for (const auto& plugin : shown) {
     const AgentSchema& schema = plugin->schema();
     std::cout << fmt::format("\n{} {} (ABI {}) - {}\n  {}\n  file: {}\n", schema.id, schema.version,
                              schema.abi_version, schema.name, schema.description,

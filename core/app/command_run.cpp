@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/ontology/ontology_parse.hpp>
@@ -30,7 +31,7 @@ int run_command(const std::vector<std::string>& args) {
   // clang-format off
   description.add_options()
     ("help,h", "show this help")
-    ("config,c", po::value<std::string>()->required(), "ontology YAML file")
+    ("config,c", po::value<std::string>(), "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
     ("source,s", po::value<std::string>()->required(),
      "video file, folder of images, camera index or /dev/videoN, GStreamer pipeline or stream URL")
     ("out,o", po::value<std::string>()->default_value("-"), "decisions as JSON lines; - = stdout")
@@ -62,7 +63,7 @@ int run_command(const std::vector<std::string>& args) {
   if (!parse_options("run", args, description, values)) return kExitOk;
 
   RunOptions options;
-  options.setup.config = values["config"].as<std::string>();
+  options.setup.config = choose_config(optional_text(values, "config"), values.count("quiet") > 0);
   if (values.count("plugin-path") > 0)
     options.setup.plugin_path = values["plugin-path"].as<std::string>();
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();

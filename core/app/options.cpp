@@ -13,8 +13,12 @@ namespace monocle::app {
 namespace po = boost::program_options;
 
 bool parse_options(const std::string& command, const std::vector<std::string>& args,
-                   const po::options_description& description, po::variables_map& values) {
-  po::store(po::command_line_parser(args).options(description).run(), values);
+                   const po::options_description& description, po::variables_map& values,
+                   const po::positional_options_description* positional) {
+  po::command_line_parser parser(args);
+  parser.options(description);
+  if (positional != nullptr) parser.positional(*positional);
+  po::store(parser.run(), values);
   if (values.count("help") > 0) {
     std::cout << "usage: monocle " << command << " [options]\n\n" << description << '\n';
     return false;
@@ -30,6 +34,12 @@ void set_log_level(const std::string& level) {
     throw po::error("--log-level '" + level + "': use trace, debug, info, warn, error or off");
   }
   spdlog::set_level(parsed);
+}
+
+std::optional<std::string> optional_text(const boost::program_options::variables_map& values,
+                                         const char* name) {
+  if (values.count(name) == 0) return std::nullopt;
+  return values[name].as<std::string>();
 }
 
 }  // namespace monocle::app

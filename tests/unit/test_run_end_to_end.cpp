@@ -235,6 +235,24 @@ TEST(RunEndToEnd, PluginsCommandListsIdsVersionsAndParameters) {
   EXPECT_EQ(good.at("params").at(0).at("key"), "dark_below");
 }
 
+TEST(RunEndToEnd, PluginsCommandWithAnIdShowsThatPluginOnly) {
+  const auto one = run_host({"plugins", "test_good", "--plugin-path", plugin_dir(), "--json"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto listing = nlohmann::json::parse(one.out);
+  ASSERT_EQ(listing.at("plugins").size(), 1U);
+  EXPECT_EQ(listing.at("plugins").at(0).at("id"), "test_good");
+
+  const auto text = run_host({"plugins", "test_good", "--plugin-path", plugin_dir()});
+  EXPECT_NE(text.out.find("dark_below"), std::string::npos) << text.out;
+
+  const auto unknown = run_host({"plugins", "test_gooood", "--plugin-path", plugin_dir()});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("no plugin provides agent 'test_gooood'; agents found:"),
+            std::string::npos)
+      << unknown.err;
+  EXPECT_NE(unknown.err.find("test_good"), std::string::npos) << unknown.err;
+}
+
 TEST(RunEndToEnd, PluginsCommandReportsBrokenPluginsAndFails) {
   const auto run =
       run_host({"plugins", "--plugin-path", std::string(MONOCLE_TEST_PLUGIN_DIR) + "/abi"});

@@ -6,3 +6,4 @@ monocle_add_role(scenegen DIR ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(scenegen scenegen.cpp)
 target_compile_options(scenegen PRIVATE ${MONOCLE_WARNINGS})
 target_link_libraries(scenegen PRIVATE monocle_scenegen)
+install(TARGETS scenegen RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
