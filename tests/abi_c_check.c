@@ -34,6 +34,8 @@ _Static_assert(MONOCLE_MESSAGE_SIZE_V1 == 64, "revision-1 monocle_message");
 _Static_assert(MONOCLE_HOST_SIZE_V1 == 40, "revision-1 monocle_host");
 _Static_assert(MONOCLE_AGENT_DESCRIPTOR_SIZE_V1 == 52, "revision-1 monocle_agent_descriptor");
 _Static_assert(MONOCLE_AGENT_API_SIZE_V1 == 64, "revision-1 monocle_agent_api");
+/* Revision 3's host service starts at revision 1's end (no tail padding). */
+_Static_assert(offsetof(monocle_host, state_dir) == MONOCLE_HOST_SIZE_V1, "revision-3 state_dir");
 #endif
 
 /* MONOCLE_STRUCT_HAS is usable from C. */

@@ -53,6 +53,9 @@ int run_command(const std::vector<std::string>& args) {
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<int64_t>(), "stop after this many frames (1 or more)")
+    ("learned-state", po::value<std::string>(),
+     "folder where agents keep what they learn from one run to the next (DIR/<agent id>/, "
+     "created)")
     ("quiet,q", "no progress line and no summary on stderr (warnings and errors still show)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
@@ -122,6 +125,9 @@ int run_command(const std::vector<std::string>& args) {
     const int64_t frames = values["max-frames"].as<int64_t>();
     if (frames < 1) throw po::error("--max-frames must be 1 or more");
     options.session.max_frames = static_cast<uint64_t>(frames);
+  }
+  if (values.count("learned-state") > 0) {
+    options.session.learned_state = values["learned-state"].as<std::string>();
   }
   const bool quiet = values.count("quiet") > 0;
   // The progress line is for a person at a terminal: not in a log file or a

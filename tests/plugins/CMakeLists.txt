@@ -47,3 +47,9 @@ monocle_test_plugin(monocle_agent_scheduling_probe scheduling scheduling_probe_a
 # geometry/: an agent that echoes ABI revision 2's camera, danger and speed
 # and fills its typed distance, focus of expansion and free-space members.
 monocle_test_plugin(monocle_agent_geometry_probe geometry geometry_probe_agent.cpp)
+
+# state/: an agent that reports ABI revision 3's state folder, and the same
+# agent answering revision 2 (which must not be offered one).
+monocle_test_plugin(monocle_agent_state_probe state state_probe_agent.cpp)
+monocle_test_plugin(monocle_agent_state_probe_v2 state state_probe_agent.cpp)
+target_compile_definitions(monocle_agent_state_probe_v2 PRIVATE STATE_PROBE_REVISION=2)

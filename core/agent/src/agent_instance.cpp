@@ -34,7 +34,8 @@ spdlog::level::level_enum to_spdlog(int32_t level) {
 
 AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
                              const AgentSettings& settings, MessageSpace& messages,
-                             int quarantine_after)
+                             int quarantine_after,
+                             const std::optional<std::filesystem::path>& learned_state)
     : plugin_(std::move(plugin)),
       id_(settings.id),
       weight_(settings.weight),
@@ -48,6 +49,18 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
   host_.log = &AgentInstance::host_log;
   host_.post_message = &AgentInstance::host_post;
   host_.now_ns = &AgentInstance::host_now_ns;
+  host_.state_dir = &AgentInstance::host_state_dir;
+  if (learned_state.has_value() && plugin_->schema().abi_version >= 3) {
+    const std::filesystem::path folder = std::filesystem::absolute(*learned_state / id_);
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) {
+      throw std::runtime_error("agent '" + id_ + "': cannot create its learned-state folder " +
+                               folder.string() + ": " + error.message());
+    }
+    state_dir_ = folder.string();
+    spdlog::debug("agent '{}': learned state in {}", id_, state_dir_);
+  }
 
   std::vector<monocle_param_value> values;
   values.reserve(settings.params.size());
@@ -224,6 +237,12 @@ monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_
   } catch (...) {
     return MONOCLE_ERROR;
   }
+}
+
+const char* AgentInstance::host_state_dir(const monocle_host* self) {
+  if (self == nullptr) return nullptr;
+  const AgentInstance& instance = instance_of(self);
+  return instance.state_dir_.empty() ? nullptr : instance.state_dir_.c_str();
 }
 
 int64_t AgentInstance::host_now_ns(const monocle_host* self) {

@@ -73,6 +73,13 @@ void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
           report.agent_id, "", MONOCLE_INFORM, "obstacle",
           fmt::format("obstacle={} ttc={}", report.result.obstacle != 0, ttc_text(report.result)),
           report.result.confidence, record.frame});
+      // The distance beside it, so an agent that learns from the others (the
+      // teachers) can pair it with the confidence of the same sender and frame.
+      if (report.result.has_distance != 0 && std::isfinite(report.result.distance_m)) {
+        space.post(Message{report.agent_id, "", MONOCLE_INFORM, kDistanceConcept,
+                           fmt::format("distance={:.3f}m", report.result.distance_m),
+                           report.result.distance_m, record.frame});
+      }
     } else if (report.evaluated) {
       space.post(Message{report.agent_id, "", MONOCLE_INFORM, "confidence", "",
                          report.gate_confidence, record.frame});
@@ -171,7 +178,8 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   for (const std::string& id : state.active_ids) {
     const AgentSettings* settings = host.ontology.find_agent(id);
     state.agents.push_back(std::make_unique<AgentInstance>(
-        host.catalog.find(id), *settings, state.space, host.ontology.host.quarantine_after));
+        host.catalog.find(id), *settings, state.space, host.ontology.host.quarantine_after,
+        options.learned_state));
   }
   SchedulerOptions scheduling;
   scheduling.realtime = options.realtime || state.source->kind() == SourceKind::camera ||

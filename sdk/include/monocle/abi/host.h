@@ -42,6 +42,16 @@ struct monocle_host {
    * this is still the wall clock: agents must use frame timestamps, not this
    * clock, for anything that changes their results. */
   int64_t (*now_ns)(const monocle_host* self);
+
+  /* Revision 3. [host-main or any agent call] A folder, created by the host,
+   * where this agent instance may keep state across runs: DIR/<agent id>/
+   * of the run's --learned-state DIR, as an absolute path. The string is
+   * owned by the host and valid until destroy() returns; the folder is the
+   * agent's alone (two instances never share one). NULL when the run keeps
+   * no state. Never fails. Why a service and not a parameter: the folder is
+   * the run's choice, not the ontology's, and an agent that learns nothing
+   * need not declare anything. */
+  const char* (*state_dir)(const monocle_host* self);
 };
 
 #endif /* MONOCLE_ABI_HOST_H */

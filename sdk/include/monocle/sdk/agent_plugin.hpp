@@ -34,7 +34,9 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -87,6 +89,19 @@ class Host {
       return 0;
     }
     return host_->now_ns(host_);
+  }
+
+  // Revision 3. The folder where this agent instance may keep what it learnt
+  // across runs (created by the host), or empty when the run keeps no state
+  // or the host is older than revision 3.
+  [[nodiscard]] std::optional<std::filesystem::path> state_dir() const {
+    if (host_ == nullptr || !MONOCLE_STRUCT_HAS(host_, monocle_host, state_dir) ||
+        host_->state_dir == nullptr) {
+      return std::nullopt;
+    }
+    const char* folder = host_->state_dir(host_);
+    if (folder == nullptr || *folder == '\0') return std::nullopt;
+    return std::filesystem::path(folder);
   }
 
  private:

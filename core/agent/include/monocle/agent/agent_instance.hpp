@@ -13,8 +13,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace monocle {
@@ -28,10 +30,15 @@ struct CallOutcome {
 class AgentInstance {
  public:
   // [host-main] Creates the agent through the plugin with the validated
-  // parameters of `settings`. Throws std::runtime_error naming the agent and
-  // plugin when create() fails.
+  // parameters of `settings`. With `learned_state` (the run's --learned-state
+  // folder) and a plugin of ABI revision 3 or later, creates
+  // <learned_state>/<agent id>/ first and offers it as the host's state_dir;
+  // an older plugin would not ask, so nothing is created for it. Throws
+  // std::runtime_error naming the agent and plugin when create() fails or
+  // the folder cannot be created.
   AgentInstance(std::shared_ptr<const PluginLibrary> plugin, const AgentSettings& settings,
-                MessageSpace& messages, int quarantine_after);
+                MessageSpace& messages, int quarantine_after,
+                const std::optional<std::filesystem::path>& learned_state = std::nullopt);
   AgentInstance(const AgentInstance&) = delete;
   AgentInstance& operator=(const AgentInstance&) = delete;
   AgentInstance(AgentInstance&&) = delete;
@@ -56,6 +63,8 @@ class AgentInstance {
   // space why. Only the first quarantine counts; returns whether this was it.
   bool quarantine(const std::string& reason, uint64_t frame) noexcept;
   [[nodiscard]] uint64_t failures() const noexcept { return failures_; }
+  // The folder offered as state_dir, empty when none was.
+  [[nodiscard]] const std::string& state_dir() const noexcept { return state_dir_; }
 
  private:
   // Bookkeeping after a call into the plugin; returns the outcome to report.
@@ -68,6 +77,7 @@ class AgentInstance {
   static void host_log(const monocle_host* self, int32_t level, const char* message);
   static monocle_status host_post(const monocle_host* self, const monocle_message* message);
   static int64_t host_now_ns(const monocle_host* self);
+  static const char* host_state_dir(const monocle_host* self);
 
   std::shared_ptr<const PluginLibrary> plugin_;  // keeps the code loaded
   std::string id_;
@@ -76,6 +86,7 @@ class AgentInstance {
   int max_period_;
   MessageSpace& messages_;
   int quarantine_after_;
+  std::string state_dir_;  // absolute; empty: the run keeps no state for this agent
   monocle_host host_{};
   monocle_agent* handle_ = nullptr;  // owned through plugin_->api().destroy
   int consecutive_evaluate_failures_ = 0;

@@ -39,6 +39,11 @@ inline constexpr const char* kLeaderConcept = "leader";
 // The host's broadcast of each frame's decision; its value is the winning
 // confidence x weight.
 inline constexpr const char* kDecisionConcept = "decision";
+// An agent's fresh distance (metres, the value), broadcast by the host under
+// the agent's id beside its "obstacle" message whenever the result has a
+// finite distance: the label agents that learn from others pair with that
+// "obstacle" message's confidence (same sender, same frame).
+inline constexpr const char* kDistanceConcept = "distance";
 
 // Something that watches every message: the live terminal view, a recorder.
 class MessageSink {

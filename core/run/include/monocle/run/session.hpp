@@ -32,6 +32,9 @@ struct SessionOptions {
   // evaluation runs each clip with its own sidecar).
   std::optional<CameraSettings> camera;
   std::optional<DangerSettings> danger;
+  // --learned-state DIR: each agent of ABI revision 3 or later may keep what
+  // it learnt in DIR/<agent id>/ (created), from one run to the next.
+  std::optional<std::filesystem::path> learned_state;
 };
 
 // Set from a signal handler to end every session after its current frame.

@@ -1,0 +1,97 @@
+// ABI revision 3 through the real binary: with --learned-state DIR the host
+// creates DIR/<agent id>/ for each agent of revision 3 or later and offers
+// it as host->state_dir, so what an agent leaves there is there on the next
+// run; without the option it offers NULL. Revision-2 and frozen revision-1
+// plugins load and run beside it and get no folder.
+#include "host_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using monocle::test::TempDir;
+using nlohmann::json;
+
+// The plugins folder of the run: both state probes and the frozen v1 agent.
+fs::path plugin_folder(const TempDir& dir) {
+  const fs::path folder = dir / "plugins";
+  fs::create_directories(folder);
+  const fs::path test_plugins(MONOCLE_TEST_PLUGIN_DIR);
+  for (const fs::path& plugin : {test_plugins / "state/monocle_agent_state_probe.so",
+                                 test_plugins / "state/monocle_agent_state_probe_v2.so",
+                                 test_plugins / "frozen_v1/monocle_agent_frozen_v1.so"}) {
+    fs::copy_file(plugin, folder / plugin.filename(), fs::copy_options::overwrite_existing);
+  }
+  return folder;
+}
+
+std::vector<json> run_probes(const TempDir& dir, const std::vector<std::string>& extra) {
+  monocle::test::write_text(dir / "ontology.yaml",
+                            "version: 1\nagents:\n  state_probe: {}\n  state_probe_v2: {}\n"
+                            "  frozen_v1: {}\n");
+  std::vector<std::string> args{"run",
+                                "--config",
+                                (dir / "ontology.yaml").string(),
+                                "--plugin-path",
+                                plugin_folder(dir).string(),
+                                "--source",
+                                std::string(MONOCLE_SOURCE_DIR) + "/tests/data/sample/video.avi",
+                                "--max-frames",
+                                "3",
+                                "--out",
+                                (dir / "decisions.jsonl").string(),
+                                "--log-level",
+                                "warn"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const monocle::test::HostRun run = monocle::test::run_host(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  const std::vector<json> lines = monocle::test::read_json_lines(dir / "decisions.jsonl");
+  EXPECT_EQ(lines.size(), 3U);
+  for (const json& line : lines) {
+    for (const char* agent : {"state_probe", "state_probe_v2", "frozen_v1"}) {
+      EXPECT_TRUE(line["agents"].contains(agent)) << agent << " did not run: " << line.dump();
+    }
+  }
+  return lines;
+}
+
+TEST(AbiRevisionThree, LearnedStateFolderReachesTheAgentAndOutlivesTheRun) {
+  const TempDir dir;
+  const fs::path state = dir / "state";
+  const std::vector<json> first = run_probes(dir, {"--learned-state", state.string()});
+  ASSERT_FALSE(first.empty());
+  const json& values = first.front()["agents"]["state_probe"]["values"];
+  EXPECT_EQ(values["has_state_dir"], 1.0);
+  EXPECT_EQ(values["state_dir_is_folder"], 1.0) << "the host creates the folder";
+  EXPECT_EQ(values["previous_runs"], 0.0);
+  EXPECT_TRUE(fs::exists(state / "state_probe" / "runs.txt")) << "written at destroy";
+
+  const std::vector<json> second = run_probes(dir, {"--learned-state", state.string()});
+  ASSERT_FALSE(second.empty());
+  EXPECT_EQ(second.front()["agents"]["state_probe"]["values"]["previous_runs"], 1.0);
+}
+
+TEST(AbiRevisionThree, WithoutTheOptionTheFolderIsNull) {
+  const TempDir dir;
+  const std::vector<json> lines = run_probes(dir, {});
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.front()["agents"]["state_probe"]["values"]["has_state_dir"], 0.0);
+}
+
+TEST(AbiRevisionThree, OlderPluginsRunBesideItAndGetNoFolder) {
+  const TempDir dir;
+  const fs::path state = dir / "state";
+  const std::vector<json> lines = run_probes(dir, {"--learned-state", state.string()});
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.front()["agents"]["state_probe_v2"]["values"]["has_state_dir"], 0.0);
+  EXPECT_TRUE(fs::is_directory(state / "state_probe"));
+  EXPECT_FALSE(fs::exists(state / "state_probe_v2"));
+  EXPECT_FALSE(fs::exists(state / "frozen_v1"));
+}
+
+}  // namespace
