@@ -66,9 +66,19 @@ foreach(_dir IN LISTS _agent_dirs)
   if(IS_DIRECTORY ${_dir})
     get_filename_component(_agent ${_dir} NAME)
     file(GLOB _agent_tests CONFIGURE_DEPENDS ${_dir}/test_*.cpp)
+    # Helpers of an agent's tour tests: the other .cpp files of its folder.
+    file(GLOB _tour_helpers CONFIGURE_DEPENDS ${_dir}/*.cpp)
+    list(FILTER _tour_helpers EXCLUDE REGEX "/test_[^/]*\\.cpp$")
     foreach(_src IN LISTS _agent_tests)
       monocle_add_test(${_src} monocle_agent_${_agent}_impl monocle_test_support)
       get_filename_component(_name ${_src} NAME_WE)
+      # test_*_tours render generated scenarios in memory (the scene
+      # generator's library), so a clean clone needs no rendered clips.
+      if(_name MATCHES "_tours$")
+        target_sources(${_name} PRIVATE ${_tour_helpers})
+        target_include_directories(${_name} PRIVATE ${_dir})
+        target_link_libraries(${_name} PRIVATE monocle_scenegen)
+      endif()
       # Some agent tests also load the built plugin through the real ABI.
       add_dependencies(${_name} monocle_agent_${_agent})
     endforeach()
