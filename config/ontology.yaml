@@ -94,3 +94,20 @@ agents:
     weight: 1.0
     period: {min: 1, max: 10}
     params: {}
+
+  # Learns from the others (self-supervised): pairs their confident distances
+  # (the host's "distance" messages) with the look of the frame they are
+  # about, and answers from appearance alone where they cannot. Says nothing
+  # until it has learnt min_samples; keeps what it learnt across runs with
+  # `monocle run --learned-state DIR`. Disabled: on the generated report
+  # split it does not improve the decisions (docs/results.md, "Agents that
+  # teach each other"); docs/agents-appearance-distance.md has every parameter.
+  appearance_distance:
+    enabled: false
+    weight: 1.0
+    period: {min: 1, max: 10}
+    params:
+      teachers: optical_flow,floor_detection,appearance_variation  # whose distances it learns
+      teacher_confidence: 0.6  # least teacher confidence for its distance to be learnt
+      min_samples: 30          # labels learnt before it says anything
+      memory_size: 2000        # exemplars kept (a full memory replaces the nearest)

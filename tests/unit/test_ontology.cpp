@@ -209,13 +209,18 @@ TEST(OntologyParse, TheShippedDefaultOntologyParses) {
   const Ontology ontology =
       load_ontology(std::filesystem::path(MONOCLE_SOURCE_DIR) / "config" / "ontology.yaml");
   EXPECT_FALSE(ontology.host.plugin_path.has_value()) << "the host's own plugin folder is used";
-  ASSERT_EQ(ontology.agents.size(), 3U);
+  ASSERT_EQ(ontology.agents.size(), 4U);
   for (const char* id : {"optical_flow", "appearance_variation", "floor_detection"}) {
     const AgentSettings* agent = ontology.find_agent(id);
     ASSERT_NE(agent, nullptr) << id;
     EXPECT_TRUE(agent->enabled) << id;
     EXPECT_DOUBLE_EQ(agent->weight, 1.0) << id;
   }
+  // The learner is documented there but off: enabled it does not help yet
+  // (docs/results.md, "Agents that teach each other").
+  const AgentSettings* learner = ontology.find_agent("appearance_distance");
+  ASSERT_NE(learner, nullptr);
+  EXPECT_FALSE(learner->enabled);
 }
 
 TEST(OntologyParse, LiteralsAreReadStrictly) {
