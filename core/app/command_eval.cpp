@@ -30,6 +30,8 @@ int eval_command(const std::vector<std::string>& args) {
     ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
      "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>")
     ("no-pictures", "skip the confidence plots and contact sheets")
+    ("learned-state", po::value<std::string>(),
+     "folder where agents keep what they learn, carried from clip to clip (DIR/<agent id>/)")
     ("log-level", po::value<std::string>()->default_value("warn"),
      "trace | debug | info | warn | error | off");
   // clang-format on
@@ -47,6 +49,9 @@ int eval_command(const std::vector<std::string>& args) {
                boost::token_compress_on);
   std::erase(options.modes, std::string());
   options.pictures = values.count("no-pictures") == 0;
+  if (values.count("learned-state") > 0) {
+    options.learned_state = values["learned-state"].as<std::string>();
+  }
   // --log-level (default warn) is the eval's, not the ontology's host.log_level.
   options.log_level_from_command_line = true;
 

@@ -48,7 +48,10 @@ constexpr std::array kParams{
               "Held-out relative errors the running median is taken over."),
     double_param(keys::kZeroConfidenceError, 0.6, 0.05, 10.0, nullptr,
                  "Median held-out relative error at which the confidence falls to 0."),
-    double_param(keys::kMostSure, 0.8, 0.0, 1.0, nullptr,
+    // Below the teachers' usual 0.6-0.95, so it answers where they are
+    // unsure instead of overruling them: at 0.8 it won the decision with a
+    // wrong "clear" on plain walls (docs/results.md).
+    double_param(keys::kMostSure, 0.5, 0.0, 1.0, nullptr,
                  "Confidence with no held-out error at all (the model is never certain)."),
     int_param(keys::kWorkingWidth, 64, 16, 640, "px",
               "Width the frame is area-averaged down to before its features are computed."),

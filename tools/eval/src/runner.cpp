@@ -64,6 +64,7 @@ ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const 
   // the question the labels ask.
   session_options.camera = camera.camera;
   session_options.danger = camera.danger;
+  session_options.learned_state = options.learned_state;
 
   std::unique_ptr<FrameSource> frames = open_frame_source(source);
   JsonLinesWriter decisions((options.out_dir / result.decisions).string());

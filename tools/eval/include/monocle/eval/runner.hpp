@@ -25,6 +25,10 @@ struct EvalOptions {
   // The caller set the log level (monocle eval --log-level); else the
   // ontology's host.log_level applies, as for `monocle run`.
   bool log_level_from_command_line = false;
+  // --learned-state DIR: every session (each clip, each mode, in manifest
+  // order) loads and saves the agents' learned state there, as `monocle run
+  // --learned-state` does.
+  std::optional<std::filesystem::path> learned_state;
 };
 
 // Expands the --modes words against the ontology's agents. Throws InputError
