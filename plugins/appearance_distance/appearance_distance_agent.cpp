@@ -47,7 +47,15 @@ void AppearanceDistanceAgent::load_state() {
   if (!state_file_.has_value() || !std::filesystem::exists(*state_file_)) return;
   auto loaded = load_learned_state(*state_file_, features_.signature(), features_.dimension());
   if (const std::string* why = std::get_if<std::string>(&loaded)) {
-    host_.warn("learned state " + state_file_->string() + " " + *why + "; starting fresh");
+    // Kept aside, not overwritten at the end: it may be another version's
+    // or another configuration's work, worth more than a fresh start.
+    std::filesystem::path aside = *state_file_;
+    aside += ".rejected";
+    std::error_code error;
+    std::filesystem::rename(*state_file_, aside, error);
+    host_.warn(
+        "learned state " + state_file_->string() + " " + *why + "; starting fresh" +
+        (error ? std::string() : " (the file is kept as " + aside.filename().string() + ")"));
     return;
   }
   LearnedState& state = std::get<LearnedState>(loaded);

@@ -178,6 +178,8 @@ TEST_F(AppearanceDistanceState, CorruptTruncatedOrForeignFilesAreAWarningAndAFre
     EXPECT_EQ(agent.model().size(), 0U);
     EXPECT_EQ(agent.confidence(), 0.0);
     EXPECT_NE(host.warnings().find("starting fresh"), std::string::npos) << host.warnings();
+    EXPECT_FALSE(fs::exists(file())) << "moved aside, so the end of the run cannot overwrite it";
+    EXPECT_EQ(monocle::test::read_text(fs::path(file().string() + ".rejected")), text);
   }
   // Learnt with other features: not comparable, so not used.
   replace_file(good);
