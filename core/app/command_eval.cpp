@@ -33,6 +33,8 @@ int eval_command(const std::vector<std::string>& args) {
      "arbiter:<most_confident|calibrated|fused>")
     ("set", po::value<std::string>(), "only the manifest's clips of this set (e.g. report)")
     ("no-pictures", "skip the confidence plots and contact sheets")
+    ("learned-state", po::value<std::string>(),
+     "folder where agents keep what they learn, carried from clip to clip (DIR/<agent id>/)")
     ("log-level", po::value<std::string>()->default_value("warn"),
      "trace | debug | info | warn | error | off");
   // clang-format on
@@ -51,6 +53,9 @@ int eval_command(const std::vector<std::string>& args) {
   std::erase(options.modes, std::string());
   options.pictures = values.count("no-pictures") == 0;
   if (values.count("set") > 0) options.set = values["set"].as<std::string>();
+  if (values.count("learned-state") > 0) {
+    options.learned_state = values["learned-state"].as<std::string>();
+  }
   // --log-level (default warn) is the eval's, not the ontology's host.log_level.
   options.log_level_from_command_line = true;
 

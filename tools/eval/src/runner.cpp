@@ -58,6 +58,7 @@ ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const 
   session_options.only = mode.only;
   session_options.schedule = mode.schedule;
   session_options.arbiter = mode.arbiter;
+  session_options.learned_state = options.learned_state;
   JsonLinesWriter decisions((options.out_dir / result.decisions).string());
   const RunSummary summary = trace_clip(host, clip, truth, session_options, trace, &decisions);
   const std::vector<FrameLabel>& labels = truth.labels;

@@ -36,6 +36,9 @@ struct SessionOptions {
   // calibration runs most_confident). calibrated and fused need the
   // ontology's host.calibration.
   std::optional<ArbiterKind> arbiter;
+  // --learned-state DIR: each agent of ABI revision 3 or later may keep what
+  // it learnt in DIR/<agent id>/ (created), from one run to the next.
+  std::optional<std::filesystem::path> learned_state;
 };
 
 // Set from a signal handler to end every session after its current frame.
