@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("bench"));
   spdlog::set_level(spdlog::level::warn);
   try {
-    const monocle::PreparedHost host =
-        monocle::prepare_host(monocle::HostSetupOptions{config, plugins, std::nullopt, true});
+    const monocle::PreparedHost host = monocle::prepare_host(monocle::HostSetupOptions{
+        config, plugins ? std::vector<fs::path>{*plugins} : std::vector<fs::path>{}, std::nullopt,
+        true});
     std::optional<monocle::ConfidenceCalibration> calibration = host.ontology.calibration;
     if (calibration_file || !calibration) {
       calibration = monocle::load_confidence_calibration(

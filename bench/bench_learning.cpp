@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
       for (size_t v = 0; v < variants.size(); ++v) {  // interleaved: load drift hits both
         monocle::RunOptions options;
         options.setup.config = variants[v].second;
-        options.setup.plugin_path = plugins;
+        if (plugins) options.setup.plugin_paths.push_back(*plugins);
         options.source.source = (sample / "video.avi").string();
         options.source.imu = sample / "imu.csv";
         options.session.camera = monocle::load_camera_file(sample / "camera.yaml").camera;

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       for (size_t v = 0; v < variants.size(); ++v) {  // interleaved: load drift hits all
         monocle::RunOptions options;
         options.setup.config = config;
-        options.setup.plugin_path = plugins;
+        if (plugins) options.setup.plugin_paths.push_back(*plugins);
         options.source.source = (sample / "video.avi").string();
         options.source.imu = sample / "imu.csv";
         options.out = (work / "decisions.jsonl").string();

@@ -65,7 +65,7 @@ Outcome run_once(const Clip& clip, monocle::ScheduleKind schedule, const fs::pat
                  const std::optional<fs::path>& plugins, const fs::path& out) {
   monocle::RunOptions options;
   options.setup.config = config;
-  options.setup.plugin_path = plugins;
+  if (plugins) options.setup.plugin_paths.push_back(*plugins);
   options.source = clip.source;
   options.session.schedule = schedule;
   options.out = out.string();

@@ -17,7 +17,7 @@ function(monocle_add_test source)
     MONOCLE_TEST_PLUGIN_DIR="${MONOCLE_TEST_PLUGIN_DIR}"
     MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>")
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456")
+    PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data;MONOCLE_PLUGIN_PATH=")
 endfunction()
 
 # Helpers shared by the tests: frames from cv::Mat, synthetic scenes.
@@ -134,3 +134,11 @@ add_test(NAME OutputSchema.BrokenLinesFailValidation
 add_test(NAME RunProgress.OnATerminalOnly
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_terminal.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
+
+# No user plugin folder or MONOCLE_PLUGIN_PATH of the machine's leaks into a
+# test: the shell tests get the same environment as the GoogleTest ones.
+get_property(_shell_tests DIRECTORY PROPERTY TESTS)
+foreach(_test IN LISTS _shell_tests)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT
+    "XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data" "MONOCLE_PLUGIN_PATH=")
+endforeach()

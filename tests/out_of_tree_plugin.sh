@@ -13,9 +13,9 @@ cmake -S "$source_dir/sdk/examples/edge_density_agent" -B "$work/build" \
   -DMONOCLE_SDK_DIR="$work/sdk" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log"
 
-# Drop it in beside the real agents.
+# Drop it into a folder of its own; the shipped agents come from the shipped
+# folder, searched after the given one.
 mkdir -p "$work/plugins"
-cp "$plugins"/*.so "$work/plugins/"
 cp "$work/build/monocle_agent_edge_density.so" "$work/plugins/"
 nm -D --defined-only "$work/plugins/monocle_agent_edge_density.so" | grep -q " T monocle_agent_entry_v1$"
 

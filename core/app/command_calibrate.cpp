@@ -38,7 +38,8 @@ int calibrate_command(const std::vector<std::string>& args) {
     ("set", po::value<std::string>(), "only the manifest's clips of this set (e.g. train)")
     ("config,c", po::value<std::string>(),
      "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("least-bin", po::value<size_t>()->default_value(30), "least answers per isotonic bin")
     ("least-samples", po::value<size_t>()->default_value(100),
      "least answers to fit an agent (or one of its answers) at all")
@@ -52,9 +53,7 @@ int calibrate_command(const std::vector<std::string>& args) {
   options.manifest = values["manifest"].as<std::string>();
   options.out = values["out"].as<std::string>();
   options.config = choose_config(optional_text(values, "config"), false);
-  if (values.count("plugin-path") > 0) {
-    options.plugin_path = values["plugin-path"].as<std::string>();
-  }
+  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
   if (values.count("set") > 0) options.set = values["set"].as<std::string>();
   options.fit.least_bin_count = std::max<size_t>(1, values["least-bin"].as<size_t>());
   options.fit.least_samples = std::max<size_t>(2, values["least-samples"].as<size_t>());

@@ -16,7 +16,8 @@ int check_command(const std::vector<std::string>& args) {
   description.add_options()
     ("help,h", "show this help")
     ("config,c", po::value<std::string>(), "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
      "warn when it sets none)");
@@ -26,13 +27,16 @@ int check_command(const std::vector<std::string>& args) {
 
   HostSetupOptions options;
   options.config = choose_config(optional_text(values, "config"), false);
-  if (values.count("plugin-path") > 0)
-    options.plugin_path = values["plugin-path"].as<std::string>();
+  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
   options.log_level_from_command_line = values.count("log-level") > 0;
   const PreparedHost host = prepare_host(options);
 
   std::cout << options.config.string() << ": ok; " << host.active_ids.size()
-            << " agent(s) enabled from " << host.catalog.folder().string() << '\n';
+            << " agent(s) enabled from " << host.catalog.folder().string();
+  if (host.catalog.folders().size() > 1) {
+    std::cout << " (and " << host.catalog.folders().size() - 1 << " more folder(s) searched)";
+  }
+  std::cout << '\n';
   for (const std::string& id : host.active_ids) {
     const auto plugin = host.catalog.find(id);
     std::cout << "  " << id << ' ' << plugin->schema().version << "  ("

@@ -27,7 +27,8 @@ int eval_command(const std::vector<std::string>& args) {
     ("out,o", po::value<std::string>()->required(), "folder for report.json, report.md, decisions, pictures")
     ("config,c", po::value<std::string>(),
      "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
      "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>, "
      "arbiter:<most_confident|calibrated|fused>")
@@ -45,8 +46,7 @@ int eval_command(const std::vector<std::string>& args) {
   options.manifest = values["manifest"].as<std::string>();
   options.out_dir = values["out"].as<std::string>();
   options.config = choose_config(optional_text(values, "config"), false);
-  if (values.count("plugin-path") > 0)
-    options.plugin_path = values["plugin-path"].as<std::string>();
+  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
   options.modes.clear();
   boost::split(options.modes, values["modes"].as<std::string>(), boost::is_any_of(","),
                boost::token_compress_on);

@@ -61,7 +61,8 @@ int plugins_command(const std::vector<std::string>& args) {
   description.add_options()
     ("help,h", "show this help")
     ("agent", po::value<std::string>(), "show only the plugin of this agent id (also: monocle plugins ID)")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("json", "print as JSON")
     ("log-level", po::value<std::string>()->default_value("warn"),
      "trace | debug | info | warn | error | off");
@@ -71,11 +72,9 @@ int plugins_command(const std::vector<std::string>& args) {
   po::variables_map values;
   if (!parse_options("plugins", args, description, values, &positional)) return kExitOk;
 
-  const std::filesystem::path folder =
-      values.count("plugin-path") > 0
-          ? std::filesystem::path(values["plugin-path"].as<std::string>())
-          : default_plugin_folder();
-  const PluginCatalog catalog = PluginCatalog::scan(folder);
+  std::vector<std::filesystem::path> given;
+  for (const std::string& folder : plugin_folders(values)) given.emplace_back(folder);
+  const PluginCatalog catalog = PluginCatalog::search(plugin_search_path(given));
   std::vector<std::shared_ptr<const PluginLibrary>> shown = catalog.plugins();
   if (const std::optional<std::string> agent = optional_text(values, "agent")) {
     const std::shared_ptr<const PluginLibrary> plugin = catalog.find(*agent);
@@ -91,7 +90,11 @@ int plugins_command(const std::vector<std::string>& args) {
     shown = {plugin};
   }
   if (values.count("json") > 0) {
+    nlohmann::json folders = nlohmann::json::array();
+    for (const std::filesystem::path& folder : catalog.folders())
+      folders.push_back(folder.string());
     nlohmann::json out = {{"folder", catalog.folder().string()},
+                          {"folders", folders},
                           {"plugins", nlohmann::json::array()},
                           {"problems", nlohmann::json::array()}};
     for (const auto& plugin : shown) out["plugins"].push_back(to_json(plugin->schema()));
@@ -101,7 +104,9 @@ int plugins_command(const std::vector<std::string>& args) {
     std::cout << out.dump(2) << '\n';
     return catalog.problems().empty() ? kExitOk : kExitFailure;
   }
-  std::cout << "plugins in " << catalog.folder().string() << ":\n";
+  std::cout << "plugins in";
+  for (const std::filesystem::path& folder : catalog.folders()) std::cout << ' ' << folder.string();
+  std::cout << ":\n";
   for (const auto& plugin : shown) {
     const AgentSchema& schema = plugin->schema();
     std::cout << fmt::format("\n{} {} (ABI {}) - {}\n  {}\n  file: {}\n", schema.id, schema.version,

@@ -46,7 +46,8 @@ int run_command(const std::vector<std::string>& args) {
     ("only", po::value<std::string>(), "run this agent alone")
     ("schedule", po::value<std::string>(), "adaptive | all-threads (overrides the ontology)")
     ("realtime", "pace a file at its frame rate, dropping frames like a camera")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("summary", po::value<std::string>(), "write the run summary as JSON here")
     ("overlay", po::value<std::string>(),
      "write every frame with its decision drawn on it as a video here (.mp4 or .avi)")
@@ -67,8 +68,8 @@ int run_command(const std::vector<std::string>& args) {
 
   RunOptions options;
   options.setup.config = choose_config(optional_text(values, "config"), values.count("quiet") > 0);
-  if (values.count("plugin-path") > 0)
-    options.setup.plugin_path = values["plugin-path"].as<std::string>();
+  for (const std::string& folder : plugin_folders(values))
+    options.setup.plugin_paths.push_back(folder);
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
   options.setup.log_level_from_command_line = values.count("log-level") > 0;
   options.source.source = values["source"].as<std::string>();

@@ -20,6 +20,9 @@ bool parse_options(
     boost::program_options::variables_map& values,
     const boost::program_options::positional_options_description* positional = nullptr);
 
+// Every --plugin-path given, in order.
+std::vector<std::string> plugin_folders(const boost::program_options::variables_map& values);
+
 // The text option `name` if it was given.
 std::optional<std::string> optional_text(const boost::program_options::variables_map& values,
                                          const char* name);

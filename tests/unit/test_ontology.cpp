@@ -264,7 +264,7 @@ agents:
     wieght: 2
 )"),
             "onto.yaml:4:5: error: unknown key 'wieght' in agent 'optical_flow'; "
-            "valid keys: enabled, weight, period, params");
+            "valid keys: enabled, weight, period, params, plugin");
 }
 
 TEST(OntologyErrors, UnknownPeriodKey) {
@@ -300,7 +300,7 @@ TEST(OntologyErrors, SectionsThatAreNotMappings) {
             "got a list");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  optical_flow: 5\n"),
             "onto.yaml:3:17: error: agent 'optical_flow' must be a mapping with keys enabled, "
-            "weight, period, params; got 5");
+            "weight, period, params, plugin; got 5");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  a: {params: [1, 2]}\n"),
             "onto.yaml:3:15: error: 'params' of agent 'a' must be a mapping; got a list");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  a: {params: {k: [1]}}\n"),
@@ -431,7 +431,7 @@ TEST(OntologyErrors, EveryProblemInAFileIsReportedAtOnce) {
                   "quarantine_after, log_level\n" +
                   prefix +
                   "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
-                  "keys: enabled, weight, period, params\n" +
+                  "keys: enabled, weight, period, params, plugin\n" +
                   prefix +
                   "11:14: error: 'enabled' in agent 'appearance_variation' must be "
                   "true or false, got 'maybe'\n" +

@@ -227,8 +227,18 @@ TEST(RunEndToEnd, PluginsCommandListsIdsVersionsAndParameters) {
   const auto run = run_host({"plugins", "--plugin-path", plugin_dir(), "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto listing = nlohmann::json::parse(run.out);
-  ASSERT_EQ(listing.at("plugins").size(), 2U);
-  const auto& good = listing.at("plugins").at(1);
+  // The given folder is searched first; the shipped agents follow it.
+  EXPECT_EQ(listing.at("folders").at(0).get<std::string>(),
+            std::filesystem::absolute(plugin_dir()).lexically_normal().string());
+  std::vector<nlohmann::json> given;
+  for (const auto& plugin : listing.at("plugins")) {
+    const std::filesystem::path file = plugin.at("file").get<std::string>();
+    if (file.parent_path() == std::filesystem::absolute(plugin_dir()).lexically_normal()) {
+      given.push_back(plugin);
+    }
+  }
+  ASSERT_EQ(given.size(), 2U);
+  const auto& good = given.at(1);
   EXPECT_EQ(good.at("id"), "test_good");
   EXPECT_EQ(good.at("version"), "1.0.0");
   EXPECT_EQ(good.at("abi"), MONOCLE_ABI_VERSION);  // built against these headers

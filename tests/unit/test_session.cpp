@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 monocle::PreparedHost prepared_host() {
   monocle::HostSetupOptions setup;
   setup.config = fs::path(MONOCLE_SOURCE_DIR) / "config" / "ontology.yaml";
-  setup.plugin_path = fs::path(MONOCLE_PLUGIN_DIR);
+  setup.plugin_paths = {fs::path(MONOCLE_PLUGIN_DIR)};
   setup.log_level_from_command_line = true;  // keep the test's log level
   return monocle::prepare_host(setup);
 }

@@ -36,7 +36,8 @@ constexpr std::array<std::string_view, 5> kTopLevelKeys{"version", "host", "came
 constexpr std::array<std::string_view, 8> kHostKeys{
     "plugin_path", "schedule", "arbiter", "calibration", "hysteresis", "threads",
     "quarantine_after", "log_level"};
-constexpr std::array<std::string_view, 4> kAgentKeys{"enabled", "weight", "period", "params"};
+constexpr std::array<std::string_view, 5> kAgentKeys{"enabled", "weight", "period", "params",
+                                                     "plugin"};
 constexpr std::array<std::string_view, 2> kPeriodKeys{"min", "max"};
 constexpr std::array<std::string_view, 2> kScheduleNames{"adaptive", "all-threads"};
 constexpr std::array<std::string_view, 3> kArbiterNames{"most_confident", "calibrated", "fused"};
@@ -207,6 +208,10 @@ AgentSettings read_agent(const Entry& listed, Reader& reader) {
       read_period(entry, agent.id, agent, reader);
     } else if (entry.key == "params") {
       read_params(entry, agent.id, agent, reader);
+    } else if (entry.key == "plugin") {
+      if (const auto text = reader.read_text(entry, scope)) {
+        agent.plugin_file = resolve_path(*text, reader.file());
+      }
     }
   }
   return agent;

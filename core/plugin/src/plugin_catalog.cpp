@@ -39,48 +39,114 @@ std::filesystem::path default_plugin_folder() {
   return (bin / ".." / "lib" / "monocle" / "plugins").lexically_normal();
 }
 
+namespace {
+
+bool is_wanted(const std::optional<std::vector<std::string>>& wanted, const std::string& id) {
+  return !wanted.has_value() || std::find(wanted->begin(), wanted->end(), id) != wanted->end();
+}
+
+std::string pin_hint(const std::string& id) {
+  return "remove one of the two files, or say which provides it with 'plugin: FILE' in agent '" +
+         id + "' of the ontology";
+}
+
+}  // namespace
+
 PluginCatalog PluginCatalog::scan(const std::filesystem::path& folder,
                                   const std::optional<std::vector<std::string>>& wanted) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    throw InputError({Diagnostic{folder,
-                                 {},
-                                 "plugin folder does not exist; build the project, or pass "
-                                 "--plugin-path DIR (or host.plugin_path in the ontology)"}});
-  }
-  PluginCatalog catalog;
-  catalog.folder_ = std::filesystem::absolute(folder).lexically_normal();
-  spdlog::debug("plugins: scanning {}", catalog.folder_.string());
+  return search({PluginFolder{folder, "--plugin-path", true}}, wanted);
+}
 
+PluginCatalog PluginCatalog::search(const std::vector<PluginFolder>& search,
+                                    const std::optional<std::vector<std::string>>& wanted,
+                                    const std::map<std::string, std::filesystem::path>& pinned) {
+  PluginCatalog catalog;
   std::map<std::string, std::filesystem::path> owner_of_id;
-  for (const std::filesystem::path& file : shared_objects_in(catalog.folder_)) {
-    if (wanted.has_value()) {
-      const std::optional<std::string> id = conventional_id(file);
-      if (id.has_value() && std::find(wanted->begin(), wanted->end(), *id) == wanted->end()) {
-        spdlog::debug("plugin {}: skipped, agent '{}' is not enabled", file.string(), *id);
-        continue;
-      }
-    }
+  Diagnostics conflicts;
+
+  for (const auto& [id, file] : pinned) {
+    std::shared_ptr<const PluginLibrary> plugin;
     try {
-      std::shared_ptr<const PluginLibrary> plugin = PluginLibrary::load(file);
-      const std::string& id = plugin->schema().id;
-      if (const auto [it, inserted] = owner_of_id.emplace(id, file); !inserted) {
-        catalog.problems_.push_back({file, "declares agent id '" + id + "', already declared by " +
-                                               it->second.string() +
-                                               "; remove one of the two files"});
-        spdlog::warn("plugin {}: duplicate agent id '{}' (first in {})", file.string(), id,
-                     it->second.string());
+      plugin = PluginLibrary::load(file);
+    } catch (const PluginLoadError& error) {
+      throw InputError(
+          {Diagnostic{file,
+                      {},
+                      "the ontology pins agent '" + id + "' to this file, but " +
+                          std::string(to_string(error.failure())) + ": " + error.detail()}});
+    }
+    if (plugin->schema().id != id) {
+      throw InputError(
+          {Diagnostic{file,
+                      {},
+                      "the ontology pins agent '" + id + "' to this file, but it provides agent '" +
+                          plugin->schema().id + "'"}});
+    }
+    spdlog::info("plugin {}: agent '{}', pinned by the ontology", file.string(), id);
+    owner_of_id.emplace(id, file);
+    catalog.plugins_.push_back(std::move(plugin));
+  }
+
+  for (const PluginFolder& entry : search) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(entry.path, ec)) {
+      if (entry.required) {
+        throw InputError({Diagnostic{entry.path,
+                                     {},
+                                     "plugin folder does not exist; build the project, or pass "
+                                     "--plugin-path DIR (or host.plugin_path in the ontology)"}});
+      }
+      spdlog::debug("plugins: {} ({}) does not exist, skipped", entry.path.string(), entry.origin);
+      continue;
+    }
+    const std::filesystem::path folder = std::filesystem::absolute(entry.path).lexically_normal();
+    if (std::find(catalog.folders_.begin(), catalog.folders_.end(), folder) !=
+        catalog.folders_.end()) {
+      continue;  // the same folder reached twice (given and shipped, say)
+    }
+    catalog.folders_.push_back(folder);
+    spdlog::debug("plugins: scanning {} ({})", folder.string(), entry.origin);
+    for (const std::filesystem::path& file : shared_objects_in(folder)) {
+      const std::optional<std::string> conventional = conventional_id(file);
+      if (conventional.has_value() &&
+          (!is_wanted(wanted, *conventional) || pinned.count(*conventional) > 0)) {
+        spdlog::debug("plugin {}: skipped, agent '{}' is not enabled or is pinned elsewhere",
+                      file.string(), *conventional);
         continue;
       }
-      catalog.plugins_.push_back(std::move(plugin));
-    } catch (const PluginLoadError& error) {
-      spdlog::warn("plugin {}", error.what());
-      catalog.problems_.push_back(
-          {file, std::string(to_string(error.failure())) + ": " + error.detail()});
+      try {
+        std::shared_ptr<const PluginLibrary> plugin = PluginLibrary::load(file);
+        const std::string& id = plugin->schema().id;
+        if (pinned.count(id) > 0) continue;
+        if (const auto [it, inserted] = owner_of_id.emplace(id, file); !inserted) {
+          const bool same_folder = it->second.parent_path() == file.parent_path();
+          if (!same_folder && wanted.has_value() && is_wanted(wanted, id)) {
+            conflicts.push_back(Diagnostic{file,
+                                           {},
+                                           "declares agent id '" + id + "', which " +
+                                               it->second.string() +
+                                               " (searched first) provides too; " + pin_hint(id)});
+          } else if (is_wanted(wanted, id)) {
+            catalog.problems_.push_back({file, "declares agent id '" + id +
+                                                   "', already declared by " + it->second.string() +
+                                                   "; " + pin_hint(id)});
+            spdlog::warn("plugin {}: duplicate agent id '{}' (first in {})", file.string(), id,
+                         it->second.string());
+          }
+          continue;
+        }
+        catalog.plugins_.push_back(std::move(plugin));
+      } catch (const PluginLoadError& error) {
+        spdlog::warn("plugin {}", error.what());
+        catalog.problems_.push_back(
+            {file, std::string(to_string(error.failure())) + ": " + error.detail()});
+      }
     }
   }
-  spdlog::debug("plugins: {} usable, {} with problems in {}", catalog.plugins_.size(),
-                catalog.problems_.size(), catalog.folder_.string());
+  if (!conflicts.empty()) throw InputError(std::move(conflicts));
+  catalog.folder_ = catalog.folders_.empty() ? std::filesystem::path() : catalog.folders_.front();
+  spdlog::debug("plugins: {} usable, {} with problems in {} folder(s)", catalog.plugins_.size(),
+                catalog.problems_.size(), catalog.folders_.size());
   return catalog;
 }
 

@@ -6,15 +6,34 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <map>
 
 namespace monocle {
 namespace {
 
-std::filesystem::path choose_plugin_folder(const HostSetupOptions& options,
-                                           const Ontology& ontology) {
-  if (options.plugin_path.has_value()) return *options.plugin_path;
-  if (ontology.host.plugin_path.has_value()) return *ontology.host.plugin_path;
-  return default_plugin_folder();
+std::vector<PluginFolder> search_path_for(const HostSetupOptions& options,
+                                          const Ontology& ontology) {
+  if (!options.plugin_paths.empty()) return plugin_search_path(options.plugin_paths);
+  if (ontology.host.plugin_path.has_value()) {
+    return plugin_search_path({*ontology.host.plugin_path}, "host.plugin_path");
+  }
+  return plugin_search_path({});
+}
+
+// The agents whose file the ontology names (agents.<id>.plugin).
+std::map<std::string, std::filesystem::path> pinned_files(const Ontology& ontology) {
+  std::map<std::string, std::filesystem::path> pinned;
+  for (const AgentSettings* agent : ontology.enabled_agents()) {
+    if (agent->plugin_file.has_value()) pinned.emplace(agent->id, *agent->plugin_file);
+  }
+  return pinned;
+}
+
+std::string describe(const std::vector<std::filesystem::path>& folders) {
+  std::string text;
+  for (const std::filesystem::path& folder : folders)
+    text += (text.empty() ? "" : ", ") + folder.string();
+  return text.empty() ? "(no plugin folder exists)" : text;
 }
 
 // The file has structural errors, but part of it could be read: check what
@@ -25,11 +44,10 @@ std::filesystem::path choose_plugin_folder(const HostSetupOptions& options,
   Diagnostics all = error.diagnostics();
   try {
     Ontology partial = error.partial();
-    const std::filesystem::path folder =
-        options.plugin_path.value_or(partial.host.plugin_path.value_or(default_plugin_folder()));
     std::vector<std::string> wanted;
     for (const AgentSettings* agent : partial.enabled_agents()) wanted.push_back(agent->id);
-    const PluginCatalog catalog = PluginCatalog::scan(folder, wanted);
+    const PluginCatalog catalog =
+        PluginCatalog::search(search_path_for(options, partial), wanted, pinned_files(partial));
     bind_agents(partial, catalog.schemas());
   } catch (const InputError& more) {
     for (const Diagnostic& diagnostic : more.diagnostics()) {
@@ -86,16 +104,17 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
     for (const AgentSettings* agent : ontology.enabled_agents()) active.push_back(agent->id);
   }
 
-  const std::filesystem::path folder = choose_plugin_folder(options, ontology);
-  spdlog::info("plugins: using folder {}", folder.string());
-  PluginCatalog catalog = PluginCatalog::scan(folder, active);
+  const std::vector<PluginFolder> search = search_path_for(options, ontology);
+  const std::map<std::string, std::filesystem::path> pinned = pinned_files(ontology);
+  PluginCatalog catalog = PluginCatalog::search(search, active, pinned);
+  spdlog::info("plugins: searched {}", describe(catalog.folders()));
   const bool all_found = std::all_of(active.begin(), active.end(), [&](const std::string& id) {
     return catalog.find(id) != nullptr;
   });
   if (!all_found) {
     // Only on the error path: open every plugin so the error can list all the
     // agents that are really there, not just the ones the filter let through.
-    catalog = PluginCatalog::scan(folder);
+    catalog = PluginCatalog::search(search, std::nullopt, pinned);
   }
 
   try {
@@ -106,6 +125,16 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
     for (const PluginProblem& problem : catalog.problems()) {
       all.push_back(Diagnostic{problem.file, {}, problem.reason});
     }
+    std::string searched;
+    for (const PluginFolder& folder : search) {
+      searched +=
+          (searched.empty() ? "" : ", ") + folder.path.string() + " (" + folder.origin + ")";
+    }
+    all.push_back(Diagnostic{options.config,
+                             {},
+                             "plugins were looked for in " + searched +
+                                 "; build the project, or add a folder with --plugin-path DIR "
+                                 "or MONOCLE_PLUGIN_PATH"});
     throw InputError(std::move(all));
   }
   if (active.empty()) {

@@ -85,7 +85,7 @@ CalibrateOutcome calibrate_confidence(const CalibrateOptions& options) {
   EvalManifest manifest = read_manifest(options.manifest);
   if (options.set.has_value()) keep_set(manifest, *options.set);
   const PreparedHost host = prepare_host(HostSetupOptions{
-      options.config, options.plugin_path, std::nullopt, options.log_level_from_command_line});
+      options.config, options.plugin_paths, std::nullopt, options.log_level_from_command_line});
   const std::vector<std::string>& agent_ids = host.active_ids;
 
   CalibrateOutcome outcome;

@@ -227,7 +227,7 @@ EvalReport run_evaluation(const EvalOptions& options) {
   if (options.set.has_value()) keep_set(manifest, *options.set);
   // Validates the ontology and plugins once, before any clip runs.
   const PreparedHost host = prepare_host(HostSetupOptions{
-      options.config, options.plugin_path, std::nullopt, options.log_level_from_command_line});
+      options.config, options.plugin_paths, std::nullopt, options.log_level_from_command_line});
   report.agent_ids = host.active_ids;
   report.modes = expand_modes(options.modes, report.agent_ids);
   // Labels are read up front too: a malformed labels file is bad input, not

@@ -29,7 +29,9 @@ enum class ArbiterKind { most_confident, calibrated, fused };
 const char* arbiter_name(ArbiterKind kind) noexcept;
 
 struct HostSettings {
-  std::optional<std::filesystem::path> plugin_path;  // resolved against the YAML's folder
+  // Searched before MONOCLE_PLUGIN_PATH, the user's and the shipped folders
+  // when no --plugin-path is given; resolved against the YAML's folder.
+  std::optional<std::filesystem::path> plugin_path;
   ScheduleKind schedule = ScheduleKind::adaptive;
   ArbiterKind arbiter = ArbiterKind::most_confident;
   // The confidence calibration file (resolved against the YAML's folder);
@@ -83,6 +85,9 @@ struct AgentSettings {
   double weight = 1.0;             // >= 0; multiplies confidence in the arbiter
   int min_period = 1;              // full estimation at least every max_period frames,
   int max_period = 10;             // at most every min_period frames (1 = every frame)
+  // The plugin file that must provide this agent (resolved against the YAML's
+  // folder), when another file on the search path declares the same id.
+  std::optional<std::filesystem::path> plugin_file;
   std::vector<ParamValue> params;  // after bind_agents: one per declared param, in order
   SourceMark mark;                 // where the agent's entry starts in the YAML
   std::map<std::string, SourceMark> param_marks;        // where each given param was (its key)

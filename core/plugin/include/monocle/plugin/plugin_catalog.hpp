@@ -4,8 +4,10 @@
 #define MONOCLE_PLUGIN_PLUGIN_CATALOG_HPP
 
 #include "monocle/plugin/plugin_library.hpp"
+#include "monocle/plugin/plugin_search_path.hpp"
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,7 +32,22 @@ class PluginCatalog {
   static PluginCatalog scan(const std::filesystem::path& folder,
                             const std::optional<std::vector<std::string>>& wanted = std::nullopt);
 
+  // Scans every folder of `search` in order (plugin_search_path.hpp), the
+  // files of `pinned` (agent id -> the file that must provide it) first. A
+  // required folder that is missing, a pinned file that does not load or
+  // provides another id, and a wanted agent id found in files of two folders
+  // throw InputError naming the files; the same id twice without `wanted` (a
+  // listing) is a problem, the first found kept.
+  static PluginCatalog search(const std::vector<PluginFolder>& search,
+                              const std::optional<std::vector<std::string>>& wanted = std::nullopt,
+                              const std::map<std::string, std::filesystem::path>& pinned = {});
+
+  // The first folder searched that exists (for messages).
   [[nodiscard]] const std::filesystem::path& folder() const noexcept { return folder_; }
+  // Every folder searched that exists, in search order.
+  [[nodiscard]] const std::vector<std::filesystem::path>& folders() const noexcept {
+    return folders_;
+  }
   [[nodiscard]] const std::vector<std::shared_ptr<const PluginLibrary>>& plugins() const noexcept {
     return plugins_;
   }
@@ -40,6 +57,7 @@ class PluginCatalog {
 
  private:
   std::filesystem::path folder_;
+  std::vector<std::filesystem::path> folders_;
   std::vector<std::shared_ptr<const PluginLibrary>> plugins_;
   std::vector<PluginProblem> problems_;
 };

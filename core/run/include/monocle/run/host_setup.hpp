@@ -16,7 +16,10 @@ namespace monocle {
 
 struct HostSetupOptions {
   std::filesystem::path config;
-  std::optional<std::filesystem::path> plugin_path;  // --plugin-path, replaces the ontology's
+  // Every --plugin-path, searched first, in order (then the ontology's
+  // host.plugin_path only when there is none; then MONOCLE_PLUGIN_PATH, the
+  // user's folder and the shipped one: plugin_search_path.hpp).
+  std::vector<std::filesystem::path> plugin_paths;
   std::optional<std::string> only;                   // --only ID: that agent alone
   bool log_level_from_command_line = false;          // else host.log_level applies
 };

@@ -18,7 +18,7 @@ struct EvalOptions {
   std::filesystem::path manifest;
   std::filesystem::path out_dir;
   std::filesystem::path config;
-  std::optional<std::filesystem::path> plugin_path;
+  std::vector<std::filesystem::path> plugin_paths;  // searched first (--plugin-path)
   // adaptive, all-threads, single (= only:<id> for every agent), only:<id>,
   // arbiter:<name> (adaptive with that arbiter).
   std::vector<std::string> modes{"adaptive", "single", "all-threads"};
