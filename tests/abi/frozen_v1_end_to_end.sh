@@ -8,8 +8,9 @@ host=$1 plugins=$2 frozen=$3 video=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
+# A folder of its own: the shipped agents come from the shipped folder,
+# searched after the given one ($plugins is that folder).
 mkdir -p "$work/plugins"
-cp "$plugins"/*.so "$work/plugins/"
 cp "$frozen" "$work/plugins/"
 nm -D --defined-only "$work/plugins/$(basename "$frozen")" | grep -q " T monocle_agent_entry_v1$"
 

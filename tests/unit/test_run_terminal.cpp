@@ -65,7 +65,7 @@ TEST(RunTerminal, LogLevelInfoStillShowsTheSetUp) {
       run_host(sample_run(dir, {"--imu", (kSource / "tests/data/sample/imu.csv").string(),
                                 "--max-frames", "2", "--log-level", "info"}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("plugins: using folder"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("plugins: searched"), std::string::npos) << run.err;
 }
 
 TEST(RunTerminal, WarnsWhenFloorDetectionHasNoOrientation) {
