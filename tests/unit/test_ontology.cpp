@@ -249,7 +249,7 @@ TEST(OntologyErrors, UnknownHostKey) {
   EXPECT_EQ(parse_errors("version: 1\nhost:\n  thread: 2\nagents: {a: {}}\n"),
             "onto.yaml:3:3: error: unknown key 'thread' in section 'host'; valid keys: "
             "plugin_path, schedule, arbiter, calibration, hysteresis, threads, quarantine_after, "
-            "log_level");
+            "isolation, log_level");
 }
 
 TEST(OntologyErrors, UnknownAgentKey) {
@@ -259,7 +259,7 @@ agents:
     wieght: 2
 )"),
             "onto.yaml:4:5: error: unknown key 'wieght' in agent 'optical_flow'; "
-            "valid keys: enabled, weight, period, params");
+            "valid keys: enabled, weight, period, isolation, restart, memory_limit_mb, params");
 }
 
 TEST(OntologyErrors, UnknownPeriodKey) {
@@ -288,14 +288,14 @@ TEST(OntologyErrors, WrongTypes) {
 TEST(OntologyErrors, SectionsThatAreNotMappings) {
   EXPECT_EQ(parse_errors("version: 1\nhost: fast\nagents: {a: {}}\n"),
             "onto.yaml:2:7: error: section 'host' must be a mapping with keys plugin_path, "
-            "schedule, arbiter, calibration, hysteresis, threads, quarantine_after, log_level; got "
-            "'fast'");
+            "schedule, arbiter, calibration, hysteresis, threads, quarantine_after, isolation, "
+            "log_level; got 'fast'");
   EXPECT_EQ(parse_errors("version: 1\nagents: [optical_flow]\n"),
             "onto.yaml:2:9: error: 'agents' must be a mapping from agent id to its settings; "
             "got a list");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  optical_flow: 5\n"),
             "onto.yaml:3:17: error: agent 'optical_flow' must be a mapping with keys enabled, "
-            "weight, period, params; got 5");
+            "weight, period, isolation, restart, memory_limit_mb, params; got 5");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  a: {params: [1, 2]}\n"),
             "onto.yaml:3:15: error: 'params' of agent 'a' must be a mapping; got a list");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  a: {params: {k: [1]}}\n"),
@@ -423,10 +423,10 @@ TEST(OntologyErrors, EveryProblemInAFileIsReportedAtOnce) {
                   prefix +
                   "5:3: error: unknown key 'schedul' in section 'host'; valid keys: "
                   "plugin_path, schedule, arbiter, calibration, hysteresis, threads, "
-                  "quarantine_after, log_level\n" +
+                  "quarantine_after, isolation, log_level\n" +
                   prefix +
                   "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
-                  "keys: enabled, weight, period, params\n" +
+                  "keys: enabled, weight, period, isolation, restart, memory_limit_mb, params\n" +
                   prefix +
                   "11:14: error: 'enabled' in agent 'appearance_variation' must be "
                   "true or false, got 'maybe'\n" +

@@ -33,11 +33,18 @@ constexpr double kMaxWeight = 100.0;
 
 constexpr std::array<std::string_view, 5> kTopLevelKeys{"version", "host", "camera", "danger",
                                                         "agents"};
-constexpr std::array<std::string_view, 8> kHostKeys{
-    "plugin_path", "schedule", "arbiter", "calibration", "hysteresis", "threads",
-    "quarantine_after", "log_level"};
-constexpr std::array<std::string_view, 4> kAgentKeys{"enabled", "weight", "period", "params"};
+constexpr std::array<std::string_view, 9> kHostKeys{"plugin_path",      "schedule",   "arbiter",
+                                                    "calibration",      "hysteresis", "threads",
+                                                    "quarantine_after", "isolation",  "log_level"};
+constexpr std::array<std::string_view, 7> kAgentKeys{
+    "enabled", "weight", "period", "isolation", "restart", "memory_limit_mb", "params"};
 constexpr std::array<std::string_view, 2> kPeriodKeys{"min", "max"};
+constexpr std::array<std::string_view, 2> kRestartKeys{"max", "backoff_s"};
+constexpr std::array<std::string_view, 2> kIsolationNames{"in_process", "process"};
+constexpr int kMaxRestarts = 100;
+constexpr double kMaxBackoffS = 60.0;
+constexpr int kMinMemoryLimitMb = 16;
+constexpr int kMaxMemoryLimitMb = 1 << 20;  // 1 TiB
 constexpr std::array<std::string_view, 2> kScheduleNames{"adaptive", "all-threads"};
 constexpr std::array<std::string_view, 3> kArbiterNames{"most_confident", "calibrated", "fused"};
 constexpr std::array<std::string_view, 6> kLogLevels{"trace", "debug", "info",
@@ -69,6 +76,7 @@ void log_host_defaults(const std::vector<Entry>& given) {
   log_unset("hysteresis", ontology_text::format_number(defaults.hysteresis));
   log_unset("threads", std::to_string(defaults.threads));
   log_unset("quarantine_after", std::to_string(defaults.quarantine_after));
+  log_unset("isolation", isolation_name(defaults.isolation));
   log_unset("log_level", defaults.log_level);
 }
 
@@ -108,6 +116,10 @@ HostSettings read_host(const Entry& section, const std::filesystem::path& file, 
     } else if (entry.key == "quarantine_after") {
       host.quarantine_after =
           reader.read_int(entry, scope, 1, kMaxQuarantineAfter).value_or(host.quarantine_after);
+    } else if (entry.key == "isolation") {
+      if (const auto name = reader.read_choice(entry, scope, kIsolationNames)) {
+        host.isolation = *name == "process" ? IsolationKind::process : IsolationKind::in_process;
+      }
     } else if (entry.key == "log_level") {
       host.log_level = reader.read_choice(entry, scope, kLogLevels).value_or(host.log_level);
     }
@@ -138,6 +150,22 @@ void read_period(const Entry& period, const std::string& agent_id, AgentSettings
     reader.error(period.value_mark, name + " has min " + std::to_string(agent.min_period) +
                                         " greater than max " + std::to_string(agent.max_period) +
                                         "; need 1 <= min <= max <= " + std::to_string(kMaxPeriod));
+  }
+}
+
+void read_restart(const Entry& restart, const std::string& agent_id, AgentSettings& agent,
+                  Reader& reader) {
+  const std::string name = "'restart' of agent " + in_quotes(agent_id);
+  if (!reader.expect_mapping(restart.value, restart.value_mark, name, kRestartKeys)) return;
+  const Scope scope{name};
+  for (const Entry& entry : reader.entries(restart.value, scope, kRestartKeys)) {
+    if (entry.key == "max") {
+      agent.restart.max =
+          reader.read_int(entry, scope, 0, kMaxRestarts).value_or(agent.restart.max);
+    } else {
+      agent.restart.backoff_s =
+          reader.read_number(entry, scope, 0.0, kMaxBackoffS).value_or(agent.restart.backoff_s);
+    }
   }
 }
 
@@ -205,6 +233,16 @@ AgentSettings read_agent(const Entry& listed, Reader& reader) {
       agent.weight = reader.read_number(entry, scope, 0.0, kMaxWeight).value_or(agent.weight);
     } else if (entry.key == "period") {
       read_period(entry, agent.id, agent, reader);
+    } else if (entry.key == "isolation") {
+      if (const auto kind = reader.read_choice(entry, scope, kIsolationNames)) {
+        agent.isolation = *kind == "process" ? IsolationKind::process : IsolationKind::in_process;
+        agent.isolation_given = true;
+      }
+    } else if (entry.key == "restart") {
+      read_restart(entry, agent.id, agent, reader);
+    } else if (entry.key == "memory_limit_mb") {
+      agent.memory_limit_mb = reader.read_int(entry, scope, kMinMemoryLimitMb, kMaxMemoryLimitMb)
+                                  .value_or(agent.memory_limit_mb);
     } else if (entry.key == "params") {
       read_params(entry, agent.id, agent, reader);
     }
@@ -275,6 +313,9 @@ Ontology read_document(const YAML::Node& root, const std::filesystem::path& file
     }
     if (const auto agents = find("agents"); agents != entries.end()) {
       ontology.agents = read_agents(*agents, reader);
+      for (AgentSettings& agent : ontology.agents) {
+        if (!agent.isolation_given) agent.isolation = ontology.host.isolation;
+      }
     } else {
       reader.error(start,
                    "missing required key 'agents'; list the agents to run, "

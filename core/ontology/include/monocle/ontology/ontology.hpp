@@ -28,6 +28,26 @@ enum class ArbiterKind { most_confident, calibrated, fused };
 
 const char* arbiter_name(ArbiterKind kind) noexcept;
 
+// Where an agent's code runs (docs/ontology.md, 'isolation'): in_process,
+// called directly (fastest; a crash in the plugin is the host's crash), or
+// process, in a child process of its own (docs/reliability.md) that the host
+// restarts or quarantines when it crashes, hangs or outgrows its memory.
+enum class IsolationKind { in_process, process };
+
+// Inline: the agent room names it, and test_abi_growth compiles that room
+// without the ontology's sources.
+inline const char* isolation_name(IsolationKind kind) noexcept {
+  return kind == IsolationKind::process ? "process" : "in_process";
+}
+
+// What the host does when an agent's child process is lost: start a fresh one
+// up to `max` times, waiting backoff_s, 2 x backoff_s, 4 x backoff_s, ...
+// before each, then quarantine the agent.
+struct RestartPolicy {
+  int max = 3;
+  double backoff_s = 0.5;
+};
+
 struct HostSettings {
   std::optional<std::filesystem::path> plugin_path;  // resolved against the YAML's folder
   ScheduleKind schedule = ScheduleKind::adaptive;
@@ -39,6 +59,8 @@ struct HostSettings {
   double hysteresis = 0.05;  // 0..1: margin a challenger needs to take over
   int threads = 2;           // worker threads for agents, 1..64
   int quarantine_after = 5;  // consecutive failures before an agent is quarantined
+  // The agents' isolation unless their own entry says otherwise.
+  IsolationKind isolation = IsolationKind::in_process;
   std::string log_level = "warn";
 };
 
@@ -80,9 +102,14 @@ struct ParamValue {
 struct AgentSettings {
   std::string id;
   bool enabled = true;
-  double weight = 1.0;             // >= 0; multiplies confidence in the arbiter
-  int min_period = 1;              // full estimation at least every max_period frames,
-  int max_period = 10;             // at most every min_period frames (1 = every frame)
+  double weight = 1.0;  // >= 0; multiplies confidence in the arbiter
+  int min_period = 1;   // full estimation at least every max_period frames,
+  int max_period = 10;  // at most every min_period frames (1 = every frame)
+  // Resolved by the parser: the agent's own 'isolation', else host.isolation.
+  IsolationKind isolation = IsolationKind::in_process;
+  bool isolation_given = false;    // the agent's entry set it
+  RestartPolicy restart;           // isolation: process only
+  int memory_limit_mb = 4096;      // isolation: process only: the child's resident memory cap
   std::vector<ParamValue> params;  // after bind_agents: one per declared param, in order
   SourceMark mark;                 // where the agent's entry starts in the YAML
   std::map<std::string, SourceMark> param_marks;        // where each given param was (its key)
