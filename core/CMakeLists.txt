@@ -6,6 +6,8 @@
 #
 #   base                       diagnostics, CPU clock, JSON-lines files
 #   plugin                     loading agent shared libraries through the C ABI
+#   isolation                  agents in child processes: the runner, its channel,
+#                              frames in shared memory (docs/reliability.md)
 #   ontology                   the YAML file, parsed and bound to the plugins
 #   messages                   the message space and its sinks
 #   hardware                   the hardware agent: frame sources, orientation
@@ -54,7 +56,13 @@ monocle_add_role(messages DEPENDS base)
 monocle_add_role(hardware DEPENDS base
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio)
-monocle_add_role(agent DEPENDS plugin ontology messages)
+# Mechanism for agents out of process; the runner executable is built beside
+# bin/monocle, where the host looks for it.
+monocle_add_role(isolation DEPENDS base plugin)
+add_executable(monocle-agent-runner ${CMAKE_CURRENT_SOURCE_DIR}/isolation/runner/runner_main.cpp)
+target_compile_options(monocle-agent-runner PRIVATE ${MONOCLE_WARNINGS})
+target_link_libraries(monocle-agent-runner PRIVATE monocle_isolation)
+monocle_add_role(agent DEPENDS plugin isolation ontology messages)
 monocle_add_role(schedule DEPENDS agent
   PUBLIC_LIBS Threads::Threads
   PRIVATE_LIBS Boost::headers opencv_core)
@@ -71,6 +79,8 @@ file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/
 add_executable(monocle ${MONOCLE_APP_SOURCES})
 target_compile_options(monocle PRIVATE ${MONOCLE_WARNINGS})
 target_link_libraries(monocle PRIVATE monocle_run monocle_eval Boost::program_options)
+# `isolation: process` agents need the runner beside the host.
+add_dependencies(monocle monocle-agent-runner)
 # What `monocle --version` names: the project version and, from a git
 # checkout, the commit it was configured at (nothing is fetched).
 execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD

@@ -46,7 +46,7 @@ monocle_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_abi_growth.cpp
 target_include_directories(test_abi_growth BEFORE PRIVATE ${MONOCLE_GROWN_INCLUDE_DIR})
 # The roles AgentInstance and PluginLibrary::load need, compiled again here
 # (ontology only for its header: AgentSettings).
-foreach(_role base plugin messages agent)
+foreach(_role base plugin isolation messages agent)
   file(GLOB _role_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/${_role}/src/*.cpp)
   target_sources(test_abi_growth PRIVATE ${_role_sources})
   target_include_directories(test_abi_growth PRIVATE ${CMAKE_SOURCE_DIR}/core/${_role}/include)

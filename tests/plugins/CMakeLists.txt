@@ -47,3 +47,7 @@ monocle_test_plugin(monocle_agent_scheduling_probe scheduling scheduling_probe_a
 # geometry/: an agent that echoes ABI revision 2's camera, danger and speed
 # and fills its typed distance, focus of expansion and free-space members.
 monocle_test_plugin(monocle_agent_geometry_probe geometry geometry_probe_agent.cpp)
+
+# faulty/: an agent that crashes, hangs or eats memory on a chosen frame, for
+# the isolation tests (isolation: process), which put it beside the real agents.
+monocle_test_plugin(monocle_agent_test_faulty faulty faulty_agent.cpp)

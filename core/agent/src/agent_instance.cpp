@@ -1,5 +1,7 @@
 #include "monocle/agent/agent_instance.hpp"
 
+#include "agent_backend.hpp"
+
 #include "monocle/base/cpu_clock.hpp"
 #include "monocle/plugin/abi_struct.hpp"
 
@@ -41,7 +43,8 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
       min_period_(settings.min_period),
       max_period_(settings.max_period),
       messages_(messages),
-      quarantine_after_(quarantine_after) {
+      quarantine_after_(quarantine_after),
+      isolation_(settings.isolation) {
   host_.struct_size = sizeof(host_);
   host_.abi_version = plugin_->schema().abi_version;
   host_.host_data = this;
@@ -56,36 +59,34 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
         monocle_param_value{param.key.c_str(), param.type, param.number,
                             param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str() : nullptr});
   }
-  monocle_status status = MONOCLE_ERROR;
-  try {
-    status = plugin_->api().create(&host_, values.data(), static_cast<uint32_t>(values.size()),
-                                   &handle_);
-  } catch (...) {
-    status = MONOCLE_ERROR;
-    handle_ = nullptr;
+  if (isolation_ == IsolationKind::process) {
+    const int64_t epoch_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_.time_since_epoch()).count();
+    backend_ = make_process_backend(
+        plugin_, host_, values, settings, epoch_ns,
+        [this](const std::string& text, uint64_t frame) { post_restart_notice(text, frame); });
+  } else {
+    backend_ = make_in_process_backend(plugin_, host_, values, id_);
   }
-  if (status != MONOCLE_OK || handle_ == nullptr) {
-    throw std::runtime_error("agent '" + id_ + "' (" + plugin_->file().string() +
-                             "): create() failed with status " + std::to_string(status) +
-                             "; see the agent's log lines above");
-  }
-  spdlog::debug("agent '{}': created from {}", id_, plugin_->file().string());
+  spdlog::debug("agent '{}': created from {} ({})", id_, plugin_->file().string(),
+                isolation_name(isolation_));
 }
 
-AgentInstance::~AgentInstance() {
-  try {
-    plugin_->api().destroy(handle_);
-  } catch (...) {
-    spdlog::error("agent '{}': destroy() threw; ignored", id_);
-  }
+AgentInstance::~AgentInstance() = default;  // the backend destroys the agent
+
+uint64_t AgentInstance::restarts() const noexcept {
+  return backend_->restarts();
 }
 
 std::string AgentInstance::plugin_error_text() const noexcept {
+  return backend_->last_error();
+}
+
+void AgentInstance::post_restart_notice(const std::string& text, uint64_t frame) noexcept {
   try {
-    const char* text = plugin_->api().last_error(handle_);
-    return (text != nullptr && *text != '\0') ? std::string(text) : std::string("(no error text)");
+    messages_.post(Message{"host", "", MONOCLE_FAILURE, "restart", "agent '" + id_ + "': " + text,
+                           static_cast<double>(backend_ ? backend_->restarts() : 0), frame});
   } catch (...) {
-    return "(last_error() threw)";
   }
 }
 
@@ -121,17 +122,13 @@ CallOutcome AgentInstance::evaluate_confidence(const monocle_frame& frame,
                                                float& confidence) noexcept {
   confidence = 0.0F;
   const ThreadCpuStopwatch watch;
-  monocle_status status = MONOCLE_ERROR;
-  try {
-    status = plugin_->api().evaluate_confidence(handle_, &frame, &confidence);
-  } catch (...) {
-    status = MONOCLE_ERROR;
-  }
+  double foreign_cpu_ms = 0.0;
+  monocle_status status = backend_->evaluate_confidence(frame, confidence, foreign_cpu_ms);
   if (status != MONOCLE_OK || !(confidence >= 0.0F && confidence <= 1.0F)) {
     if (status == MONOCLE_OK) status = MONOCLE_ERROR_INVALID_ARGUMENT;
     confidence = 0.0F;
   }
-  return account(status, watch.elapsed_ms(), "evaluate_confidence", frame.sequence,
+  return account(status, watch.elapsed_ms() + foreign_cpu_ms, "evaluate_confidence", frame.sequence,
                  consecutive_evaluate_failures_);
 }
 
@@ -139,12 +136,8 @@ CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& r
   std::memset(&result, 0, sizeof(result));
   result.struct_size = sizeof(result);
   const ThreadCpuStopwatch watch;
-  monocle_status status = MONOCLE_ERROR;
-  try {
-    status = plugin_->api().process(handle_, &frame, &result);
-  } catch (...) {
-    status = MONOCLE_ERROR;
-  }
+  double foreign_cpu_ms = 0.0;
+  const monocle_status status = backend_->process(frame, result, foreign_cpu_ms);
   if (status == MONOCLE_OK) {
     // Contain a sloppy agent: keep the result inside its documented ranges.
     if (!(result.confidence >= 0.0F && result.confidence <= 1.0F)) result.confidence = 0.0F;
@@ -153,7 +146,7 @@ CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& r
       result.values[i].name[MONOCLE_VALUE_NAME_SIZE - 1] = '\0';
     }
   }
-  return account(status, watch.elapsed_ms(), "process", frame.sequence,
+  return account(status, watch.elapsed_ms() + foreign_cpu_ms, "process", frame.sequence,
                  consecutive_process_failures_);
 }
 
@@ -180,10 +173,10 @@ bool AgentInstance::quarantine(const std::string& reason, uint64_t frame) noexce
 }
 
 void AgentInstance::deliver(const Message& message) noexcept {
-  if (plugin_->api().on_message == nullptr || quarantined_) return;
+  if (!backend_->listens() || quarantined_) return;
   try {
     const monocle_message view = to_abi(message);
-    const monocle_status status = plugin_->api().on_message(handle_, &view);
+    const monocle_status status = backend_->deliver(view);
     if (status != MONOCLE_OK) {
       spdlog::debug("agent '{}': on_message({}) returned {}: {}", id_, message.concept_name,
                     static_cast<int>(status), plugin_error_text());

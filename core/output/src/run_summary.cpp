@@ -12,6 +12,8 @@ nlohmann::json to_json(const RunSummary& summary) {
                       {"runs", agent.runs},
                       {"skipped", agent.skipped},
                       {"failures", agent.failures},
+                      {"restarts", agent.restarts},
+                      {"isolation", agent.isolation},
                       {"confidence_cpu_ms", agent.confidence_cpu_ms},
                       {"process_cpu_ms", agent.process_cpu_ms},
                       {"cpu_ms_per_frame", summary.frames > 0
@@ -52,9 +54,11 @@ std::string to_text(const RunSummary& summary) {
       summary.peak_rss_kib / 1024, summary.schedule, summary.output);
   for (const AgentRunStats& agent : summary.agents) {
     text += fmt::format(
-        "  {:<22} runs {:>6}  skipped {:>6}  failures {:>3}  cpu {:8.1f} ms "
+        "  {:<22} runs {:>6}  skipped {:>6}  failures {:>3}{}  cpu {:8.1f} ms "
         "(check {:.1f}, estimate {:.1f}){}\n",
         agent.id, agent.runs, agent.skipped, agent.failures,
+        agent.isolation == "process" ? fmt::format("  restarts {} (own process)", agent.restarts)
+                                     : std::string(),
         agent.confidence_cpu_ms + agent.process_cpu_ms, agent.confidence_cpu_ms,
         agent.process_cpu_ms, agent.quarantined ? "  QUARANTINED: " + agent.quarantine_reason : "");
   }

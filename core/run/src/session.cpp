@@ -292,6 +292,8 @@ RunSummary Session::finish() {
   summary.messages = state.space.posted_count();
   for (size_t i = 0; i < state.agents.size(); ++i) {
     summary.agents[i].failures = state.agents[i]->failures();
+    summary.agents[i].restarts = state.agents[i]->restarts();
+    summary.agents[i].isolation = isolation_name(state.agents[i]->isolation());
     summary.agents[i].quarantined = state.agents[i]->quarantined();
     summary.agents[i].quarantine_reason = state.agents[i]->quarantine_reason();
   }

@@ -1,7 +1,10 @@
 // One live agent: RAII over the plugin's monocle_agent handle, the host
 // services table handed to it, and the fault bookkeeping that contains a
 // misbehaving agent (errors skip its result for the frame; a fatal status or
-// too many failures in a row quarantine it for the rest of the run).
+// too many failures in a row quarantine it for the rest of the run). Its
+// calls go to a backend: the plugin in this process, or a child process
+// running it (isolation: process, src/remote_backend.cpp), which is
+// restarted when lost; the schedulers cannot tell the two apart.
 #ifndef MONOCLE_AGENT_AGENT_INSTANCE_HPP
 #define MONOCLE_AGENT_AGENT_INSTANCE_HPP
 
@@ -19,6 +22,8 @@
 
 namespace monocle {
 
+class AgentBackend;
+
 struct CallOutcome {
   bool ok = false;
   double cpu_ms = 0.0;
@@ -28,8 +33,9 @@ struct CallOutcome {
 class AgentInstance {
  public:
   // [host-main] Creates the agent through the plugin with the validated
-  // parameters of `settings`. Throws std::runtime_error naming the agent and
-  // plugin when create() fails.
+  // parameters of `settings`, in this process or in a runner of its own as
+  // settings.isolation says. Throws std::runtime_error naming the agent and
+  // plugin when create() fails (or the runner cannot start).
   AgentInstance(std::shared_ptr<const PluginLibrary> plugin, const AgentSettings& settings,
                 MessageSpace& messages, int quarantine_after);
   AgentInstance(const AgentInstance&) = delete;
@@ -56,6 +62,9 @@ class AgentInstance {
   // space why. Only the first quarantine counts; returns whether this was it.
   bool quarantine(const std::string& reason, uint64_t frame) noexcept;
   [[nodiscard]] uint64_t failures() const noexcept { return failures_; }
+  // [host-main, after the run] New child processes started after one was lost.
+  [[nodiscard]] uint64_t restarts() const noexcept;
+  [[nodiscard]] IsolationKind isolation() const noexcept { return isolation_; }
 
  private:
   // Bookkeeping after a call into the plugin; returns the outcome to report.
@@ -64,6 +73,7 @@ class AgentInstance {
   CallOutcome account(monocle_status status, double cpu_ms, const char* call, uint64_t frame,
                       int& consecutive) noexcept;
   [[nodiscard]] std::string plugin_error_text() const noexcept;
+  void post_restart_notice(const std::string& text, uint64_t frame) noexcept;
 
   static void host_log(const monocle_host* self, int32_t level, const char* message);
   static monocle_status host_post(const monocle_host* self, const monocle_message* message);
@@ -76,8 +86,9 @@ class AgentInstance {
   int max_period_;
   MessageSpace& messages_;
   int quarantine_after_;
+  IsolationKind isolation_;
   monocle_host host_{};
-  monocle_agent* handle_ = nullptr;  // owned through plugin_->api().destroy
+  std::unique_ptr<AgentBackend> backend_;  // holds the plugin's agent; host_ outlives it
   int consecutive_evaluate_failures_ = 0;
   int consecutive_process_failures_ = 0;
   uint64_t failures_ = 0;

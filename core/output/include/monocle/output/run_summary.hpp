@@ -16,6 +16,8 @@ struct AgentRunStats {
   uint64_t runs = 0;         // full estimations that succeeded
   uint64_t skipped = 0;      // frames without a full estimation
   uint64_t failures = 0;
+  uint64_t restarts = 0;  // isolation: process: new child processes after one was lost
+  std::string isolation = "in_process";
   double confidence_cpu_ms = 0.0;
   double process_cpu_ms = 0.0;
   bool quarantined = false;

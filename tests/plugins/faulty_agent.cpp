@@ -1,0 +1,88 @@
+// An agent that fails the way no in-process containment can survive, for the
+// isolation tests: on frame `on_frame` (and, with `repeat`, every frame
+// after) its process() dereferences a null pointer (crash), never returns
+// (hang), or allocates and touches memory until it is stopped (memory, up to
+// 4 GiB, then it hangs). Otherwise a plain agent: confident, no obstacle.
+// Built against sdk/ alone like any third-party plugin.
+#include <monocle/sdk/agent_plugin.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace {
+
+constexpr const char* kHow[] = {"none", "crash", "hang", "memory", nullptr};
+
+const monocle_param_decl kParams[] = {
+    monocle::sdk::choice_param("how", "crash", kHow,
+                               "none; crash: null dereference; hang: never returns; memory: "
+                               "allocates until stopped"),
+    monocle::sdk::int_param("on_frame", 10, 0, 1000000, "frame", "the frame the fault strikes on"),
+    monocle::sdk::bool_param("repeat", false, "also on every frame after on_frame"),
+};
+
+const monocle_agent_descriptor kDescriptor = {
+    sizeof(monocle_agent_descriptor),
+    "test_faulty",
+    "Test agent (faulty)",
+    "1.0.0",
+    "Crashes, hangs or eats memory on purpose. For tests.",
+    kParams,
+    sizeof(kParams) / sizeof(kParams[0])};
+
+[[noreturn]] void hang() {
+  for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+}
+
+void crash() {
+  // Through a volatile address, so the compiler emits the store (and the
+  // process gets SIGSEGV) instead of reasoning about a null pointer.
+  volatile std::uintptr_t address = 0;
+  *reinterpret_cast<volatile int*>(address) = 1;  // NOLINT: on purpose
+}
+
+[[noreturn]] void eat_memory() {
+  constexpr std::size_t kChunk = std::size_t{16} << 20;
+  constexpr std::size_t kMaxChunks = 256;  // 4 GiB: a bound even if nothing stops it
+  std::vector<std::unique_ptr<char[]>> chunks;
+  for (std::size_t i = 0; i < kMaxChunks; ++i) {
+    chunks.push_back(std::make_unique<char[]>(kChunk));
+    std::memset(chunks.back().get(), 1, kChunk);  // resident, not just reserved
+  }
+  hang();
+}
+
+class FaultyAgent final : public monocle::sdk::Agent {
+ public:
+  FaultyAgent(const monocle::sdk::Host& /*host*/, const monocle::sdk::Params& params)
+      : how_(params.text("how")),
+        on_frame_(static_cast<uint64_t>(params.integer("on_frame"))),
+        repeat_(params.flag("repeat")) {}
+
+  float evaluate_confidence(const monocle_frame& /*frame*/) override { return 0.9F; }
+
+  void process(const monocle_frame& frame, monocle::sdk::Result& result) override {
+    const bool strikes = frame.sequence == on_frame_ || (repeat_ && frame.sequence > on_frame_);
+    if (strikes) {
+      if (how_ == "crash") crash();
+      if (how_ == "hang") hang();
+      if (how_ == "memory") eat_memory();
+    }
+    result.set_obstacle(false);
+    result.set_confidence(0.3F);
+    result.add_value("frame", static_cast<double>(frame.sequence));
+  }
+
+ private:
+  std::string how_;
+  uint64_t on_frame_;
+  bool repeat_;
+};
+
+}  // namespace
+
+MONOCLE_AGENT_PLUGIN(FaultyAgent, kDescriptor)
