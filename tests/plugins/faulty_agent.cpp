@@ -2,7 +2,9 @@
 // isolation tests: on frame `on_frame` (and, with `repeat`, every frame
 // after) its process() dereferences a null pointer (crash), never returns
 // (hang), or allocates and touches memory until it is stopped (memory, up to
-// 4 GiB, then it hangs). Otherwise a plain agent: confident, no obstacle.
+// 4 GiB, then it hangs). Otherwise a plain agent: confident, no obstacle,
+// reporting the frame and how many messages it was delivered (to check that
+// on_message reaches an agent in its own process).
 // Built against sdk/ alone like any third-party plugin.
 #include <monocle/sdk/agent_plugin.hpp>
 
@@ -65,6 +67,8 @@ class FaultyAgent final : public monocle::sdk::Agent {
 
   float evaluate_confidence(const monocle_frame& /*frame*/) override { return 0.9F; }
 
+  void on_message(const monocle_message& /*message*/) override { ++messages_; }
+
   void process(const monocle_frame& frame, monocle::sdk::Result& result) override {
     const bool strikes = frame.sequence == on_frame_ || (repeat_ && frame.sequence > on_frame_);
     if (strikes) {
@@ -75,12 +79,14 @@ class FaultyAgent final : public monocle::sdk::Agent {
     result.set_obstacle(false);
     result.set_confidence(0.3F);
     result.add_value("frame", static_cast<double>(frame.sequence));
+    result.add_value("messages", static_cast<double>(messages_));
   }
 
  private:
   std::string how_;
   uint64_t on_frame_;
   bool repeat_;
+  uint64_t messages_ = 0;
 };
 
 }  // namespace

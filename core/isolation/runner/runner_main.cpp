@@ -81,7 +81,9 @@ struct Channel {
 
   void send(const std::vector<char>& message, int fd = -1) {
     const std::lock_guard lock(send_mutex);
-    if (!wire::send_message(kSocket, message, fd)) std::_Exit(4);  // the host is gone
+    if (wire::send_message(kSocket, message, fd) != wire::SendResult::sent) {
+      std::_Exit(4);  // the host is gone
+    }
   }
 };
 

@@ -21,8 +21,11 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// A flag, then the text (always on the wire, empty when the flag is 0).
 std::string optional_text(wire::WireReader& reader) {
-  return reader.pod<uint8_t>() != 0 ? reader.text() : std::string();
+  const bool present = reader.pod<uint8_t>() != 0;
+  std::string text = reader.text();
+  return present ? text : std::string();
 }
 
 }  // namespace
@@ -82,7 +85,8 @@ RemoteAgent::RemoteAgent(const RemoteAgentOptions& options,
 RemoteAgent::~RemoteAgent() {
   if (!lost_) {
     try {
-      (void)wire::send_message(process_.socket(), wire::WireWriter(wire::Op::destroy).finish());
+      wire::WireWriter destroy(wire::Op::destroy);
+      (void)wire::send_message(process_.socket(), destroy.finish(), -1, false);
     } catch (...) {
     }
   }
@@ -117,7 +121,14 @@ RemoteCall RemoteAgent::call(const std::vector<char>& request, const FrameLease*
         attach = frame->read_fd();
       }
     }
-    if (!wire::send_message(process_.socket(), request, attach)) {
+    const wire::SendResult sent = wire::send_message(process_.socket(), request, attach, false);
+    if (sent == wire::SendResult::would_block) {
+      const std::string ended = process_.kill_and_reap();
+      return lose(std::string("hang: the runner reads no more requests (stuck in on_message?) "
+                              "before ") +
+                  name + "(); runner stopped (" + ended + ")");
+    }
+    if (sent != wire::SendResult::sent) {
       return lose(std::string("crash: runner ") + process_.kill_and_reap() + " before " + name +
                   "()");
     }
@@ -256,7 +267,10 @@ bool RemoteAgent::deliver(const monocle_message& message) noexcept {
     request.pod(static_cast<uint8_t>(message.content != nullptr ? 1 : 0));
     request.text(message.content != nullptr ? message.content : "");
     request.pod(message.value).pod(message.frame);
-    return wire::send_message(process_.socket(), request.finish());
+    // Never waits: a runner whose buffer is full is stuck, and the next
+    // call's send says so; the message is dropped.
+    return wire::send_message(process_.socket(), request.finish(), -1, false) ==
+           wire::SendResult::sent;
   } catch (...) {
     return false;
   }

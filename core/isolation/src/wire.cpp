@@ -51,7 +51,7 @@ std::string WireReader::text() {
   return {bytes, length};
 }
 
-bool send_message(int socket, const std::vector<char>& message, int fd) noexcept {
+SendResult send_message(int socket, const std::vector<char>& message, int fd, bool wait) noexcept {
   iovec part{const_cast<char*>(message.data()), message.size()};
   msghdr header{};
   header.msg_iov = &part;
@@ -67,9 +67,13 @@ bool send_message(int socket, const std::vector<char>& message, int fd) noexcept
     std::memcpy(CMSG_DATA(rights), &fd, sizeof(int));
   }
   for (;;) {
-    const ssize_t sent = ::sendmsg(socket, &header, MSG_NOSIGNAL);
-    if (sent >= 0) return static_cast<std::size_t>(sent) == message.size();
-    if (errno != EINTR) return false;
+    const ssize_t sent = ::sendmsg(socket, &header, MSG_NOSIGNAL | (wait ? 0 : MSG_DONTWAIT));
+    if (sent >= 0) {
+      return static_cast<std::size_t>(sent) == message.size() ? SendResult::sent
+                                                              : SendResult::peer_gone;
+    }
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return SendResult::would_block;
+    if (errno != EINTR) return SendResult::peer_gone;
   }
 }
 

@@ -112,10 +112,14 @@ struct Received {
   UniqueFd fd;
 };
 
+enum class SendResult { sent, peer_gone, would_block };
+
 // [one thread per socket end] Sends one message, with `fd` (>= 0) attached.
-// MSG_NOSIGNAL: a gone peer is an error return, never SIGPIPE. Returns false
-// when the peer is gone or the socket failed.
-bool send_message(int socket, const std::vector<char>& message, int fd = -1) noexcept;
+// MSG_NOSIGNAL: a gone peer is an error return, never SIGPIPE. With
+// `wait` false a full socket buffer is would_block instead of a wait: the
+// host never blocks on a runner that stopped reading.
+SendResult send_message(int socket, const std::vector<char>& message, int fd = -1,
+                        bool wait = true) noexcept;
 // [one thread per socket end] Receives one message (blocking). Throws
 // WireError on a socket error other than the peer's close (empty bytes).
 Received receive_message(int socket);
