@@ -5,3 +5,5 @@ foreach(_src IN LISTS _bench_sources)
   target_compile_options(${_name} PRIVATE ${MONOCLE_WARNINGS})
   target_link_libraries(${_name} PRIVATE monocle_run)
 endforeach()
+# bench_isolation scales the sample to 640x480 itself.
+target_link_libraries(bench_isolation PRIVATE opencv_imgproc opencv_videoio)

@@ -8,8 +8,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <fstream>
+#include <functional>
+#include <future>
+#include <mutex>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -37,6 +42,65 @@ struct SpawnSetup {
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
   }
+};
+
+// Every runner is spawned from this one thread, which lives until the host
+// exits: the runner's PR_SET_PDEATHSIG fires when the *thread* that spawned
+// it ends, so a runner restarted from a scheduler's thread would otherwise
+// be killed when that thread ends, before the host could send it destroy.
+// [any thread] spawn() hands the work over and waits for it.
+class Spawner {
+ public:
+  Spawner() : thread_([this] { serve(); }) {}
+  Spawner(const Spawner&) = delete;
+  Spawner& operator=(const Spawner&) = delete;
+  Spawner(Spawner&&) = delete;
+  Spawner& operator=(Spawner&&) = delete;
+  ~Spawner() {
+    {
+      const std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+
+  static Spawner& instance() {
+    static Spawner spawner;
+    return spawner;
+  }
+
+  // Runs `work` on the spawner thread; returns its result (an errno value).
+  int run(const std::function<int()>& work) {
+    std::packaged_task<int()> task(work);
+    std::future<int> done = task.get_future();
+    {
+      const std::lock_guard lock(mutex_);
+      queue_.push_back(std::move(task));
+    }
+    wake_.notify_all();
+    return done.get();
+  }
+
+ private:
+  void serve() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      std::packaged_task<int()> task = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      task();
+      lock.lock();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::packaged_task<int()>> queue_;
+  bool stopping_ = false;
+  std::thread thread_;  // last: starts once the rest is ready
 };
 
 }  // namespace
@@ -95,8 +159,10 @@ RunnerProcess::RunnerProcess(const std::filesystem::path& runner,
                           const_cast<char*>(plugin_text.c_str()), const_cast<char*>("--agent"),
                           const_cast<char*>(agent_id.c_str()),    const_cast<char*>("--parent"),
                           const_cast<char*>(parent.c_str()),      nullptr};
-  const int failed = ::posix_spawn(&pid_, runner_text.c_str(), &setup.actions, &setup.attributes,
-                                   argv.data(), environ);
+  const int failed = Spawner::instance().run([&] {
+    return ::posix_spawn(&pid_, runner_text.c_str(), &setup.actions, &setup.attributes, argv.data(),
+                         environ);
+  });
   if (failed != 0) {
     pid_ = -1;
     throw std::system_error(failed, std::generic_category(),
