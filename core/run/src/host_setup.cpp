@@ -1,5 +1,6 @@
 #include "monocle/run/host_setup.hpp"
 
+#include "monocle/isolation/runner_process.hpp"
 #include "monocle/ontology/ontology_bind.hpp"
 #include "monocle/ontology/ontology_parse.hpp"
 
@@ -46,6 +47,25 @@ std::filesystem::path choose_plugin_folder(const HostSetupOptions& options,
     return a.mark.line != b.mark.line ? a.mark.line < b.mark.line : a.mark.column < b.mark.column;
   });
   throw InputError(std::move(all));
+}
+
+// An agent to run out of process needs the runner beside this executable;
+// said before the first frame (and by `monocle check`), at the agent's line.
+void check_runner_present(const Ontology& ontology, const std::vector<std::string>& active) {
+  const std::filesystem::path runner = runner_executable();
+  std::error_code error;
+  if (std::filesystem::is_regular_file(runner, error)) return;
+  Diagnostics problems;
+  for (const std::string& id : active) {
+    const AgentSettings* agent = ontology.find_agent(id);
+    if (agent == nullptr || agent->isolation != IsolationKind::process) continue;
+    problems.push_back(Diagnostic{ontology.file, agent->mark,
+                                  "agent '" + id + "' has isolation: process, which needs " +
+                                      runner.string() +
+                                      "; it is missing (build the monocle-agent-runner target, "
+                                      "or use isolation: in_process)"});
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
 }
 
 Ontology load_checked_ontology(const HostSetupOptions& options) {
@@ -113,6 +133,7 @@ PreparedHost prepare_host(const HostSetupOptions& options) {
         options.config, {}, "no agent is enabled; set enabled: true on at least one agent"}});
   }
   bind_calibration(ontology, catalog.schemas(), active);
+  check_runner_present(ontology, active);
   return PreparedHost{std::move(ontology), std::move(catalog), std::move(active)};
 }
 
