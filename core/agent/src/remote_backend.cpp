@@ -24,13 +24,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-// A call's deadline: 30 frame periods or 20 times the slowest such call seen
-// so far, whichever is longer, kept between 1 s (a busy machine must not
-// look like a hang) and 10 s; 10 s before the first call of its kind (the
-// first frame warms caches and may allocate).
+// A call's deadline: 20 frame periods or 20 times the slowest such call seen
+// so far (the first call into each runner not counted), whichever is longer,
+// kept between 1 s (a busy machine must not look like a hang) and 10 s;
+// 10 s before the first call of its kind has returned.
 constexpr milliseconds kDeadlineFloor{1000};
 constexpr milliseconds kDeadlineCeiling{10000};
-constexpr double kPeriodsPerDeadline = 30.0;
+// 20, below the 30 frames' time after which the adaptive scheduler's
+// watchdog (--realtime, live sources) quarantines a stuck agent, so the
+// deadline, which restarts the runner, comes first.
+constexpr double kPeriodsPerDeadline = 20.0;
 constexpr double kCostsPerDeadline = 20.0;
 constexpr uint64_t kMiB = 1024 * 1024;
 
@@ -43,10 +46,23 @@ class CallClock {
     const auto chosen = milliseconds(static_cast<int64_t>(std::ceil(ms)));
     return std::clamp(chosen, kDeadlineFloor, kDeadlineCeiling);
   }
-  void record(double wall_ms) { slowest_ms_ = std::max(slowest_ms_, wall_ms); }
+  // The first call into each new runner warms it up (lazy binding, page-ins,
+  // first allocations) and can be many times slower on a busy machine: it
+  // only tells that the call exists, so that later deadlines leave the
+  // ceiling; it does not set the slowest cost.
+  void record(double wall_ms) {
+    if (warm_) {
+      slowest_ms_ = std::max(slowest_ms_, wall_ms);
+    } else {
+      slowest_ms_ = std::max(slowest_ms_, 0.0);
+      warm_ = true;
+    }
+  }
+  void restarted() { warm_ = false; }
 
  private:
   double slowest_ms_ = -1.0;
+  bool warm_ = false;
 };
 
 class ForwardedServices final : public RemoteHostServices {
@@ -136,6 +152,8 @@ class ProcessBackend final : public AgentBackend {
     }
     remote_ = std::make_unique<RemoteAgent>(options_, values, epoch_ns_, services_);
     listens_ = remote_->listens();
+    evaluate_clock_.restarted();
+    process_clock_.restarted();
     spdlog::debug("agent '{}': running in process {} ({})", settings_.id, remote_->pid(),
                   options_.runner.string());
   }
