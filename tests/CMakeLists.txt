@@ -17,7 +17,7 @@ function(monocle_add_test source)
     MONOCLE_TEST_PLUGIN_DIR="${MONOCLE_TEST_PLUGIN_DIR}"
     MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>")
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456")
+    PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data;MONOCLE_PLUGIN_PATH=")
 endfunction()
 
 # Helpers shared by the tests: frames from cv::Mat, synthetic scenes.
@@ -66,9 +66,19 @@ foreach(_dir IN LISTS _agent_dirs)
   if(IS_DIRECTORY ${_dir})
     get_filename_component(_agent ${_dir} NAME)
     file(GLOB _agent_tests CONFIGURE_DEPENDS ${_dir}/test_*.cpp)
+    # Helpers of an agent's tour tests: the other .cpp files of its folder.
+    file(GLOB _tour_helpers CONFIGURE_DEPENDS ${_dir}/*.cpp)
+    list(FILTER _tour_helpers EXCLUDE REGEX "/test_[^/]*\\.cpp$")
     foreach(_src IN LISTS _agent_tests)
       monocle_add_test(${_src} monocle_agent_${_agent}_impl monocle_test_support)
       get_filename_component(_name ${_src} NAME_WE)
+      # test_*_tours render generated scenarios in memory (the scene
+      # generator's library), so a clean clone needs no rendered clips.
+      if(_name MATCHES "_tours$")
+        target_sources(${_name} PRIVATE ${_tour_helpers})
+        target_include_directories(${_name} PRIVATE ${_dir})
+        target_link_libraries(${_name} PRIVATE monocle_scenegen)
+      endif()
       # Some agent tests also load the built plugin through the real ABI.
       add_dependencies(${_name} monocle_agent_${_agent})
     endforeach()
@@ -86,6 +96,18 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR}
           ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)
+
+# `cmake --install` into a prefix: layout, relocation, the installed default
+# ontology, and an agent built against the installed CMake package.
+add_test(NAME Install.TreeRunsRelocatedAndBuildsAnAgent
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
+# The .deb packages: built with cpack, installed with apt-get, run, purged
+# (as root only; skipped elsewhere).
+add_test(NAME Install.DebianPackagesInstallRunAndPurge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.DebianPackagesInstallRunAndPurge PROPERTIES SKIP_RETURN_CODE 77
+  RUN_SERIAL ON)
 
 # The architecture's layering (core/CMakeLists.txt): no include runs upward,
 # sdk/ knows nothing of the host, plugins see only sdk/, plugins/common and
@@ -112,3 +134,11 @@ add_test(NAME OutputSchema.BrokenLinesFailValidation
 add_test(NAME RunProgress.OnATerminalOnly
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_terminal.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
+
+# No user plugin folder or MONOCLE_PLUGIN_PATH of the machine's leaks into a
+# test: the shell tests get the same environment as the GoogleTest ones.
+get_property(_shell_tests DIRECTORY PROPERTY TESTS)
+foreach(_test IN LISTS _shell_tests)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT
+    "XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data" "MONOCLE_PLUGIN_PATH=")
+endforeach()

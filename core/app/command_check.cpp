@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/run/host_setup.hpp>
@@ -14,8 +15,9 @@ int check_command(const std::vector<std::string>& args) {
   // clang-format off
   description.add_options()
     ("help,h", "show this help")
-    ("config,c", po::value<std::string>()->required(), "ontology YAML file")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("config,c", po::value<std::string>(), "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
      "warn when it sets none)");
@@ -24,14 +26,17 @@ int check_command(const std::vector<std::string>& args) {
   if (!parse_options("check", args, description, values)) return kExitOk;
 
   HostSetupOptions options;
-  options.config = values["config"].as<std::string>();
-  if (values.count("plugin-path") > 0)
-    options.plugin_path = values["plugin-path"].as<std::string>();
+  options.config = choose_config(optional_text(values, "config"), false);
+  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
   options.log_level_from_command_line = values.count("log-level") > 0;
   const PreparedHost host = prepare_host(options);
 
   std::cout << options.config.string() << ": ok; " << host.active_ids.size()
-            << " agent(s) enabled from " << host.catalog.folder().string() << '\n';
+            << " agent(s) enabled from " << host.catalog.folder().string();
+  if (host.catalog.folders().size() > 1) {
+    std::cout << " (and " << host.catalog.folders().size() - 1 << " more folder(s) searched)";
+  }
+  std::cout << '\n';
   for (const std::string& id : host.active_ids) {
     const auto plugin = host.catalog.find(id);
     std::cout << "  " << id << ' ' << plugin->schema().version << "  ("

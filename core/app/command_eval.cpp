@@ -1,6 +1,7 @@
 // `monocle eval`: the system against each agent alone and the all-threads
 // baseline, on the clips of a manifest, scored against their labels.
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/eval/report.hpp>
@@ -24,14 +25,17 @@ int eval_command(const std::vector<std::string>& args) {
     ("help,h", "show this help")
     ("manifest,m", po::value<std::string>()->required(), "YAML list of clips (eval/*.yaml)")
     ("out,o", po::value<std::string>()->required(), "folder for report.json, report.md, decisions, pictures")
-    ("config,c", po::value<std::string>()->default_value("config/ontology.yaml"),
-     "ontology YAML file (default: the repository's, run from its root)")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("config,c", po::value<std::string>(),
+     "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
      "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>, "
      "arbiter:<most_confident|calibrated|fused>")
     ("set", po::value<std::string>(), "only the manifest's clips of this set (e.g. report)")
     ("no-pictures", "skip the confidence plots and contact sheets")
+    ("learned-state", po::value<std::string>(),
+     "folder where agents keep what they learn, carried from clip to clip (DIR/<agent id>/)")
     ("log-level", po::value<std::string>()->default_value("warn"),
      "trace | debug | info | warn | error | off");
   // clang-format on
@@ -41,15 +45,17 @@ int eval_command(const std::vector<std::string>& args) {
   EvalOptions options;
   options.manifest = values["manifest"].as<std::string>();
   options.out_dir = values["out"].as<std::string>();
-  options.config = values["config"].as<std::string>();
-  if (values.count("plugin-path") > 0)
-    options.plugin_path = values["plugin-path"].as<std::string>();
+  options.config = choose_config(optional_text(values, "config"), false);
+  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
   options.modes.clear();
   boost::split(options.modes, values["modes"].as<std::string>(), boost::is_any_of(","),
                boost::token_compress_on);
   std::erase(options.modes, std::string());
   options.pictures = values.count("no-pictures") == 0;
   if (values.count("set") > 0) options.set = values["set"].as<std::string>();
+  if (values.count("learned-state") > 0) {
+    options.learned_state = values["learned-state"].as<std::string>();
+  }
   // --log-level (default warn) is the eval's, not the ontology's host.log_level.
   options.log_level_from_command_line = true;
 

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "default_config.hpp"
 #include "options.hpp"
 
 #include <monocle/ontology/ontology_parse.hpp>
@@ -30,7 +31,7 @@ int run_command(const std::vector<std::string>& args) {
   // clang-format off
   description.add_options()
     ("help,h", "show this help")
-    ("config,c", po::value<std::string>()->required(), "ontology YAML file")
+    ("config,c", po::value<std::string>(), "ontology YAML file (default: ./monocle.yaml if there, else the installed default)")
     ("source,s", po::value<std::string>()->required(),
      "video file, folder of images, camera index or /dev/videoN, GStreamer pipeline or stream URL")
     ("out,o", po::value<std::string>()->default_value("-"), "decisions as JSON lines; - = stdout")
@@ -45,7 +46,8 @@ int run_command(const std::vector<std::string>& args) {
     ("only", po::value<std::string>(), "run this agent alone")
     ("schedule", po::value<std::string>(), "adaptive | all-threads (overrides the ontology)")
     ("realtime", "pace a file at its frame rate, dropping frames like a camera")
-    ("plugin-path", po::value<std::string>(), "plugin folder (replaces the default)")
+    ("plugin-path", po::value<std::vector<std::string>>()->composing(),
+     "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("summary", po::value<std::string>(), "write the run summary as JSON here")
     ("overlay", po::value<std::string>(),
      "write every frame with its decision drawn on it as a video here (.mp4 or .avi)")
@@ -53,6 +55,9 @@ int run_command(const std::vector<std::string>& args) {
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<int64_t>(), "stop after this many frames (1 or more)")
+    ("learned-state", po::value<std::string>(),
+     "folder where agents keep what they learn from one run to the next (DIR/<agent id>/, "
+     "created)")
     ("quiet,q", "no progress line and no summary on stderr (warnings and errors still show)")
     ("log-level", po::value<std::string>(),
      "trace | debug | info | warn | error | off (default: the ontology's host.log_level, "
@@ -62,9 +67,9 @@ int run_command(const std::vector<std::string>& args) {
   if (!parse_options("run", args, description, values)) return kExitOk;
 
   RunOptions options;
-  options.setup.config = values["config"].as<std::string>();
-  if (values.count("plugin-path") > 0)
-    options.setup.plugin_path = values["plugin-path"].as<std::string>();
+  options.setup.config = choose_config(optional_text(values, "config"), values.count("quiet") > 0);
+  for (const std::string& folder : plugin_folders(values))
+    options.setup.plugin_paths.push_back(folder);
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
   options.setup.log_level_from_command_line = values.count("log-level") > 0;
   options.source.source = values["source"].as<std::string>();
@@ -122,6 +127,9 @@ int run_command(const std::vector<std::string>& args) {
     const int64_t frames = values["max-frames"].as<int64_t>();
     if (frames < 1) throw po::error("--max-frames must be 1 or more");
     options.session.max_frames = static_cast<uint64_t>(frames);
+  }
+  if (values.count("learned-state") > 0) {
+    options.session.learned_state = values["learned-state"].as<std::string>();
   }
   const bool quiet = values.count("quiet") > 0;
   // The progress line is for a person at a terminal: not in a log file or a

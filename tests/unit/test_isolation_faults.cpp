@@ -1,7 +1,7 @@
 // Agents in child processes (isolation: process) against faults no
 // in-process containment survives: a null dereference, a call that never
 // returns, memory without end. The real binary, the three real agents from
-// the default plugin folder beside tests/plugins/faulty_agent.cpp, the
+// the shipped plugin folder beside tests/plugins/faulty_agent.cpp, the
 // bundled sample, under both schedules: the run completes, every decision
 // line is valid JSON, the others' decisions go on after the fault, and the
 // summary and the message space name the fault, the restarts and the
@@ -27,18 +27,10 @@ constexpr int kFrames = 40;
 constexpr int kFaultFrame = 10;
 const char* const kRealAgents[] = {"optical_flow", "appearance_variation", "floor_detection"};
 
-// One folder holding the real agents and the faulty one (links to the built
-// files), since the host scans a single plugin folder.
-void link_plugins(const TempDir& dir) {
-  std::filesystem::create_directory(dir / "plugins");
-  for (const char* id : kRealAgents) {
-    const std::string name = std::string("monocle_agent_") + id + ".so";
-    std::filesystem::create_symlink(std::filesystem::path(MONOCLE_PLUGIN_DIR) / name,
-                                    dir / "plugins" / name);
-  }
-  std::filesystem::create_symlink(
-      std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / "faulty" / "monocle_agent_test_faulty.so",
-      dir / "plugins" / "monocle_agent_test_faulty.so");
+// The faulty agent's folder; the real agents come from the shipped folder,
+// which the host searches after every --plugin-path.
+std::string faulty_folder() {
+  return std::string(MONOCLE_TEST_PLUGIN_DIR) + "/faulty";
 }
 
 struct Fault {
@@ -69,14 +61,13 @@ struct Outcome {
 
 Outcome run_with(const Fault& fault, const std::string& schedule) {
   const TempDir dir;
-  link_plugins(dir);
   write_text(dir / "ontology.yaml", ontology_for(fault, schedule));
   Outcome outcome;
   outcome.run = run_host(
       {"run", "--config", (dir / "ontology.yaml").string(), "--source",
        (kSample / "video.avi").string(), "--imu", (kSample / "imu.csv").string(), "--camera",
-       (kSample / "camera.yaml").string(), "--plugin-path", (dir / "plugins").string(),
-       "--max-frames", std::to_string(kFrames), "--out", (dir / "out.jsonl").string(), "--summary",
+       (kSample / "camera.yaml").string(), "--plugin-path", faulty_folder(), "--max-frames",
+       std::to_string(kFrames), "--out", (dir / "out.jsonl").string(), "--summary",
        (dir / "summary.json").string(), "--messages", (dir / "messages.jsonl").string()});
   if (std::filesystem::exists(dir / "out.jsonl"))
     outcome.lines = read_json_lines(dir / "out.jsonl");
@@ -190,14 +181,13 @@ INSTANTIATE_TEST_SUITE_P(BothSchedules, IsolationFaults,
 // is flushed as written); there is no summary.
 TEST(IsolationFaultsInProcess, ACrashTakesTheHostDownKeepingTheLinesWritten) {
   const TempDir dir;
-  link_plugins(dir);
   write_text(dir / "ontology.yaml",
              ontology_for(Fault{.how = "crash", .isolation = "in_process"}, "adaptive"));
   const auto run =
       run_host({"run", "--config", (dir / "ontology.yaml").string(), "--source",
-                (kSample / "video.avi").string(), "--plugin-path", (dir / "plugins").string(),
-                "--max-frames", std::to_string(kFrames), "--out", (dir / "out.jsonl").string(),
-                "--summary", (dir / "summary.json").string()});
+                (kSample / "video.avi").string(), "--plugin-path", faulty_folder(), "--max-frames",
+                std::to_string(kFrames), "--out", (dir / "out.jsonl").string(), "--summary",
+                (dir / "summary.json").string()});
   EXPECT_EQ(run.exit_code, 128 + 11) << run.err;  // SIGSEGV
   EXPECT_EQ(read_json_lines(dir / "out.jsonl").size(), static_cast<size_t>(kFaultFrame));
   EXPECT_FALSE(std::filesystem::exists(dir / "summary.json") &&

@@ -209,13 +209,18 @@ TEST(OntologyParse, TheShippedDefaultOntologyParses) {
   const Ontology ontology =
       load_ontology(std::filesystem::path(MONOCLE_SOURCE_DIR) / "config" / "ontology.yaml");
   EXPECT_FALSE(ontology.host.plugin_path.has_value()) << "the host's own plugin folder is used";
-  ASSERT_EQ(ontology.agents.size(), 3U);
+  ASSERT_EQ(ontology.agents.size(), 4U);
   for (const char* id : {"optical_flow", "appearance_variation", "floor_detection"}) {
     const AgentSettings* agent = ontology.find_agent(id);
     ASSERT_NE(agent, nullptr) << id;
     EXPECT_TRUE(agent->enabled) << id;
     EXPECT_DOUBLE_EQ(agent->weight, 1.0) << id;
   }
+  // The learner is documented there but off: enabled it does not help yet
+  // (docs/results.md, "Agents that teach each other").
+  const AgentSettings* learner = ontology.find_agent("appearance_distance");
+  ASSERT_NE(learner, nullptr);
+  EXPECT_FALSE(learner->enabled);
 }
 
 TEST(OntologyParse, LiteralsAreReadStrictly) {
@@ -259,7 +264,7 @@ agents:
     wieght: 2
 )"),
             "onto.yaml:4:5: error: unknown key 'wieght' in agent 'optical_flow'; "
-            "valid keys: enabled, weight, period, isolation, restart, memory_limit_mb, params");
+            "valid keys: enabled, weight, period, isolation, restart, memory_limit_mb, params, plugin");
 }
 
 TEST(OntologyErrors, UnknownPeriodKey) {
@@ -295,7 +300,7 @@ TEST(OntologyErrors, SectionsThatAreNotMappings) {
             "got a list");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  optical_flow: 5\n"),
             "onto.yaml:3:17: error: agent 'optical_flow' must be a mapping with keys enabled, "
-            "weight, period, isolation, restart, memory_limit_mb, params; got 5");
+            "weight, period, isolation, restart, memory_limit_mb, params, plugin; got 5");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  a: {params: [1, 2]}\n"),
             "onto.yaml:3:15: error: 'params' of agent 'a' must be a mapping; got a list");
   EXPECT_EQ(parse_errors("version: 1\nagents:\n  a: {params: {k: [1]}}\n"),
@@ -426,7 +431,7 @@ TEST(OntologyErrors, EveryProblemInAFileIsReportedAtOnce) {
                   "quarantine_after, isolation, log_level\n" +
                   prefix +
                   "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
-                  "keys: enabled, weight, period, isolation, restart, memory_limit_mb, params\n" +
+                  "keys: enabled, weight, period, isolation, restart, memory_limit_mb, params, plugin\n" +
                   prefix +
                   "11:14: error: 'enabled' in agent 'appearance_variation' must be "
                   "true or false, got 'maybe'\n" +

@@ -36,8 +36,8 @@ constexpr std::array<std::string_view, 5> kTopLevelKeys{"version", "host", "came
 constexpr std::array<std::string_view, 9> kHostKeys{"plugin_path",      "schedule",   "arbiter",
                                                     "calibration",      "hysteresis", "threads",
                                                     "quarantine_after", "isolation",  "log_level"};
-constexpr std::array<std::string_view, 7> kAgentKeys{
-    "enabled", "weight", "period", "isolation", "restart", "memory_limit_mb", "params"};
+constexpr std::array<std::string_view, 8> kAgentKeys{
+    "enabled", "weight", "period", "isolation", "restart", "memory_limit_mb", "params", "plugin"};
 constexpr std::array<std::string_view, 2> kPeriodKeys{"min", "max"};
 constexpr std::array<std::string_view, 2> kRestartKeys{"max", "backoff_s"};
 constexpr std::array<std::string_view, 2> kIsolationNames{"in_process", "process"};
@@ -245,6 +245,10 @@ AgentSettings read_agent(const Entry& listed, Reader& reader) {
                                   .value_or(agent.memory_limit_mb);
     } else if (entry.key == "params") {
       read_params(entry, agent.id, agent, reader);
+    } else if (entry.key == "plugin") {
+      if (const auto text = reader.read_text(entry, scope)) {
+        agent.plugin_file = resolve_path(*text, reader.file());
+      }
     }
   }
   return agent;

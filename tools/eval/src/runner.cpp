@@ -58,6 +58,7 @@ ModeResult run_mode(const EvalOptions& options, const PreparedHost& host, const 
   session_options.only = mode.only;
   session_options.schedule = mode.schedule;
   session_options.arbiter = mode.arbiter;
+  session_options.learned_state = options.learned_state;
   JsonLinesWriter decisions((options.out_dir / result.decisions).string());
   const RunSummary summary = trace_clip(host, clip, truth, session_options, trace, &decisions);
   const std::vector<FrameLabel>& labels = truth.labels;
@@ -226,7 +227,7 @@ EvalReport run_evaluation(const EvalOptions& options) {
   if (options.set.has_value()) keep_set(manifest, *options.set);
   // Validates the ontology and plugins once, before any clip runs.
   const PreparedHost host = prepare_host(HostSetupOptions{
-      options.config, options.plugin_path, std::nullopt, options.log_level_from_command_line});
+      options.config, options.plugin_paths, std::nullopt, options.log_level_from_command_line});
   report.agent_ids = host.active_ids;
   report.modes = expand_modes(options.modes, report.agent_ids);
   // Labels are read up front too: a malformed labels file is bad input, not

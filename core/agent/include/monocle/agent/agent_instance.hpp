@@ -16,8 +16,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace monocle {
@@ -34,10 +36,16 @@ class AgentInstance {
  public:
   // [host-main] Creates the agent through the plugin with the validated
   // parameters of `settings`, in this process or in a runner of its own as
-  // settings.isolation says. Throws std::runtime_error naming the agent and
-  // plugin when create() fails (or the runner cannot start).
+  // settings.isolation says. With `learned_state` (the run's --learned-state
+  // folder) and a plugin of ABI revision 3 or later, creates
+  // <learned_state>/<agent id>/ first and offers it as the host's state_dir
+  // (in process only: a runner offers no state_dir); an older plugin would
+  // not ask, so nothing is created for it. Throws std::runtime_error naming
+  // the agent and plugin when create() fails, the runner cannot start or the
+  // folder cannot be created.
   AgentInstance(std::shared_ptr<const PluginLibrary> plugin, const AgentSettings& settings,
-                MessageSpace& messages, int quarantine_after);
+                MessageSpace& messages, int quarantine_after,
+                const std::optional<std::filesystem::path>& learned_state = std::nullopt);
   AgentInstance(const AgentInstance&) = delete;
   AgentInstance& operator=(const AgentInstance&) = delete;
   AgentInstance(AgentInstance&&) = delete;
@@ -65,6 +73,8 @@ class AgentInstance {
   // [host-main, after the run] New child processes started after one was lost.
   [[nodiscard]] uint64_t restarts() const noexcept;
   [[nodiscard]] IsolationKind isolation() const noexcept { return isolation_; }
+  // The folder offered as state_dir, empty when none was.
+  [[nodiscard]] const std::string& state_dir() const noexcept { return state_dir_; }
 
  private:
   // Bookkeeping after a call into the plugin; returns the outcome to report.
@@ -78,6 +88,7 @@ class AgentInstance {
   static void host_log(const monocle_host* self, int32_t level, const char* message);
   static monocle_status host_post(const monocle_host* self, const monocle_message* message);
   static int64_t host_now_ns(const monocle_host* self);
+  static const char* host_state_dir(const monocle_host* self);
 
   std::shared_ptr<const PluginLibrary> plugin_;  // keeps the code loaded
   std::string id_;
@@ -87,6 +98,7 @@ class AgentInstance {
   MessageSpace& messages_;
   int quarantine_after_;
   IsolationKind isolation_;
+  std::string state_dir_;  // absolute; empty: the run keeps no state for this agent
   monocle_host host_{};
   std::unique_ptr<AgentBackend> backend_;  // holds the plugin's agent; host_ outlives it
   int consecutive_evaluate_failures_ = 0;

@@ -49,7 +49,9 @@ struct RestartPolicy {
 };
 
 struct HostSettings {
-  std::optional<std::filesystem::path> plugin_path;  // resolved against the YAML's folder
+  // Searched before MONOCLE_PLUGIN_PATH, the user's and the shipped folders
+  // when no --plugin-path is given; resolved against the YAML's folder.
+  std::optional<std::filesystem::path> plugin_path;
   ScheduleKind schedule = ScheduleKind::adaptive;
   ArbiterKind arbiter = ArbiterKind::most_confident;
   // The confidence calibration file (resolved against the YAML's folder);
@@ -107,9 +109,12 @@ struct AgentSettings {
   int max_period = 10;  // at most every min_period frames (1 = every frame)
   // Resolved by the parser: the agent's own 'isolation', else host.isolation.
   IsolationKind isolation = IsolationKind::in_process;
-  bool isolation_given = false;    // the agent's entry set it
-  RestartPolicy restart;           // isolation: process only
-  int memory_limit_mb = 4096;      // isolation: process only: the child's resident memory cap
+  bool isolation_given = false;  // the agent's entry set it
+  RestartPolicy restart;         // isolation: process only
+  int memory_limit_mb = 4096;    // isolation: process only: the child's resident memory cap
+  // The plugin file that must provide this agent (resolved against the YAML's
+  // folder), when another file on the search path declares the same id.
+  std::optional<std::filesystem::path> plugin_file;
   std::vector<ParamValue> params;  // after bind_agents: one per declared param, in order
   SourceMark mark;                 // where the agent's entry starts in the YAML
   std::map<std::string, SourceMark> param_marks;        // where each given param was (its key)

@@ -18,7 +18,7 @@ struct EvalOptions {
   std::filesystem::path manifest;
   std::filesystem::path out_dir;
   std::filesystem::path config;
-  std::optional<std::filesystem::path> plugin_path;
+  std::vector<std::filesystem::path> plugin_paths;  // searched first (--plugin-path)
   // adaptive, all-threads, single (= only:<id> for every agent), only:<id>,
   // arbiter:<name> (adaptive with that arbiter).
   std::vector<std::string> modes{"adaptive", "single", "all-threads"};
@@ -28,6 +28,10 @@ struct EvalOptions {
   // The caller set the log level (monocle eval --log-level); else the
   // ontology's host.log_level applies, as for `monocle run`.
   bool log_level_from_command_line = false;
+  // --learned-state DIR: every session (each clip, each mode, in manifest
+  // order) loads and saves the agents' learned state there, as `monocle run
+  // --learned-state` does.
+  std::optional<std::filesystem::path> learned_state;
 };
 
 // Expands the --modes words against the ontology's agents. Throws InputError
