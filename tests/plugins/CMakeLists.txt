@@ -53,3 +53,7 @@ monocle_test_plugin(monocle_agent_geometry_probe geometry geometry_probe_agent.c
 monocle_test_plugin(monocle_agent_state_probe state state_probe_agent.cpp)
 monocle_test_plugin(monocle_agent_state_probe_v2 state state_probe_agent.cpp)
 target_compile_definitions(monocle_agent_state_probe_v2 PRIVATE STATE_PROBE_REVISION=2)
+
+# faulty/: an agent that crashes, hangs or eats memory on a chosen frame, for
+# the isolation tests (isolation: process), which put it beside the real agents.
+monocle_test_plugin(monocle_agent_test_faulty faulty faulty_agent.cpp)
