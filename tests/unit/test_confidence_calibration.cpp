@@ -12,14 +12,20 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
 using monocle::CalibrationMethod;
 using monocle::ConfidenceMap;
 
+// A folder of this test's own: ctest runs the tests of one file in parallel.
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path folder = fs::temp_directory_path() / "monocle_test_calibration";
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path folder =
+      fs::temp_directory_path() /
+      ("monocle_test_calibration_" + std::string(test->name()) + "_" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const fs::path file = folder / name;
   std::ofstream(file) << text;

@@ -118,7 +118,8 @@ int messages_about(const Outcome& outcome, const std::string& concept_name,
 class IsolationFaults : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IsolationFaults, ACrashOnceIsRestartedAndTheAgentCarriesOn) {
-  const Outcome outcome = run_with(Fault{.how = "crash", .restart_max = 3}, GetParam());
+  const Outcome outcome =
+      run_with(Fault{.how = "crash", .restart_max = 3, .extra = {}}, GetParam());
   ASSERT_EQ(outcome.run.exit_code, 0) << outcome.run.err;
   expect_the_others_went_on(outcome);
   EXPECT_EQ(outcome.faulty.at("restarts"), 1);
@@ -135,7 +136,7 @@ TEST_P(IsolationFaults, ACrashOnceIsRestartedAndTheAgentCarriesOn) {
 
 TEST_P(IsolationFaults, RepeatedCrashesAreQuarantinedAfterRestartMax) {
   const Outcome outcome =
-      run_with(Fault{.how = "crash", .repeat = true, .restart_max = 2}, GetParam());
+      run_with(Fault{.how = "crash", .repeat = true, .restart_max = 2, .extra = {}}, GetParam());
   ASSERT_EQ(outcome.run.exit_code, 0) << outcome.run.err;
   expect_the_others_went_on(outcome);
   EXPECT_EQ(outcome.faulty.at("restarts"), 2);
@@ -151,7 +152,7 @@ TEST_P(IsolationFaults, RepeatedCrashesAreQuarantinedAfterRestartMax) {
 }
 
 TEST_P(IsolationFaults, AHangIsStoppedAtItsDeadlineAndQuarantined) {
-  const Outcome outcome = run_with(Fault{.how = "hang", .restart_max = 0}, GetParam());
+  const Outcome outcome = run_with(Fault{.how = "hang", .restart_max = 0, .extra = {}}, GetParam());
   ASSERT_EQ(outcome.run.exit_code, 0) << outcome.run.err;
   expect_the_others_went_on(outcome);
   EXPECT_EQ(outcome.faulty.at("restarts"), 0);
@@ -171,9 +172,9 @@ TEST_P(IsolationFaults, AMemoryBlowUpIsStoppedAtItsCap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothSchedules, IsolationFaults,
-                         ::testing::Values("adaptive", "all-threads"), [](const auto& info) {
-                           return info.param == "adaptive" ? std::string("adaptive")
-                                                           : std::string("all_threads");
+                         ::testing::Values("adaptive", "all-threads"), [](const auto& test_param) {
+                           return test_param.param == "adaptive" ? std::string("adaptive")
+                                                                 : std::string("all_threads");
                          });
 
 // What process isolation is for: in process, the same null dereference is
@@ -181,8 +182,9 @@ INSTANTIATE_TEST_SUITE_P(BothSchedules, IsolationFaults,
 // is flushed as written); there is no summary.
 TEST(IsolationFaultsInProcess, ACrashTakesTheHostDownKeepingTheLinesWritten) {
   const TempDir dir;
-  write_text(dir / "ontology.yaml",
-             ontology_for(Fault{.how = "crash", .isolation = "in_process"}, "adaptive"));
+  write_text(
+      dir / "ontology.yaml",
+      ontology_for(Fault{.how = "crash", .isolation = "in_process", .extra = {}}, "adaptive"));
   const auto run =
       run_host({"run", "--config", (dir / "ontology.yaml").string(), "--source",
                 (kSample / "video.avi").string(), "--plugin-path", faulty_folder(), "--max-frames",

@@ -80,9 +80,9 @@ TEST_P(IsolationIdentity, TheSamplesDecisionsAreTheSameInAndOutOfProcess) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothSchedules, IsolationIdentity,
-                         ::testing::Values("adaptive", "all-threads"), [](const auto& info) {
-                           return info.param == "adaptive" ? std::string("adaptive")
-                                                           : std::string("all_threads");
+                         ::testing::Values("adaptive", "all-threads"), [](const auto& test_param) {
+                           return test_param.param == "adaptive" ? std::string("adaptive")
+                                                                 : std::string("all_threads");
                          });
 
 }  // namespace
