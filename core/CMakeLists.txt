@@ -91,4 +91,5 @@ endif()
 target_compile_definitions(monocle PRIVATE MONOCLE_VERSION="${PROJECT_VERSION}"
   MONOCLE_GIT_COMMIT="${MONOCLE_GIT_COMMIT}")
 
-install(TARGETS monocle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS monocle monocle-agent-runner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  COMPONENT runtime)
