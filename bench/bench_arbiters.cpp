@@ -9,6 +9,8 @@
 // Defaults suit a build folder inside the source tree, run from the
 // repository root: config/ontology.yaml, its calibration (else
 // config/calibration.yaml), tests/data/sample, the host's plugin folder, 7.
+#include "bench_stats.hpp"
+
 #include <monocle/base/cpu_clock.hpp>
 #include <monocle/decide/arbiter.hpp>
 #include <monocle/ontology/ontology_parse.hpp>
@@ -31,10 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
+using monocle::bench::median;
 
 }  // namespace
 

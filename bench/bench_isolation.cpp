@@ -13,6 +13,8 @@
 // Defaults suit a build folder inside the source tree, run from the
 // repository root: config/ontology.yaml, tests/data/sample, 5 repetitions.
 // The runner is found beside this executable (build/bin), as the host finds it.
+#include "bench_stats.hpp"
+
 #include <monocle/agent/agent_instance.hpp>
 #include <monocle/messages/message_space.hpp>
 #include <monocle/ontology/ontology_parse.hpp>
@@ -43,10 +45,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
+using monocle::bench::median;
 
 double cpu_s(int who) {
   rusage usage{};

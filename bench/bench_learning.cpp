@@ -10,6 +10,8 @@
 // Defaults suit a build folder inside the source tree, run from the
 // repository root: config/ontology.yaml, tests/data/sample, the host's own
 // plugin folder, 5 repetitions.
+#include "bench_stats.hpp"
+
 #include <monocle/ontology/ontology_parse.hpp>
 #include <monocle/output/run_summary.hpp>
 #include <monocle/run/run_session.hpp>
@@ -31,10 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
+using monocle::bench::median;
 
 // The ontology's text with the learner's `enabled: false` turned on, written
 // beside a copy of the files it references (its calibration).

@@ -6,6 +6,8 @@
 //
 // Defaults suit a build folder inside the source tree: config/ontology.yaml,
 // /work/shared/data, the host's own plugin folder, 3 repetitions.
+#include "bench_stats.hpp"
+
 #include <monocle/output/run_summary.hpp>
 #include <monocle/run/run_session.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
@@ -90,10 +92,7 @@ Outcome run_once(const Clip& clip, monocle::ScheduleKind schedule, const fs::pat
   return outcome;
 }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
+using monocle::bench::median;
 
 // Ground truth where the clip defines it: frame -> obstacle.
 std::map<size_t, bool> read_labels(const fs::path& file) {

@@ -2,6 +2,7 @@
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/decide/arbiter.hpp"
+#include "monocle/eval/atomic_file.hpp"
 #include "monocle/eval/clip_run.hpp"
 #include "monocle/eval/metrics.hpp"
 #include "monocle/run/host_setup.hpp"
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 namespace monocle {
 namespace {
@@ -63,20 +63,6 @@ void collect(const std::vector<FrameLabel>& labels, const std::vector<FrameTrace
     }
     frames.push_back(std::move(seen));
   }
-}
-
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path partial = file.string() + ".partial";
-  {
-    std::ofstream out(partial);
-    out << text;
-    out.flush();
-    if (!out) {
-      throw InputError(
-          {Diagnostic{file, {}, "cannot write the calibration here; check the folder"}});
-    }
-  }
-  std::filesystem::rename(partial, file);
 }
 
 }  // namespace
@@ -193,7 +179,8 @@ CalibrateOutcome calibrate_confidence(const CalibrateOptions& options) {
     }
   }
   outcome.calibration.file = options.out;
-  write_atomically(options.out, confidence_calibration_text(outcome.calibration));
+  write_file_atomically(options.out, confidence_calibration_text(outcome.calibration),
+                        "calibration");
   return outcome;
 }
 

@@ -2,6 +2,7 @@
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
+#include "monocle/eval/atomic_file.hpp"
 #include "monocle/eval/clip_run.hpp"
 #include "monocle/eval/labels.hpp"
 #include "monocle/eval/plots.hpp"
@@ -19,7 +20,6 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 
 namespace monocle {
 namespace {
@@ -29,22 +29,9 @@ std::string file_stem_of(const EvalMode& mode) {
   return mode.only ? "only-" + *mode.only : mode.name;
 }
 
-void write_file(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path partial = file.string() + ".partial";
-  {
-    std::ofstream out(partial);
-    if (!out)
-      throw InputError(
-          {Diagnostic{file, {}, "cannot write here; check that the folder is writable"}});
-    out << text;
-  }
-  // Renamed into place so a reader never sees half a report.
-  std::filesystem::rename(partial, file);
-}
-
 void write_reports(const EvalOptions& options, const EvalReport& report) {
-  write_file(options.out_dir / "report.json", to_json(report).dump(2) + "\n");
-  write_file(options.out_dir / "report.md", to_markdown(report));
+  write_file_atomically(options.out_dir / "report.json", to_json(report).dump(2) + "\n", "report");
+  write_file_atomically(options.out_dir / "report.md", to_markdown(report), "report");
 }
 
 // One mode on one clip: a session on the prepared host, its decisions written
