@@ -5,6 +5,7 @@
 #include <monocle/base/status_line.hpp>
 #include <monocle/plugin/plugin_library.hpp>
 #include <monocle/run/session.hpp>
+#include <monocle/schedule/hang_guard.hpp>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +13,7 @@
 #include <opencv2/core/version.hpp>
 
 #include <malloc.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
@@ -39,7 +41,14 @@ constexpr const char* kUsage =
     "version, commit, agent ABI revisions and OpenCV this build has.\n";
 
 extern "C" void on_stop_signal(int signal) {
-  received_stop_signal.store(signal);
+  // The first signal ends the run after the current frame, with every output
+  // and the summary written; a second one ends the process at once, with
+  // what was written so far (each decision and message line is flushed as
+  // it is written). Only async-signal-safe calls here.
+  int none = 0;
+  if (!received_stop_signal.compare_exchange_strong(none, signal)) {
+    _exit(monocle::app::kExitSignalBase + signal);
+  }
   monocle::stop_requested().store(true);
 }
 
@@ -61,6 +70,24 @@ void configure_process() {
   spdlog::set_level(spdlog::level::warn);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
+  // A closed terminal or a service manager's reload: end the run as cleanly.
+  std::signal(SIGHUP, on_stop_signal);
+}
+
+// A call into an in-process agent that never returned was left running
+// (schedule/hang_guard.hpp): every output is written and flushed by now,
+// and running the process's destructors could unload code or free data
+// under that thread, so the process ends here.
+int end_process(int code) {
+  if (monocle::abandoned_calls_in_process() == 0) return code;
+  spdlog::warn("exiting without unloading plugins: {} agent call(s) still running",
+               monocle::abandoned_calls_in_process());
+  try {
+    spdlog::default_logger()->flush();
+  } catch (...) {
+  }
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 }  // namespace
@@ -78,11 +105,12 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   try {
-    if (command == "run") return monocle::app::run_command(args);
+    if (command == "run") return end_process(monocle::app::run_command(args));
     if (command == "check") return monocle::app::check_command(args);
     if (command == "plugins") return monocle::app::plugins_command(args);
-    if (command == "eval") return monocle::app::eval_command(args);
-    if (command == "calibrate-confidence") return monocle::app::calibrate_command(args);
+    if (command == "eval") return end_process(monocle::app::eval_command(args));
+    if (command == "calibrate-confidence")
+      return end_process(monocle::app::calibrate_command(args));
     if (command == "--version" || command == "version") {
       // The commit is the one the build was configured at.
       std::fputs(fmt::format("monocle {} (commit {}), agent ABI revisions {}..{}, OpenCV {}\n",

@@ -57,3 +57,6 @@ target_compile_definitions(monocle_agent_state_probe_v2 PRIVATE STATE_PROBE_REVI
 # faulty/: an agent that crashes, hangs or eats memory on a chosen frame, for
 # the isolation tests (isolation: process), which put it beside the real agents.
 monocle_test_plugin(monocle_agent_test_faulty faulty faulty_agent.cpp)
+
+# raw_throwing/: raw C ABI, no SDK, an exception escaping process().
+monocle_test_plugin(monocle_agent_test_raw_throwing raw_throwing raw_throwing_agent.cpp)

@@ -1,23 +1,35 @@
-// An agent that fails the way no in-process containment can survive, for the
-// isolation tests: on frame `on_frame` (and, with `repeat`, every frame
-// after) its process() dereferences a null pointer (crash), never returns
-// (hang), or allocates and touches memory until it is stopped (memory, up to
-// 4 GiB, then it hangs). Otherwise a plain agent: confident, no obstacle,
-// reporting the frame and how many messages it was delivered (to check that
-// on_message reaches an agent in its own process).
-// Built against sdk/ alone like any third-party plugin.
+// An agent that fails on purpose, for the fault battery (docs/reliability.md):
+// on frame `on_frame` (and, with `repeat`, every frame after) its process()
+// dereferences a null pointer (crash), never returns (hang), allocates and
+// touches memory until it is stopped (memory, up to 4 GiB, then it hangs),
+// throws (throw), returns an error status (error), reports a region far
+// outside the image, or over its edge (region_outside), allocates 2 GiB, touches 160 MiB of it,
+// holds it 0.3 s and frees it (big_alloc), logs a 1 MB line (log_flood) or a line with a forged
+// host log line, ANSI escapes and invalid UTF-8, also posted as a message (bad_text). With
+// after_destroy, destroy() leaves a thread of its own that goes on calling every host service, the
+// bug ABI hosts must survive; it writes what the host answered to the file
+// $MONOCLE_TEST_FAULTY_REPORT names. Otherwise a plain agent: confident, no obstacle, reporting the
+// frame and how many messages it was delivered (to check that on_message reaches an agent in its
+// own process). Built against sdk/ alone like any third-party plugin.
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace {
 
-constexpr const char* kHow[] = {"none", "crash", "hang", "memory", nullptr};
+constexpr const char* kHow[] = {"none",      "crash",    "hang",           "memory",
+                                "throw",     "error",    "region_outside", "big_alloc",
+                                "log_flood", "bad_text", "after_destroy",  nullptr};
 
 const monocle_param_decl kParams[] = {
     monocle::sdk::choice_param("how", "crash", kHow,
@@ -35,6 +47,33 @@ const monocle_agent_descriptor kDescriptor = {
     "Crashes, hangs or eats memory on purpose. For tests.",
     kParams,
     sizeof(kParams) / sizeof(kParams[0])};
+
+// A forged host log line, a terminal escape and bytes that are not UTF-8.
+constexpr const char* kBadText =
+    "looks fine\n[00:00:00.000] [error] forged host line \x1b[31mred\x1b[0m \xff\xfe end";
+
+// What a plugin thread left running past destroy() does: call the host's
+// services, which must refuse safely, then say what they answered.
+void call_host_after_destroy(const monocle::sdk::Host host, const std::string report) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  int refused_posts = 0;
+  int64_t now = -1;
+  bool state_dir_null = true;
+  for (int i = 0; i < 200; ++i) {
+    host.warn("a thread of the faulty agent after destroy()");
+    refused_posts += host.post(MONOCLE_INFORM, "after_destroy", 0.0, 0) ? 0 : 1;
+    now = host.now_ns();
+    state_dir_null = state_dir_null && !host.state_dir().has_value();
+  }
+  if (report.empty()) return;
+  const std::string tmp = report + ".tmp";
+  if (std::FILE* out = std::fopen(tmp.c_str(), "w")) {
+    std::fprintf(out, "refused_posts %d\nnow_ns %lld\nstate_dir_null %d\n", refused_posts,
+                 static_cast<long long>(now), state_dir_null ? 1 : 0);
+    std::fclose(out);
+    std::rename(tmp.c_str(), report.c_str());  // whole, or not there
+  }
+}
 
 [[noreturn]] void hang() {
   for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
@@ -58,23 +97,68 @@ void crash() {
   hang();
 }
 
+// Allocates 2 GiB and touches its first 160 MiB (resident, past a 128 MiB
+// cap; touching it all takes seconds on a busy machine, which would make it
+// a hang), through a volatile pointer so the compiler cannot drop the
+// stores to a block that is freed right after.
+void touch_two_gib() {
+  constexpr std::size_t kTwoGiB = std::size_t{2} << 30;
+  constexpr std::size_t kTouched = std::size_t{160} << 20;
+  constexpr std::size_t kPage = 4096;
+  const std::unique_ptr<char[]> block(new char[kTwoGiB]);  // NOLINT: uninitialised on purpose
+  volatile char* bytes = block.get();
+  for (std::size_t i = 0; i < kTouched; i += kPage) bytes[i] = 1;
+  // Held a moment, as a real agent would use it: a memory cap that polls
+  // every 50 ms sees it however fast the pages were touched.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
 class FaultyAgent final : public monocle::sdk::Agent {
  public:
-  FaultyAgent(const monocle::sdk::Host& /*host*/, const monocle::sdk::Params& params)
-      : how_(params.text("how")),
+  FaultyAgent(const monocle::sdk::Host& host, const monocle::sdk::Params& params)
+      : host_(host),
+        how_(params.text("how")),
         on_frame_(static_cast<uint64_t>(params.integer("on_frame"))),
-        repeat_(params.flag("repeat")) {}
+        repeat_(params.flag("repeat")) {
+    if (const char* report = std::getenv("MONOCLE_TEST_FAULTY_REPORT")) report_ = report;
+  }
+  FaultyAgent(const FaultyAgent&) = delete;
+  FaultyAgent& operator=(const FaultyAgent&) = delete;
+  FaultyAgent(FaultyAgent&&) = delete;
+  FaultyAgent& operator=(FaultyAgent&&) = delete;
+  ~FaultyAgent() override {
+    if (how_ == "after_destroy") std::thread(call_host_after_destroy, host_, report_).detach();
+  }
 
   float evaluate_confidence(const monocle_frame& /*frame*/) override { return 0.9F; }
 
   void on_message(const monocle_message& /*message*/) override { ++messages_; }
 
   void process(const monocle_frame& frame, monocle::sdk::Result& result) override {
-    const bool strikes = frame.sequence == on_frame_ || (repeat_ && frame.sequence > on_frame_);
-    if (strikes) {
+    if (strikes(frame)) {
       if (how_ == "crash") crash();
       if (how_ == "hang") hang();
       if (how_ == "memory") eat_memory();
+      if (how_ == "throw") throw std::runtime_error("the faulty agent threw on purpose");
+      if (how_ == "error") throw std::invalid_argument("the faulty agent failed on purpose");
+      if (how_ == "big_alloc") touch_two_gib();
+      if (how_ == "log_flood") host_.warn(std::string(std::size_t{1} << 20, 'x'));
+      if (how_ == "bad_text") {
+        host_.warn(kBadText);
+        (void)host_.post(MONOCLE_INFORM, "bad_text", 0.0, frame.sequence, nullptr, kBadText);
+      }
+      if (how_ == "region_outside") {
+        // Even frames: nowhere near the image; odd: over its top-left corner.
+        if (frame.sequence % 2 == 0) {
+          result.set_region(std::numeric_limits<int>::min(), -5, -10,
+                            std::numeric_limits<int>::max());
+        } else {
+          result.set_region(-50, -50, 100, 100000);
+        }
+        result.set_obstacle(true);
+        result.set_confidence(0.3F);
+        return;
+      }
     }
     result.set_obstacle(false);
     result.set_confidence(0.3F);
@@ -83,9 +167,15 @@ class FaultyAgent final : public monocle::sdk::Agent {
   }
 
  private:
+  [[nodiscard]] bool strikes(const monocle_frame& frame) const noexcept {
+    return frame.sequence == on_frame_ || (repeat_ && frame.sequence > on_frame_);
+  }
+
+  monocle::sdk::Host host_;
   std::string how_;
   uint64_t on_frame_;
   bool repeat_;
+  std::string report_;
   uint64_t messages_ = 0;
 };
 

@@ -134,4 +134,11 @@ std::vector<nlohmann::json> read_json_lines(const std::filesystem::path& file) {
   return lines;
 }
 
+size_t lines_in(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines;
+}
+
 }  // namespace monocle::test

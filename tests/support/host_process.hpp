@@ -4,8 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace monocle::test {
@@ -64,6 +66,19 @@ void write_text(const std::filesystem::path& file, const std::string& text);
 std::string read_text(const std::filesystem::path& file);
 // Every line of a JSONL file, parsed (a malformed line fails the test with its number).
 std::vector<nlohmann::json> read_json_lines(const std::filesystem::path& file);
+// Lines in a text file so far (0 if it does not exist yet).
+size_t lines_in(const std::filesystem::path& file);
+
+// Waits (bounded: 10 s) until `done` holds; what a test asserts is `done`,
+// not the time it took.
+template <typename Condition>
+bool eventually(Condition done) {
+  for (int i = 0; i < 500; ++i) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return done();
+}
 
 }  // namespace monocle::test
 

@@ -68,7 +68,10 @@ Outcome run_with(const Fault& fault, const std::string& schedule) {
        (kSample / "video.avi").string(), "--imu", (kSample / "imu.csv").string(), "--camera",
        (kSample / "camera.yaml").string(), "--plugin-path", faulty_folder(), "--max-frames",
        std::to_string(kFrames), "--out", (dir / "out.jsonl").string(), "--summary",
-       (dir / "summary.json").string(), "--messages", (dir / "messages.jsonl").string()});
+       (dir / "summary.json").string(), "--messages", (dir / "messages.jsonl").string(),
+       // A memory blow-up: 3 fps makes the call's deadline 6.7 s (20 periods), so
+       // the cap, not the deadline, stops it even where touching pages is slow.
+       "--fps", fault.how == "memory" ? "3" : "15"});
   if (std::filesystem::exists(dir / "out.jsonl"))
     outcome.lines = read_json_lines(dir / "out.jsonl");
   if (std::filesystem::exists(dir / "summary.json")) {

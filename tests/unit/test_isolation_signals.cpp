@@ -16,7 +16,9 @@
 
 namespace {
 
+using monocle::test::eventually;
 using monocle::test::HostChild;
+using monocle::test::lines_in;
 using monocle::test::read_json_lines;
 using monocle::test::read_text;
 using monocle::test::TempDir;
@@ -48,23 +50,6 @@ int runners_of(int pid) {
     }
   }
   return count;
-}
-
-// Waits (bounded) until `done` holds; what is asserted is `done`, not the time.
-template <typename Condition>
-bool eventually(Condition done) {
-  for (int i = 0; i < 500; ++i) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return done();
-}
-
-size_t lines_in(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  size_t lines = 0;
-  for (std::string line; std::getline(in, line);) ++lines;
-  return lines;
 }
 
 std::vector<std::string> paced_run(const TempDir& dir) {

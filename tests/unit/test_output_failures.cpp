@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -94,6 +97,34 @@ TEST(OutputFailures, OptionsThatWouldWrapOrReadNanAreRefused) {
     EXPECT_NE(run.err.find(message), std::string::npos)
         << option << " " << value << ": " << run.err;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// OpenCV's VideoWriter::write() reports no error, so the overlay is read
+// back when the run ends: a file removed (or cut short by a full disk)
+// under the run is a failed output, exit 1, naming the file.
+TEST(OutputFailures, AnOverlayThatIsNotWrittenWhole) {
+  const TempDir dir;
+  const std::filesystem::path overlay = dir / "overlay.avi";
+  monocle::test::HostChild host(
+      sample_run({"--out", (dir / "decisions.jsonl").string(), "--overlay", overlay.string(),
+                  "--realtime", "--summary", (dir / "summary.json").string()}));
+  for (int i = 0; i < 500 && !std::filesystem::exists(overlay); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(std::filesystem::exists(overlay));
+  std::filesystem::remove(overlay);
+  const HostRun run = host.wait();
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find(overlay.string() + ": the overlay video holds 0 of the"),
+            std::string::npos)
+      << run.err;
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  EXPECT_TRUE(summary["output_failed"].get<bool>());
+  EXPECT_EQ(summary["frames"].get<int>(), 150) << "the decisions were all made and written";
 }
 
 }  // namespace

@@ -1,20 +1,62 @@
 #include "monocle/agent/agent_instance.hpp"
 
 #include "agent_backend.hpp"
+#include "host_link.hpp"
 
 #include "monocle/base/cpu_clock.hpp"
+#include "monocle/base/printable_text.hpp"
 #include "monocle/plugin/abi_struct.hpp"
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 namespace monocle {
 namespace {
 
-AgentInstance& instance_of(const monocle_host* self) {
-  return *static_cast<AgentInstance*>(self->host_data);
+// Receivers and concept names are ids, not prose.
+constexpr size_t kMaxNameBytes = 128;
+
+// A region inside the image, or none: a plugin's rectangle is cut to the
+// frame (in 64 bits, so INT_MIN or a negative size cannot overflow).
+void clamp_region(const monocle_frame& frame, monocle_result& result) noexcept {
+  if (result.has_region == 0) return;
+  const int64_t width = frame.image.data != nullptr ? frame.image.width : frame.gray.width;
+  const int64_t height = frame.image.data != nullptr ? frame.image.height : frame.gray.height;
+  monocle_rect& box = result.region;
+  const int64_t x0 = std::clamp<int64_t>(box.x, 0, width);
+  const int64_t y0 = std::clamp<int64_t>(box.y, 0, height);
+  const int64_t x1 =
+      std::clamp<int64_t>(int64_t{box.x} + std::max<int64_t>(box.width, 0), 0, width);
+  const int64_t y1 =
+      std::clamp<int64_t>(int64_t{box.y} + std::max<int64_t>(box.height, 0), 0, height);
+  if (x1 <= x0 || y1 <= y0) {
+    result.has_region = 0;
+    box = monocle_rect{};
+    return;
+  }
+  box = monocle_rect{static_cast<int32_t>(x0), static_cast<int32_t>(y0),
+                     static_cast<int32_t>(x1 - x0), static_cast<int32_t>(y1 - y0)};
+}
+
+// Typed answers the ABI documents as metres, seconds and pixels: a NaN, or a
+// negative distance, is no answer.
+void drop_meaningless_answers(monocle_result& result) noexcept {
+  if (result.has_distance != 0 && !(result.distance_m >= 0.0)) result.has_distance = 0;
+  if (result.has_ttc != 0 && std::isnan(result.ttc_s)) result.has_ttc = 0;
+  if (result.has_foe != 0 && !(std::isfinite(result.foe_x) && std::isfinite(result.foe_y))) {
+    result.has_foe = 0;
+  }
+  if (result.free_space_count > MONOCLE_MAX_FREE_SPACE_BINS) {
+    result.free_space_count = MONOCLE_MAX_FREE_SPACE_BINS;
+  }
+}
+
+HostLink* link_of(const monocle_host* self) noexcept {
+  return self == nullptr ? nullptr : static_cast<HostLink*>(self->host_data);
 }
 
 spdlog::level::level_enum to_spdlog(int32_t level) {
@@ -45,14 +87,20 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
       max_period_(settings.max_period),
       messages_(messages),
       quarantine_after_(quarantine_after),
-      isolation_(settings.isolation) {
-  host_.struct_size = sizeof(host_);
-  host_.abi_version = plugin_->schema().abi_version;
-  host_.host_data = this;
-  host_.log = &AgentInstance::host_log;
-  host_.post_message = &AgentInstance::host_post;
-  host_.now_ns = &AgentInstance::host_now_ns;
-  host_.state_dir = &AgentInstance::host_state_dir;
+      isolation_(settings.isolation),
+      link_(new_host_link()) {
+  monocle_host& host = link_.host;
+  host.struct_size = sizeof(host);
+  host.abi_version = plugin_->schema().abi_version;
+  host.host_data = &link_;
+  host.log = &AgentInstance::host_log;
+  host.post_message = &AgentInstance::host_post;
+  host.now_ns = &AgentInstance::host_now_ns;
+  host.state_dir = &AgentInstance::host_state_dir;
+  {
+    const std::unique_lock lock(link_.mutex);
+    link_.agent = this;
+  }
   if (learned_state.has_value() && plugin_->schema().abi_version >= 3) {
     const std::filesystem::path folder = std::filesystem::absolute(*learned_state / id_);
     std::error_code error;
@@ -76,23 +124,32 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
     const int64_t epoch_ns =
         std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_.time_since_epoch()).count();
     backend_ = make_process_backend(
-        plugin_, host_, values, settings, epoch_ns,
+        plugin_, link_.host, values, settings, epoch_ns,
         [this](const std::string& text, uint64_t frame) { post_restart_notice(text, frame); });
   } else {
-    backend_ = make_in_process_backend(plugin_, host_, values, id_);
+    backend_ = make_in_process_backend(plugin_, link_.host, values, id_);
   }
   spdlog::debug("agent '{}': created from {} ({})", id_, plugin_->file().string(),
                 isolation_name(isolation_));
 }
 
-AgentInstance::~AgentInstance() = default;  // the backend destroys the agent
+AgentInstance::~AgentInstance() {
+  backend_.reset();  // destroy(): the agent may still use the host services in it
+  // From now on the plugin's host table answers nothing (src/host_link.hpp).
+  const std::unique_lock lock(link_.mutex);
+  link_.agent = nullptr;
+}
 
 uint64_t AgentInstance::restarts() const noexcept {
   return backend_->restarts();
 }
 
 std::string AgentInstance::plugin_error_text() const noexcept {
-  return backend_->last_error();
+  try {
+    return printable_text(backend_->last_error());
+  } catch (...) {
+    return "(no error text: out of memory)";
+  }
 }
 
 void AgentInstance::post_restart_notice(const std::string& text, uint64_t frame) noexcept {
@@ -158,6 +215,8 @@ CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& r
     for (uint32_t i = 0; i < result.value_count; ++i) {
       result.values[i].name[MONOCLE_VALUE_NAME_SIZE - 1] = '\0';
     }
+    clamp_region(frame, result);
+    drop_meaningless_answers(result);
   }
   return account(status, watch.elapsed_ms() + foreign_cpu_ms, "process", frame.sequence,
                  consecutive_process_failures_);
@@ -202,15 +261,21 @@ void AgentInstance::deliver(const Message& message) noexcept {
 void AgentInstance::host_log(const monocle_host* self, int32_t level, const char* message) {
   // The logger never throws into its caller, least of all across the ABI.
   try {
-    if (self == nullptr || message == nullptr) return;
-    spdlog::log(to_spdlog(level), "[{}] {}", instance_of(self).id_, message);
+    HostLink* link = link_of(self);
+    if (link == nullptr || message == nullptr) return;
+    const std::shared_lock lock(link->mutex);
+    if (link->agent == nullptr) return;  // after destroy(): refused
+    // Escaped and cut (base/printable_text.hpp): a plugin cannot forge the
+    // host's own log lines or drive the terminal.
+    spdlog::log(to_spdlog(level), "[{}] {}", link->agent->id_, printable_text(message));
   } catch (...) {
   }
 }
 
 monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_message* message) {
   try {
-    if (self == nullptr || message == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
+    HostLink* link = link_of(self);
+    if (link == nullptr || message == nullptr) return MONOCLE_ERROR_INVALID_ARGUMENT;
     // The message grows at its end: read only what the plugin's struct_size
     // covers (members its revision lacks read as zero / NULL).
     if (declared_struct_size(message) < MONOCLE_MESSAGE_SIZE_V1) {
@@ -221,11 +286,14 @@ monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_
     if (known.performative < MONOCLE_INFORM || known.performative > MONOCLE_FAILURE) {
       return MONOCLE_ERROR_INVALID_ARGUMENT;
     }
-    AgentInstance& agent = instance_of(self);
-    agent.messages_.post(Message{agent.id_, known.receiver != nullptr ? known.receiver : "",
-                                 static_cast<monocle_performative>(known.performative),
-                                 known.concept_name, known.content != nullptr ? known.content : "",
-                                 known.value, known.frame});
+    const std::shared_lock lock(link->mutex);
+    AgentInstance* agent = link->agent;
+    if (agent == nullptr) return MONOCLE_ERROR;  // after destroy(): refused
+    agent->messages_.post(Message{
+        agent->id_, known.receiver != nullptr ? printable_text(known.receiver, kMaxNameBytes) : "",
+        static_cast<monocle_performative>(known.performative),
+        printable_text(known.concept_name, kMaxNameBytes),
+        known.content != nullptr ? printable_text(known.content) : "", known.value, known.frame});
     return MONOCLE_OK;
   } catch (...) {
     return MONOCLE_ERROR;
@@ -233,15 +301,30 @@ monocle_status AgentInstance::host_post(const monocle_host* self, const monocle_
 }
 
 const char* AgentInstance::host_state_dir(const monocle_host* self) {
-  if (self == nullptr) return nullptr;
-  const AgentInstance& instance = instance_of(self);
-  return instance.state_dir_.empty() ? nullptr : instance.state_dir_.c_str();
+  try {
+    HostLink* link = link_of(self);
+    if (link == nullptr) return nullptr;
+    const std::shared_lock lock(link->mutex);
+    // The text lives as long as the agent, and so as long as it may be used.
+    const AgentInstance* agent = link->agent;
+    if (agent == nullptr || agent->state_dir_.empty()) return nullptr;
+    return agent->state_dir_.c_str();
+  } catch (...) {
+    return nullptr;
+  }
 }
 
 int64_t AgentInstance::host_now_ns(const monocle_host* self) {
-  if (self == nullptr) return 0;
-  const auto elapsed = std::chrono::steady_clock::now() - instance_of(self).epoch_;
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count();
+  try {
+    HostLink* link = link_of(self);
+    if (link == nullptr) return 0;
+    const std::shared_lock lock(link->mutex);
+    if (link->agent == nullptr) return 0;  // after destroy(): refused
+    const auto elapsed = std::chrono::steady_clock::now() - link->agent->epoch_;
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count();
+  } catch (...) {
+    return 0;
+  }
 }
 
 }  // namespace monocle

@@ -2,9 +2,13 @@
 // the fastest, and the one a crashing plugin takes the host down with.
 #include "agent_backend.hpp"
 
+#include "monocle/base/printable_text.hpp"
+
 #include <spdlog/spdlog.h>
 
+#include <exception>
 #include <stdexcept>
+#include <string>
 
 namespace monocle {
 namespace {
@@ -42,28 +46,18 @@ class InProcessBackend final : public AgentBackend {
 
   monocle_status evaluate_confidence(const monocle_frame& frame, float& confidence,
                                      double& /*foreign_cpu_ms*/) noexcept override {
-    try {
+    return guarded("evaluate_confidence", [&] {
       return plugin_->api().evaluate_confidence(handle_, &frame, &confidence);
-    } catch (...) {
-      return MONOCLE_ERROR;
-    }
+    });
   }
 
   monocle_status process(const monocle_frame& frame, monocle_result& result,
                          double& /*foreign_cpu_ms*/) noexcept override {
-    try {
-      return plugin_->api().process(handle_, &frame, &result);
-    } catch (...) {
-      return MONOCLE_ERROR;
-    }
+    return guarded("process", [&] { return plugin_->api().process(handle_, &frame, &result); });
   }
 
   monocle_status deliver(const monocle_message& message) noexcept override {
-    try {
-      return plugin_->api().on_message(handle_, &message);
-    } catch (...) {
-      return MONOCLE_ERROR;
-    }
+    return guarded("on_message", [&] { return plugin_->api().on_message(handle_, &message); });
   }
 
   [[nodiscard]] bool listens() const noexcept override {
@@ -72,6 +66,7 @@ class InProcessBackend final : public AgentBackend {
 
   [[nodiscard]] std::string last_error() const noexcept override {
     try {
+      if (!escaped_.empty()) return escaped_;
       const char* text = plugin_->api().last_error(handle_);
       return (text != nullptr && *text != '\0') ? std::string(text)
                                                 : std::string("(no error text)");
@@ -81,8 +76,32 @@ class InProcessBackend final : public AgentBackend {
   }
 
  private:
+  // A C++ exception escaping the C ABI is the plugin's bug (the SDK catches
+  // them): the call failed, and its text is the exception's, not whatever
+  // last_error() held from before.
+  template <class Call>
+  monocle_status guarded(const char* name, const Call& call) noexcept {
+    try {
+      escaped_.clear();
+      return call();
+    } catch (const std::exception& error) {
+      note_escape(name, error.what());
+    } catch (...) {
+      note_escape(name, "not a std::exception");
+    }
+    return MONOCLE_ERROR;
+  }
+  void note_escape(const char* name, const char* what) noexcept {
+    try {
+      escaped_ = exception_across_abi(name, what);
+    } catch (...) {
+      escaped_.clear();
+    }
+  }
+
   std::shared_ptr<const PluginLibrary> plugin_;  // keeps the code loaded
-  monocle_agent* handle_ = nullptr;              // owned through plugin_->api().destroy
+  std::string escaped_;              // [agent strand] the last call's escaped exception, if any
+  monocle_agent* handle_ = nullptr;  // owned through plugin_->api().destroy
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 // the agent (AgentInstance::account).
 #include "agent_backend.hpp"
 
+#include "monocle/agent/call_deadline.hpp"
 #include "monocle/isolation/remote_agent.hpp"
 #include "monocle/isolation/shared_frames.hpp"
 
@@ -24,46 +25,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-// A call's deadline: 20 frame periods or 20 times the slowest such call seen
-// so far (the first call into each runner not counted), whichever is longer,
-// kept between 1 s (a busy machine must not look like a hang) and 10 s;
-// 10 s before the first call of its kind has returned.
-constexpr milliseconds kDeadlineFloor{1000};
-constexpr milliseconds kDeadlineCeiling{10000};
-// 20, below the 30 frames' time after which the adaptive scheduler's
-// watchdog (--realtime, live sources) quarantines a stuck agent, so the
-// deadline, which restarts the runner, comes first.
-constexpr double kPeriodsPerDeadline = 20.0;
-constexpr double kCostsPerDeadline = 20.0;
 constexpr uint64_t kMiB = 1024 * 1024;
-
-class CallClock {
- public:
-  [[nodiscard]] milliseconds deadline(std::optional<double> period_s) const {
-    if (slowest_ms_ < 0.0) return kDeadlineCeiling;
-    double ms = kCostsPerDeadline * slowest_ms_;
-    if (period_s.has_value()) ms = std::max(ms, kPeriodsPerDeadline * *period_s * 1e3);
-    const auto chosen = milliseconds(static_cast<int64_t>(std::ceil(ms)));
-    return std::clamp(chosen, kDeadlineFloor, kDeadlineCeiling);
-  }
-  // The first call into each new runner warms it up (lazy binding, page-ins,
-  // first allocations) and can be many times slower on a busy machine: it
-  // only tells that the call exists, so that later deadlines leave the
-  // ceiling; it does not set the slowest cost.
-  void record(double wall_ms) {
-    if (warm_) {
-      slowest_ms_ = std::max(slowest_ms_, wall_ms);
-    } else {
-      slowest_ms_ = std::max(slowest_ms_, 0.0);
-      warm_ = true;
-    }
-  }
-  void restarted() { warm_ = false; }
-
- private:
-  double slowest_ms_ = -1.0;
-  bool warm_ = false;
-};
 
 class ForwardedServices final : public RemoteHostServices {
  public:
@@ -197,7 +159,7 @@ class ProcessBackend final : public AgentBackend {
     last_timestamp_ = timestamp_s;
   }
 
-  monocle_status settle(const RemoteCall& outcome, CallClock& clock, const char* call,
+  monocle_status settle(const RemoteCall& outcome, CallDeadline& clock, const char* call,
                         uint64_t frame, double& foreign_cpu_ms) {
     foreign_cpu_ms = outcome.remote_cpu_ms;
     if (!outcome.lost) {
@@ -230,8 +192,8 @@ class ProcessBackend final : public AgentBackend {
   bool listens_ = false;
   uint64_t restarts_ = 0;
   std::string last_error_;
-  CallClock evaluate_clock_;
-  CallClock process_clock_;
+  CallDeadline evaluate_clock_;
+  CallDeadline process_clock_;
   std::optional<double> last_timestamp_;
   std::optional<double> period_s_;
 };

@@ -17,6 +17,7 @@
 // a plugin's printf cannot mix into `--out -`. Exit codes: 0 after destroy or
 // end of input, 2 bad arguments, 3 the host is already gone, 4 channel error.
 #include "monocle/base/cpu_clock.hpp"
+#include "monocle/base/printable_text.hpp"
 #include "monocle/isolation/shared_frames.hpp"
 #include "monocle/isolation/wire.hpp"
 #include "monocle/plugin/abi_struct.hpp"
@@ -95,8 +96,9 @@ Channel& channel() {
 void host_log(const monocle_host* /*self*/, int32_t level, const char* message) {
   try {
     if (message == nullptr) return;
+    // Cut and escaped here already: a 1 MB line would not fit the channel.
     wire::WireWriter writer(wire::Op::log);
-    writer.pod(level).text(message);
+    writer.pod(level).text(monocle::printable_text(message));
     channel().send(writer.finish());
   } catch (...) {
   }
@@ -121,7 +123,7 @@ monocle_status host_post(const monocle_host* /*self*/, const monocle_message* me
         .pod(known.performative)
         .text(known.concept_name)
         .pod(static_cast<uint8_t>(known.content != nullptr ? 1 : 0))
-        .text(known.content != nullptr ? known.content : "")
+        .text(known.content != nullptr ? monocle::printable_text(known.content) : "")
         .pod(known.value)
         .pod(known.frame);
     channel().send(writer.finish());
@@ -219,12 +221,15 @@ class Served {
     float confidence = 0.0F;
     const monocle::ThreadCpuStopwatch watch;
     monocle_status status = MONOCLE_ERROR;
+    escaped_.clear();
     try {
       if (handle_ != nullptr) {
         status = plugin_->api().evaluate_confidence(handle_, &frame, &confidence);
       }
+    } catch (const std::exception& error) {
+      status = escaped("evaluate_confidence", error.what());
     } catch (...) {
-      status = MONOCLE_ERROR;
+      status = escaped("evaluate_confidence", "not a std::exception");
     }
     const double cpu_ms = watch.elapsed_ms();
     reply(status, cpu_ms, confidence, nullptr, status == MONOCLE_OK ? "" : error_text());
@@ -240,10 +245,13 @@ class Served {
         std::max<uint32_t>(MONOCLE_RESULT_SIZE_V1, std::min<uint32_t>(result_size, sizeof(result)));
     const monocle::ThreadCpuStopwatch watch;
     monocle_status status = MONOCLE_ERROR;
+    escaped_.clear();
     try {
       if (handle_ != nullptr) status = plugin_->api().process(handle_, &frame, &result);
+    } catch (const std::exception& error) {
+      status = escaped("process", error.what());
     } catch (...) {
-      status = MONOCLE_ERROR;
+      status = escaped("process", "not a std::exception");
     }
     const double cpu_ms = watch.elapsed_ms();
     reply(status, cpu_ms, 0.0F, &result, status == MONOCLE_OK ? "" : error_text());
@@ -282,10 +290,21 @@ class Served {
   }
 
  private:
+  // As the in-process backend does: the call failed, with what was thrown.
+  monocle_status escaped(const char* call, const char* what) noexcept {
+    try {
+      escaped_ = monocle::exception_across_abi(call, what);
+    } catch (...) {
+      escaped_.clear();
+    }
+    return MONOCLE_ERROR;
+  }
+
   [[nodiscard]] std::string error_text() const {
     try {
+      if (!escaped_.empty()) return escaped_;
       const char* text = handle_ != nullptr ? plugin_->api().last_error(handle_) : nullptr;
-      return (text != nullptr && *text != '\0') ? std::string(text)
+      return (text != nullptr && *text != '\0') ? monocle::printable_text(text)
                                                 : std::string("(no error text)");
     } catch (...) {
       return "(last_error() threw)";
@@ -295,6 +314,7 @@ class Served {
   std::shared_ptr<const monocle::PluginLibrary> plugin_;
   monocle_host host_{};
   monocle_agent* handle_ = nullptr;
+  std::string escaped_;  // the last call's escaped exception, if any
   monocle::SlotMappings slots_;
 };
 

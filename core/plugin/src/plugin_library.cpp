@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 #include <boost/dll/shared_library.hpp>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -113,6 +115,24 @@ boost::dll::shared_library open_library(const std::filesystem::path& file) {
   }
 }
 
+// Marks the loaded library RTLD_NODELETE, so that no dlclose unmaps it: a
+// plugin's own thread may still run its code after destroy() (or a call
+// left running by the hang guard), and unloading code under a running
+// thread is a crash, at any time until the process exits. A plugin host's
+// memory for that is one mapping per plugin file, as GStreamer's: it never
+// unloads plugins either. Reopening with RTLD_NOLOAD only finds the loaded
+// copy and sets the flag; that extra handle is closed at once.
+void keep_loaded(const std::filesystem::path& file) {
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  if (handle == nullptr) {
+    spdlog::warn("plugin {}: could not be marked to stay loaded ({})", file.string(),
+                 dlerror() != nullptr ? "dlopen failed" : "unknown");
+    return;
+  }
+  dlclose(handle);
+  spdlog::debug("plugin {}: stays loaded until the process ends (RTLD_NODELETE)", file.string());
+}
+
 }  // namespace
 
 const char* to_string(PluginLoadFailure failure) noexcept {
@@ -165,6 +185,8 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
                           std::string("it does not export ") + MONOCLE_AGENT_ENTRY_SYMBOL +
                               "; build it with monocle_add_agent() and MONOCLE_AGENT_PLUGIN()");
   }
+  // Its code is about to run (the entry, then maybe threads of its own).
+  keep_loaded(path);
   auto& entry =
       library.get<std::remove_pointer_t<monocle_agent_entry_fn>>(MONOCLE_AGENT_ENTRY_SYMBOL);
   spdlog::debug("plugin {}: found {}, offering ABI [{}, {}]", path.string(),

@@ -100,9 +100,14 @@ RunSummary run_session(const RunOptions& options) {
     try {
       overlay->write(session.frame().image, *record);
     } catch (const std::exception& error) {
-      // A picture of the run must not end it: the decisions go on.
-      spdlog::error("overlay: {}; the run goes on without it", error.what());
+      // An output asked for and not written is a failed run, said at once.
+      session.end_with_output_failure(std::string("overlay: ") + error.what());
       overlay.reset();
+    }
+  }
+  if (overlay.has_value()) {
+    if (const std::optional<std::string> failure = overlay->close()) {
+      session.end_with_output_failure("overlay: " + *failure);
     }
   }
   RunSummary summary = session.finish();
@@ -110,7 +115,8 @@ RunSummary run_session(const RunOptions& options) {
   summary.output = options.out == "-" ? "stdout" : options.out;
 
   if (summary_file.is_open()) {
-    summary_file << to_json(summary).dump(2) << '\n';
+    summary_file << to_json(summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                 << '\n';
     summary_file.flush();
     if (!summary_file) {
       spdlog::error("cannot write the summary to {}", options.summary->string());

@@ -186,6 +186,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
                         state.source->kind() == SourceKind::pipeline_or_url;
   scheduling.frame_budget = frame_budget_for(state.source->nominal_fps());
   scheduling.watchdog = watchdog_for(scheduling.frame_budget);
+  scheduling.stop = &stop_requested();
   state.scheduler = make_scheduler(options.schedule.value_or(host.ontology.host.schedule),
                                    state.agents, host.ontology.host, scheduling);
   HostSettings deciding = host.ontology.host;
@@ -214,7 +215,20 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   state.cpu_start = process_cpu_s();
 }
 
-Session::~Session() = default;
+Session::~Session() {
+  if (!state_ || !state_->scheduler) return;
+  state_->scheduler->settle();
+  if (state_->scheduler->abandoned_calls() > 0) {
+    // A call abandoned in an agent may still return into the agent, the
+    // message space and the frame it was handed: all of it is kept, on
+    // purpose, for the rest of the process (schedule/hang_guard.hpp).
+    spdlog::warn(
+        "{} agent call(s) could not be stopped; the session is kept in memory with its "
+        "plugins loaded until the process ends",
+        state_->scheduler->abandoned_calls());
+    (void)state_.release();  // NOLINT(bugprone-unused-return-value): kept alive on purpose
+  }
+}
 
 const std::vector<std::string>& Session::agent_ids() const noexcept {
   return state_->active_ids;
@@ -264,6 +278,12 @@ const FrameRecord* Session::step() {
     return nullptr;
   }
   state.scheduler->run_frame(frame, inbox, record.agents);
+  if (stop_requested().load()) {
+    // The wait for the agents was cut short: this frame is not decided.
+    summary.end_reason = "interrupted";
+    state.over = true;
+    return nullptr;
+  }
   record.frame = captured.sequence;
   record.t = captured.timestamp_s;
   record.decision = state.arbiter->decide(captured.sequence, record.agents);
@@ -284,6 +304,8 @@ void Session::end_with_output_failure(const std::string& reason) {
 RunSummary Session::finish() {
   State& state = *state_;
   state.over = true;
+  // No agent's work may still run while the summary reads the agents.
+  state.scheduler->settle();
   state.space.drain();  // show and record the last frame's messages
   state.space.flush_sinks();
   if (const std::optional<std::string> failure = state.space.sink_failure();

@@ -1,7 +1,9 @@
 #include "monocle/schedule/adaptive_scheduler.hpp"
 
+#include "monocle/agent/call_deadline.hpp"
 #include "monocle/schedule/agent_step.hpp"
 #include "monocle/schedule/execution_rate.hpp"
+#include "monocle/schedule/hang_guard.hpp"
 #include "monocle/schedule/scheduler_options.hpp"
 
 #include <spdlog/spdlog.h>
@@ -12,14 +14,17 @@
 
 #include <algorithm>
 #include <condition_variable>
-#include <latch>
 #include <mutex>
+#include <optional>
 #include <span>
+#include <thread>
 
 namespace monocle {
 namespace {
 
 using Strand = boost::asio::strand<boost::asio::thread_pool::executor_type>;
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
 
 // Most messages kept for a busy agent until its next frame: an agent stuck
 // in a long call must not make the host's memory grow.
@@ -134,6 +139,15 @@ struct Lane {
   uint64_t busy_frame = 0;                           // [State::mutex] the frame it got
   bool fresh = false;  // [State::mutex] `work` is finished, not yet reported
   int in_flight = 0;   // [State::mutex] frames handed over, not finished
+
+  // The hang guard (hang_guard.hpp): how long this frame's work may take,
+  // judged from when a pool thread took it up (a lane queued behind others
+  // is not late).
+  CallDeadline deadline_rule{CallDeadline::kInProcessFloor};  // [State::mutex]
+  milliseconds deadline{CallDeadline::kCeiling};              // [State::mutex]
+  bool started = false;                                       // [State::mutex]
+  Clock::time_point started_at;                               // [State::mutex]
+  bool abandoned = false;  // [State::mutex] its call overran and was left running
 };
 
 // One agent's part of one frame, on its strand.
@@ -163,7 +177,29 @@ struct AdaptiveScheduler::State {
 
   void run_replay_frame(const monocle_frame& frame, std::vector<AgentFrameReport>& reports);
   void run_realtime_frame(const monocle_frame& frame, std::vector<AgentFrameReport>& reports);
+  // [pool thread] One lane's work on one frame, timed for the hang guard.
+  void work(Lane& lane, const monocle_frame& frame,
+            std::span<const Message* const> messages) noexcept;
   void finish(Lane& lane) noexcept;
+  // [host-main, mutex held] Quarantines the lane's agent and leaves its call
+  // running; a spare thread joins the pool in place of the one it holds.
+  void abandon(Lane& lane, const char* why, Clock::time_point now, uint64_t frame);
+  // [host-main] Waits until every lane handed work has finished it, or is
+  // abandoned past its deadline; or, with `stop_grace`, until the stop was
+  // asked for and the grace is over (then what still runs is abandoned).
+  void wait_for_work(uint64_t frame, bool abandon_at_stop);
+  // [mutex held] Abandoned lanes whose call has not come back.
+  [[nodiscard]] uint64_t abandoned_running_locked() const noexcept {
+    return static_cast<uint64_t>(std::count_if(lanes.begin(), lanes.end(), [](const auto& lane) {
+      return lane->abandoned && lane->busy;
+    }));
+  }
+  [[nodiscard]] bool stopping() const noexcept {
+    return options.stop != nullptr && options.stop->load();
+  }
+  [[nodiscard]] std::optional<double> period_s() const noexcept {
+    return std::chrono::duration<double>(options.frame_budget).count();
+  }
 
   SchedulerOptions options;
   boost::asio::thread_pool pool;
@@ -173,37 +209,112 @@ struct AdaptiveScheduler::State {
   mutable std::mutex mutex;
   std::condition_variable finished;
   AdaptiveSchedulerStats stats;  // [mutex]
+  uint64_t last_frame = 0;       // [host-main] for the messages of a late abandonment
 };
 
 void AdaptiveScheduler::State::run_replay_frame(const monocle_frame& frame,
                                                 std::vector<AgentFrameReport>& reports) {
   const std::span<const Message* const> messages(ordered);
-  std::latch done(static_cast<std::ptrdiff_t>(lanes.size()));
-  for (const auto& lane : lanes) {
-    Lane& target = *lane;
+  std::vector<Lane*> handed;
+  {
+    const std::lock_guard lock(mutex);
+    for (const auto& lane : lanes) {
+      if (lane->abandoned) continue;
+      lane->busy = true;
+      lane->started = false;
+      lane->deadline = lane->deadline_rule.deadline(period_s());
+      ++lane->in_flight;
+      handed.push_back(lane.get());
+    }
+  }
+  for (Lane* target : handed) {
     try {
-      boost::asio::post(target.strand, [&target, &frame, messages, &done]() noexcept {
-        run_step(target, frame, messages);
-        done.count_down();
+      boost::asio::post(target->strand, [this, target, &frame, messages]() noexcept {
+        work(*target, frame, messages);
       });
     } catch (...) {
       // Could not queue (out of memory): nothing else runs this agent while
       // the host waits, so run its part here instead.
-      run_step(target, frame, messages);
-      done.count_down();
+      work(*target, frame, messages);
     }
   }
   // Replays wait for every agent: the same input gives the same decisions.
-  done.wait();
-  for (size_t i = 0; i < lanes.size(); ++i) reports[i] = lanes[i]->work;
+  wait_for_work(frame.sequence, false);
   const std::lock_guard lock(mutex);
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    Lane& lane = *lanes[i];
+    if (lane.busy || lane.abandoned) {
+      carry_forward(lane.agent, reports[i]);  // stuck, or cut short by a stop
+    } else {
+      reports[i] = lane.work;
+    }
+    lane.fresh = false;
+  }
   ++stats.frames;
   stats.max_pending_per_agent = std::max(stats.max_pending_per_agent, lanes.empty() ? 0 : 1);
+}
+
+void AdaptiveScheduler::State::work(Lane& lane, const monocle_frame& frame,
+                                    std::span<const Message* const> messages) noexcept {
+  {
+    const std::lock_guard lock(mutex);
+    lane.started = true;
+    lane.started_at = Clock::now();
+  }
+  run_step(lane, frame, messages);
+  finish(lane);
+}
+
+void AdaptiveScheduler::State::abandon(Lane& lane, const char* why, Clock::time_point now,
+                                       uint64_t frame) {
+  lane.abandoned = true;
+  const auto running = std::chrono::duration_cast<milliseconds>(now - lane.started_at);
+  abandon_call(lane.agent, why, running, lane.deadline, frame);
+  try {
+    // The stuck call keeps its pool thread; give the pool another so the
+    // other agents are not left queued behind it.
+    std::thread([this] { pool.attach(); }).detach();
+  } catch (...) {
+    spdlog::error("adaptive schedule: no spare thread after abandoning '{}'", lane.agent.id());
+  }
+}
+
+void AdaptiveScheduler::State::wait_for_work(uint64_t frame, bool abandon_at_stop) {
+  std::unique_lock lock(mutex);
+  std::optional<Clock::time_point> stop_seen;
+  for (;;) {
+    const auto now = Clock::now();
+    if (!stop_seen.has_value() && stopping()) stop_seen = now;
+    const bool grace_over =
+        abandon_at_stop && stop_seen.has_value() && now - *stop_seen > kStopGrace;
+    bool waiting = false;
+    for (const auto& lane : lanes) {
+      if (!lane->busy || lane->abandoned) continue;
+      if (lane->started && now - lane->started_at > lane->deadline) {
+        abandon(*lane, "hang", now, frame);
+      } else if (grace_over) {
+        if (!lane->started) lane->started_at = now;
+        abandon(*lane, "interrupted", now, frame);
+      } else {
+        waiting = true;
+      }
+    }
+    if (!waiting) return;
+    // A stop ends a replay's wait at once: the frame is not decided, and
+    // what still runs is settled when the session ends.
+    if (stop_seen.has_value() && !abandon_at_stop) return;
+    finished.wait_for(lock, kStopPoll);
+  }
 }
 
 void AdaptiveScheduler::State::finish(Lane& lane) noexcept {
   {
     const std::lock_guard lock(mutex);
+    if (lane.started && !lane.abandoned) {
+      lane.deadline_rule.record(
+          std::chrono::duration<double, std::milli>(Clock::now() - lane.started_at).count());
+    }
+    lane.started = false;
     lane.busy = false;
     lane.fresh = true;
     --lane.in_flight;
@@ -226,17 +337,17 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
     if (lane.busy) {
       ++stats.busy_skips;
       const auto busy_for = std::chrono::steady_clock::now() - lane.busy_since;
-      if (options.watchdog.count() > 0 && busy_for > options.watchdog) {
+      if (options.watchdog.count() > 0 && busy_for > options.watchdog && !lane.abandoned) {
         // The call cannot be interrupted in-process; what the watchdog can do
         // is stop scheduling the agent so the others carry on.
-        (void)lane.agent.quarantine(
-            "watchdog: still in one call after " +
-                std::to_string(
-                    std::chrono::duration_cast<std::chrono::milliseconds>(busy_for).count()) +
-                " ms (limit " + std::to_string(options.watchdog.count()) + " ms), handed frame " +
-                std::to_string(lane.busy_frame),
-            frame.sequence);
+        lane.deadline = options.watchdog;
+        if (!lane.started) lane.started_at = lane.busy_since;
+        abandon(lane, "watchdog", std::chrono::steady_clock::now(), frame.sequence);
       }
+      carry_forward(lane.agent, reports[i]);
+      continue;
+    }
+    if (lane.abandoned) {
       carry_forward(lane.agent, reports[i]);
       continue;
     }
@@ -251,6 +362,8 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
       continue;
     }
     lane.busy = true;
+    lane.started = false;
+    lane.deadline = lane.deadline_rule.deadline(period_s());
     lane.busy_since = std::chrono::steady_clock::now();
     lane.busy_frame = frame.sequence;
     ++lane.in_flight;
@@ -270,12 +383,10 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
     for (const Message& message : lane.held) lane.held_order.push_back(&message);
     try {
       boost::asio::post(lane.strand, [this, &lane]() noexcept {
-        run_step(lane, lane.frame.frame(), lane.held_order);
-        finish(lane);
+        work(lane, lane.frame.frame(), lane.held_order);
       });
     } catch (...) {
-      run_step(lane, lane.frame.frame(), lane.held_order);
-      finish(lane);
+      work(lane, lane.frame.frame(), lane.held_order);
     }
   }
 
@@ -303,8 +414,33 @@ AdaptiveScheduler::AdaptiveScheduler(const std::vector<std::unique_ptr<AgentInst
     : state_(std::make_unique<State>(agents, threads, options)) {}
 
 AdaptiveScheduler::~AdaptiveScheduler() {
-  // Handlers in flight use the lanes and the agents: let them finish first.
-  state_->pool.join();
+  settle();
+  if (abandoned_calls() == 0) {
+    // Handlers in flight use the lanes and the agents: they have finished.
+    state_->pool.join();
+    return;
+  }
+  // A call abandoned in one of the pool's threads may still return and
+  // touch the lanes and the pool: they are kept, on purpose, for the rest
+  // of the process (hang_guard.hpp).
+  (void)state_.release();  // NOLINT(bugprone-unused-return-value): kept alive on purpose
+}
+
+void AdaptiveScheduler::settle() noexcept {
+  try {
+    State& state = *state_;
+    state.wait_for_work(state.last_frame, true);
+    std::unique_lock lock(state.mutex);
+    state.finished.wait_for(lock, kAbandonedGrace,
+                            [&] { return state.abandoned_running_locked() == 0; });
+  } catch (...) {
+    spdlog::error("adaptive schedule: could not wait for the agents' work to end");
+  }
+}
+
+uint64_t AdaptiveScheduler::abandoned_calls() const noexcept {
+  const std::lock_guard lock(state_->mutex);
+  return state_->abandoned_running_locked();
 }
 
 void AdaptiveScheduler::run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
@@ -312,6 +448,7 @@ void AdaptiveScheduler::run_frame(const monocle_frame& frame, const std::vector<
   State& state = *state_;
   reports.resize(state.lanes.size());
   order_for_delivery(messages, state.ordered);
+  state.last_frame = frame.sequence;
   if (state.options.realtime) {
     state.run_realtime_frame(frame, reports);
   } else {

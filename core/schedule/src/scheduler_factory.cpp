@@ -21,7 +21,7 @@ std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,
                                           const SchedulerOptions& options) {
   switch (kind) {
     case ScheduleKind::all_threads:
-      return make_all_threads_scheduler(agents);
+      return make_all_threads_scheduler(agents, options);
     case ScheduleKind::adaptive:
       break;
   }

@@ -222,6 +222,27 @@ void OverlayVideo::write(const cv::Mat& image, const FrameRecord& record) {
   ++state.frames;
 }
 
+std::optional<std::string> OverlayVideo::close() {
+  State& state = *state_;
+  if (!state.writer.isOpened()) return std::nullopt;
+  state.writer.release();
+  cv::VideoCapture written;
+  try {
+    written.open(state.file.string(), cv::CAP_FFMPEG);
+  } catch (const cv::Exception& error) {
+    spdlog::debug("overlay: reading {} back: {}", state.file.string(), error.what());
+  }
+  const double count = written.isOpened() ? written.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
+  if (!written.isOpened() || count + 0.5 < static_cast<double>(state.frames)) {
+    return fmt::format(
+        "{}: the overlay video holds {} of the {} frames written ({}); check the "
+        "disk's free space and that nothing removed the file",
+        state.file.string(), written.isOpened() ? static_cast<int64_t>(count) : 0, state.frames,
+        written.isOpened() ? "cut short" : "it cannot be read back");
+  }
+  return std::nullopt;
+}
+
 uint64_t OverlayVideo::frames() const noexcept {
   return state_->frames;
 }

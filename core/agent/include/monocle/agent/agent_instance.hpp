@@ -24,6 +24,8 @@
 
 namespace monocle {
 
+struct HostLink;
+
 class AgentBackend;
 
 struct CallOutcome {
@@ -69,7 +71,10 @@ class AgentInstance {
   // the run (e.g. the watchdog found it overrunning), telling the message
   // space why. Only the first quarantine counts; returns whether this was it.
   bool quarantine(const std::string& reason, uint64_t frame) noexcept;
-  [[nodiscard]] uint64_t failures() const noexcept { return failures_; }
+  [[nodiscard]] uint64_t failures() const noexcept { return failures_ + lost_calls_.load(); }
+  // [host-main] A call that never returned and was abandoned (the schedule's
+  // hang guard) counts as a failure too.
+  void count_lost_call() noexcept { lost_calls_.fetch_add(1); }
   // [host-main, after the run] New child processes started after one was lost.
   [[nodiscard]] uint64_t restarts() const noexcept;
   [[nodiscard]] IsolationKind isolation() const noexcept { return isolation_; }
@@ -99,11 +104,14 @@ class AgentInstance {
   int quarantine_after_;
   IsolationKind isolation_;
   std::string state_dir_;  // absolute; empty: the run keeps no state for this agent
-  monocle_host host_{};
-  std::unique_ptr<AgentBackend> backend_;  // holds the plugin's agent; host_ outlives it
+  // What the plugin's host pointer points at: never freed, unlinked from
+  // this instance once the agent is destroyed (src/host_link.hpp).
+  HostLink& link_;
+  std::unique_ptr<AgentBackend> backend_;  // holds the plugin's agent
   int consecutive_evaluate_failures_ = 0;
   int consecutive_process_failures_ = 0;
   uint64_t failures_ = 0;
+  std::atomic<uint64_t> lost_calls_ = 0;
   std::atomic<bool> quarantined_ = false;
   mutable std::mutex quarantine_mutex_;  // the reason may be set from two threads
   std::string quarantine_reason_;

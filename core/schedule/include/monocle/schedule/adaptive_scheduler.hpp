@@ -29,7 +29,9 @@ class AdaptiveScheduler final : public Scheduler {
  public:
   AdaptiveScheduler(const std::vector<std::unique_ptr<AgentInstance>>& agents, int threads,
                     const SchedulerOptions& options);
-  ~AdaptiveScheduler() override;  // waits for work in flight (it uses the agents)
+  // Waits for work in flight (it uses the agents), as settle(); keeps its
+  // threads and lanes alive if a call was abandoned (hang_guard.hpp).
+  ~AdaptiveScheduler() override;
   AdaptiveScheduler(const AdaptiveScheduler&) = delete;
   AdaptiveScheduler& operator=(const AdaptiveScheduler&) = delete;
   AdaptiveScheduler(AdaptiveScheduler&&) = delete;
@@ -38,6 +40,8 @@ class AdaptiveScheduler final : public Scheduler {
   void run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
                  std::vector<AgentFrameReport>& reports) override;
   [[nodiscard]] const char* name() const noexcept override;
+  void settle() noexcept override;
+  [[nodiscard]] uint64_t abandoned_calls() const noexcept override;
 
   // [host-main] A consistent snapshot.
   [[nodiscard]] AdaptiveSchedulerStats stats() const;

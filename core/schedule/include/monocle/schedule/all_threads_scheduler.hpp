@@ -5,6 +5,7 @@
 
 #include "monocle/agent/agent_instance.hpp"
 #include "monocle/schedule/scheduler.hpp"
+#include "monocle/schedule/scheduler_options.hpp"
 
 #include <memory>
 #include <vector>
@@ -12,7 +13,8 @@
 namespace monocle {
 
 std::unique_ptr<Scheduler> make_all_threads_scheduler(
-    const std::vector<std::unique_ptr<AgentInstance>>& agents);
+    const std::vector<std::unique_ptr<AgentInstance>>& agents,
+    const SchedulerOptions& options = {});
 
 }  // namespace monocle
 

@@ -12,6 +12,7 @@
 
 #include <monocle/agent_abi.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace monocle {
@@ -31,6 +32,16 @@ class Scheduler {
   virtual void run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
                          std::vector<AgentFrameReport>& reports) = 0;
   [[nodiscard]] virtual const char* name() const noexcept = 0;
+  // [host-main] Waits for every agent's work in flight to end: what
+  // overruns its deadline, or goes on for half a second after `stop` was
+  // set, is abandoned (the agent quarantined); abandoned calls then get
+  // kAbandonedGrace to come back. Afterwards no thread of the scheduler is
+  // inside an agent but abandoned calls still running.
+  virtual void settle() noexcept {}
+  // [host-main] Abandoned calls into agents in this process that are still
+  // running (hang_guard.hpp): their thread, the agent and what it was
+  // handed must outlive the scheduler, so its owner must not destroy them.
+  [[nodiscard]] virtual uint64_t abandoned_calls() const noexcept { return 0; }
 };
 
 }  // namespace monocle

@@ -3,6 +3,7 @@
 #ifndef MONOCLE_SCHEDULE_SCHEDULER_OPTIONS_HPP
 #define MONOCLE_SCHEDULE_SCHEDULER_OPTIONS_HPP
 
+#include <atomic>
 #include <chrono>
 
 namespace monocle {
@@ -18,7 +19,22 @@ struct SchedulerOptions {
   // quarantined (the watchdog): it is never handed another frame, and the
   // rest of the run goes on without it. 0 = no watchdog.
   std::chrono::milliseconds watchdog{0};
+  // Set when the run is to end (SIGINT, SIGTERM): a wait for the agents'
+  // work ends within kStopPoll of it, leaving calls still running to finish
+  // or be abandoned when the scheduler goes. nullptr: nothing asks.
+  const std::atomic<bool>* stop = nullptr;
 };
+
+// How often a wait for agents' work looks at `stop` and at the deadlines.
+inline constexpr std::chrono::milliseconds kStopPoll{50};
+// How long work in flight may go on once the run is to end before it is
+// abandoned (hang_guard.hpp): with kStopPoll, a stop is honoured within a
+// second however stuck an agent is.
+inline constexpr std::chrono::milliseconds kStopGrace{500};
+// The last moment a scheduler that is settling gives abandoned calls to come
+// back (a slow call, not a hung one): one that has returned no longer pins
+// its thread, agent and session in memory.
+inline constexpr std::chrono::milliseconds kAbandonedGrace{200};
 
 // The budget of one frame at `fps` (the source's nominal rate; 0 = unknown,
 // then 30 fps is assumed).

@@ -15,6 +15,7 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,12 @@ class OverlayVideo {
   // Draws the frame's overlay and appends it. Throws std::runtime_error
   // naming the file if it cannot be opened at the first frame.
   void write(const cv::Mat& image, const FrameRecord& record);
+  // Closes the file and reads it back: the frame count FFmpeg reports for it
+  // must be the frames written. OpenCV's VideoWriter::write() reports no
+  // error (a full disk or a vanished file is silent), so this is where a
+  // failed write shows. Returns what went wrong, naming the file; nothing
+  // when all is well or no frame was written.
+  [[nodiscard]] std::optional<std::string> close();
   [[nodiscard]] uint64_t frames() const noexcept;
   [[nodiscard]] const std::filesystem::path& file() const noexcept;
 
