@@ -2,12 +2,13 @@
 # Decisions with the timing taken out, for checking that a change leaves
 # behaviour alone: the same JSONL for the same input and config.
 #
-#   tools/decision-snapshot.sh BUILD_DIR OUT_DIR     # record: every clip, both schedules
-#   tools/decision-snapshot.sh --compare OLD NEW     # exit 0 when every file matches
+#   tools/decision-snapshot.sh BUILD_DIR OUT_DIR [ONTOLOGY]  # record: every clip, both schedules
+#   tools/decision-snapshot.sh --compare OLD NEW              # exit 0 when every file matches
 #
 # Recording runs BUILD_DIR/bin/monocle on the bundled sample and on every clip
 # of ../shared/data (those present), under the adaptive and the all-threads
-# schedule, with config/ontology.yaml. Each decision line is kept with every
+# schedule, with ONTOLOGY (config/ontology.yaml by default; another one, say
+# with host.isolation: process, compares a setting). Each decision line is kept with every
 # "cpu_ms" removed (the only field that depends on the machine's timing), the
 # top-level "schema" version removed (so a recording made before lines carried
 # it compares equal to one made after) and its keys sorted; the exit code of
@@ -54,8 +55,9 @@ compare() {
 }
 
 record() {
-  local build=$1 out=$2
+  local build=$1 out=$2 ontology=${3:-config/ontology.yaml}
   local monocle="$build/bin/monocle"
+  [ -f "$ontology" ] || die "$ontology: no such ontology"
   [ -x "$monocle" ] || die "$monocle: not built (run tools/build.sh, or give the build folder)"
   command -v jq >/dev/null || die "jq is needed (apt-get install jq)"
   mkdir -p "$out"
@@ -78,7 +80,7 @@ record() {
     for schedule in adaptive all-threads; do
       local raw="$out/$name.$schedule.raw" rc=0
       # shellcheck disable=SC2086 # the options are words on purpose
-      "$monocle" run --config config/ontology.yaml --source $args --schedule "$schedule" \
+      "$monocle" run --config "$ontology" --source $args --schedule "$schedule" \
         --log-level error --out "$raw" 2>"$out/$name.$schedule.stderr" || rc=$?
       jq -c -S 'walk(if type == "object" then del(.cpu_ms) else . end) | del(.schema)' "$raw" \
         >"$out/$name.$schedule.jsonl"
@@ -95,10 +97,10 @@ case "${1:-}" in
     compare "$2" "$3"
     ;;
   "" | -h | --help)
-    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
-    [ $# -eq 2 ] || die "usage: $0 BUILD_DIR OUT_DIR"
-    record "$1" "$2"
+    [ $# -eq 2 ] || [ $# -eq 3 ] || die "usage: $0 BUILD_DIR OUT_DIR [ONTOLOGY]"
+    record "$1" "$2" "${3:-}"
     ;;
 esac
