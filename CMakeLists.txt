@@ -61,6 +61,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# GStreamer pipelines are run by the hardware role itself (its bus tells an
+# element's error from an end of stream, which OpenCV's backend does not).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)
 
 add_subdirectory(sdk)
 add_subdirectory(core)

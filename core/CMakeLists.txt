@@ -55,7 +55,10 @@ monocle_add_role(ontology DEPENDS base plugin
 monocle_add_role(messages DEPENDS base)
 monocle_add_role(hardware DEPENDS base
   PUBLIC_LIBS opencv_core
-  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio)
+  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::GSTREAMER)
+# GLib's macros (MIN, MAX, TRUE, ...) stay out of the role's other sources.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/hardware/src/gstreamer_pipeline.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # Mechanism for agents out of process; the runner executable is built beside
 # bin/monocle, where the host looks for it.
 monocle_add_role(isolation DEPENDS base plugin)

@@ -9,8 +9,9 @@ packages=(
   libboost-dev libboost-filesystem-dev libboost-program-options-dev
   libyaml-cpp-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  # GStreamer elements (videotestsrc, appsink) let tests stand in for a camera.
-  gstreamer1.0-plugins-base
+  # GStreamer elements (videotestsrc, appsink) let tests stand in for a camera;
+  # the host runs pipelines itself (appsink, the bus), so it builds against them.
+  gstreamer1.0-plugins-base libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
   # Tests: decision lines are validated against docs/schema/ with the
   # jsonschema module; `script` gives the progress-line test a terminal.
   python3-jsonschema bsdutils

@@ -46,6 +46,9 @@ int run_command(const std::vector<std::string>& args) {
     ("only", po::value<std::string>(), "run this agent alone")
     ("schedule", po::value<std::string>(), "adaptive | all-threads (overrides the ontology)")
     ("realtime", "pace a file at its frame rate, dropping frames like a camera")
+    ("skip-bad-frames",
+     "leave out an image of a folder that does not decode (warned about, counted in the "
+     "summary) instead of ending the run with exit 1")
     ("plugin-path", po::value<std::vector<std::string>>()->composing(),
      "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("summary", po::value<std::string>(), "write the run summary as JSON here")
@@ -110,6 +113,7 @@ int run_command(const std::vector<std::string>& args) {
     options.source.fps = fps;
   }
   options.source.realtime = values.count("realtime") > 0;
+  options.source.skip_bad_frames = values.count("skip-bad-frames") > 0;
   options.out = values["out"].as<std::string>();
   if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
   if (values.count("overlay") > 0) options.overlay = values["overlay"].as<std::string>();

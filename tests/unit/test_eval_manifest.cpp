@@ -144,6 +144,17 @@ TEST(EvalLabels, BadRowsNameTheirLine) {
   EXPECT_NE(text.find(file + ":4: error: obstacle must be 1, 0 or empty"), std::string::npos)
       << text;
   EXPECT_NE(text.find(file + ":5: error: distance_m must be a number"), std::string::npos) << text;
+  // "inf" alone means never / nothing ahead; NaN and -inf are no label.
+  write_text(dir / "labels.csv",
+             "frame,obstacle,distance_m,ttc_s\n0,1,-inf,\n1,1,,nan\n2,1,,-inf\n3,1,,inf\n");
+  const std::string infinite = error_of([&] { monocle::read_labels(dir / "labels.csv"); });
+  EXPECT_NE(infinite.find(file + ":2: error: distance_m must be a number"), std::string::npos)
+      << infinite;
+  EXPECT_NE(infinite.find(file + ":3: error: ttc_s must be a number"), std::string::npos)
+      << infinite;
+  EXPECT_NE(infinite.find(file + ":4: error: ttc_s must be a number"), std::string::npos)
+      << infinite;
+  EXPECT_EQ(infinite.find(file + ":5:"), std::string::npos) << infinite;
   write_text(dir / "labels.csv", "frame,obstacle\n");
   EXPECT_NE(
       error_of([&] { monocle::read_labels(dir / "labels.csv"); }).find(":1: error: header must be"),

@@ -7,7 +7,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-#include <opencv2/videoio/registry.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -111,6 +110,10 @@ class Options {
   }
   Options& realtime() {
     value_.realtime = true;
+    return *this;
+  }
+  Options& skip_bad_frames() {
+    value_.skip_bad_frames = true;
     return *this;
   }
   operator const SourceOptions&() const { return value_; }  // NOLINT: implicit on purpose
@@ -413,6 +416,45 @@ TEST(ImageFolder, UndecodableImageEndsTheStreamNamingIt) {
   EXPECT_TRUE(contains(*source->failure(), (dir / "2.png").string())) << *source->failure();
 }
 
+// The PNG signature, then bytes that are no PNG chunk: OpenCV finds its PNG
+// decoder by the signature, whose header read then fails.
+void write_png_with_garbage_body(const fs::path& file) {
+  std::ofstream(file, std::ios::binary) << "\x89PNG\r\n\x1a\n" << std::string(200, 'x');
+}
+
+TEST(ImageFolder, PngWithAValidSignatureAndAGarbageBodyEndsTheStreamNotRepeatsAFrame) {
+  const TempDir dir;
+  write_gray_image(dir / "0.png", 0);
+  write_gray_image(dir / "1.png", 1);
+  write_png_with_garbage_body(dir / "2.png");
+  write_gray_image(dir / "3.png", 3);
+  const auto source = open_frame_source(Options(dir.path().string()).fps(10.0));
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), 2U) << "the previous frame came out again";
+  ASSERT_TRUE(source->failure().has_value());
+  EXPECT_TRUE(contains(*source->failure(), (dir / "2.png").string())) << *source->failure();
+  EXPECT_TRUE(contains(*source->failure(), "--skip-bad-frames")) << *source->failure();
+}
+
+TEST(ImageFolder, SkipBadFramesLeavesBadImagesOutKeepingFrameNumbers) {
+  const TempDir dir;
+  write_png_with_garbage_body(dir / "0.png");
+  write_gray_image(dir / "1.png", 1);
+  write_png_with_garbage_body(dir / "2.png");
+  std::ofstream(dir / "3.png") << "not a png";
+  write_gray_image(dir / "4.png", 4);
+  const auto source = open_frame_source(Options(dir.path().string()).fps(10.0).skip_bad_frames());
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  ASSERT_EQ(frames.size(), 2U);
+  EXPECT_FALSE(source->failure().has_value());
+  EXPECT_EQ(source->skipped_frames(), 3U);
+  EXPECT_EQ(frames[0].sequence, 1U);
+  EXPECT_EQ(frames[1].sequence, 4U);
+  EXPECT_DOUBLE_EQ(frames[1].timestamp_s, 0.4);
+  EXPECT_EQ(index_of(frames[0].gray), 1);
+  EXPECT_EQ(index_of(frames[1].gray), 4);
+}
+
 TEST(ImageFolder, UndecodableFirstImageIsAnInputError) {
   const TempDir dir;
   std::ofstream(dir / "0.jpg") << "not a jpeg";
@@ -442,25 +484,42 @@ void expect_clock_timestamps(const std::vector<CapturedFrame>& frames) {
   }
 }
 
+// GStreamer and its base plugins (videotestsrc, appsink) are build and test
+// dependencies (tools/install-deps.sh): these tests do not skip.
 TEST(LiveSource, GStreamerPipelineYieldsItsBuffers) {
-  if (!cv::videoio_registry::hasBackend(cv::CAP_GSTREAMER)) {
-    GTEST_SKIP() << "OpenCV built without GStreamer";
-  }
   const std::string pipeline =
       "videotestsrc num-buffers=10 ! video/x-raw,width=160,height=120 ! videoconvert ! appsink";
-  std::unique_ptr<FrameSource> source;
-  try {
-    source = open_frame_source(Options(pipeline));
-  } catch (const InputError& error) {
-    // The backend is there but the plugins (gstreamer1.0-plugins-base) may not be.
-    GTEST_SKIP() << "GStreamer pipeline unavailable here: " << error.what();
-  }
+  const std::unique_ptr<FrameSource> source = open_frame_source(Options(pipeline));
   EXPECT_EQ(source->kind(), SourceKind::pipeline_or_url);
   const std::vector<CapturedFrame> frames = read_all(*source);
   EXPECT_EQ(frames.size(), 10U);
   expect_clock_timestamps(frames);
   EXPECT_EQ(frames.front().gray.size(), cv::Size(160, 120));
   EXPECT_FALSE(source->failure().has_value()) << "EOS is an end, not a failure";
+}
+
+TEST(LiveSource, GStreamerErrorMidStreamIsAFailureNamingTheElement) {
+  // identity (GStreamer core) fails its 11th buffer; videotestsrc then sends
+  // the end of stream that OpenCV's backend took for a clean end.
+  const std::string pipeline =
+      "videotestsrc num-buffers=30 ! video/x-raw,format=BGR,width=64,height=48 ! identity "
+      "name=breaker error-after=10 ! appsink";
+  const std::unique_ptr<FrameSource> source = open_frame_source(Options(pipeline));
+  const std::vector<CapturedFrame> frames = read_all(*source);
+  EXPECT_LE(frames.size(), 10U);
+  EXPECT_GE(frames.size(), 1U);
+  ASSERT_TRUE(source->failure().has_value()) << "an element's error is not an end of stream";
+  EXPECT_TRUE(contains(*source->failure(), "element 'breaker'")) << *source->failure();
+  EXPECT_TRUE(contains(*source->failure(), "Failed after iterations as requested"))
+      << *source->failure();
+}
+
+TEST(LiveSource, PipelineThatDoesNotParseOrHasNoAppsinkIsNamed) {
+  const std::string unknown = error_text(Options("nosuchelement ! appsink"));
+  EXPECT_TRUE(contains(unknown, "nosuchelement ! appsink: error: the pipeline does not parse"))
+      << unknown;
+  const std::string no_sink = error_text(Options("videotestsrc num-buffers=1 ! fakesink"));
+  EXPECT_TRUE(contains(no_sink, "the pipeline has no appsink")) << no_sink;
 }
 
 // A file:// URL takes the live path (clock time, no container timing), so

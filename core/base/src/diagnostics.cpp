@@ -15,6 +15,25 @@ std::string Diagnostic::to_string() const {
   return out.str();
 }
 
+std::string quote_input(std::string_view text) {
+  // Appended piece by piece: "'" + std::string(text) trips a false -Wrestrict in g++ 12.
+  std::string quoted;
+  quoted += '\'';
+  if (text.size() <= kMaxQuotedChars) {
+    quoted += text;
+    quoted += '\'';
+    return quoted;
+  }
+  size_t cut = kMaxQuotedChars;
+  // Back off continuation bytes (10xxxxxx) so no character is split.
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) --cut;
+  quoted += text.substr(0, cut);
+  quoted += "...' (";
+  quoted += std::to_string(text.size());
+  quoted += " bytes)";
+  return quoted;
+}
+
 std::string format_diagnostics(const Diagnostics& diagnostics) {
   std::string text;
   for (const Diagnostic& diagnostic : diagnostics) {

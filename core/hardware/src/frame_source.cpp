@@ -121,6 +121,7 @@ class ConfiguredSource final : public FrameSource {
     return inner_->expected_frames();
   }
   [[nodiscard]] std::optional<std::string> failure() const override { return inner_->failure(); }
+  [[nodiscard]] uint64_t skipped_frames() const override { return inner_->skipped_frames(); }
 
  private:
   std::unique_ptr<FrameSource> inner_;

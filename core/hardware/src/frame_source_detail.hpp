@@ -7,8 +7,10 @@
 
 #include <opencv2/videoio.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +30,32 @@ class FramePlanes {
   cv::Mat without_alpha_;  // BGR from BGRA
   cv::Mat eight_bit_;      // 8-bit from 16-bit or floating point
   cv::Mat gray_;           // GRAY8 when the image is colour
+};
+
+// What the live sources (cameras, streams, pipelines) share: frames numbered
+// and timed by the steady clock from the first one, and how a stream ends.
+class LiveStream {
+ public:
+  explicit LiveStream(std::string label) : label_(std::move(label)) {}
+
+  // Numbers `frame` and stamps it with the clock's time since the first frame.
+  void stamp(CapturedFrame& frame);
+  // Ends the stream as failed: logs the reason (after the label); false.
+  bool fail(const std::string& why);
+  // Ends the stream cleanly (info log); false.
+  bool end();
+
+  [[nodiscard]] const std::string& label() const noexcept { return label_; }
+  [[nodiscard]] uint64_t delivered() const noexcept { return delivered_; }
+  [[nodiscard]] bool ended() const noexcept { return ended_; }
+  [[nodiscard]] const std::optional<std::string>& failure() const noexcept { return failure_; }
+
+ private:
+  std::string label_;
+  std::chrono::steady_clock::time_point first_frame_time_;
+  uint64_t delivered_ = 0;
+  bool ended_ = false;
+  std::optional<std::string> failure_;
 };
 
 // "640x480", "30 fps" style fragments for describe().
@@ -50,6 +78,8 @@ std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& fold
                                                const SourceOptions& options);
 std::unique_ptr<FrameSource> open_live_source(const std::string& source,
                                               const SourceOptions& options);
+// A GStreamer pipeline ending in appsink (frame_source_pipeline.cpp).
+std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description);
 
 }  // namespace monocle::detail
 

@@ -1,9 +1,9 @@
 // Frames from a folder of images in natural name order, timed by --fps.
 //
 // An image that does not decode, or whose size differs from the first, ends
-// the stream with an error naming it: skipping it would shift every later
-// frame number against labels.csv and the IMU track, which is worse than
-// stopping where the problem is.
+// the stream with an error naming it. With --skip-bad-frames it is left out
+// instead, counted and warned about, and every frame keeps the number of its
+// image in the folder, so labels.csv and the IMU track stay aligned.
 #include "frame_source_detail.hpp"
 
 #include "monocle/base/diagnostics.hpp"
@@ -42,59 +42,80 @@ bool read_bytes(const std::filesystem::path& file, std::vector<uchar>& bytes, st
 class ImageFolderSource final : public FrameSource {
  public:
   ImageFolderSource(std::filesystem::path folder, std::vector<std::filesystem::path> images,
-                    double fps)
-      : folder_(std::move(folder)), images_(std::move(images)), fps_(fps) {}
+                    double fps, bool skip_bad_frames)
+      : folder_(std::move(folder)),
+        images_(std::move(images)),
+        fps_(fps),
+        skip_bad_frames_(skip_bad_frames) {}
 
   // Decodes image `index` into decoded_; false with `why` when it cannot.
   bool decode(size_t index, std::string& why) {
     if (!read_bytes(images_[index], bytes_, why)) return false;
     // imdecode leaves its destination untouched when no decoder recognises
-    // the bytes, which would silently repeat the previous frame; the
-    // signature check turns that case into an error first. (A recognised file
-    // whose data is corrupt comes back empty and is caught below.)
+    // the bytes; the signature check turns that case into an error first.
     if (!cv::haveImageReader(images_[index].string())) {
       why = "is not an image OpenCV can decode (unknown or damaged file signature)";
       return false;
     }
+    // It also leaves it untouched when the signature is fine but the header
+    // behind it is not (a PNG with a garbage body): decoding into a buffer
+    // of its own that starts empty makes that an empty result, never the
+    // previous frame again. The copy into decoded_ keeps the pixel buffer
+    // the same from frame to frame (frame_source.hpp), at a fraction of the
+    // decoding's cost.
+    scratch_.release();
     try {
       // IMREAD_UNCHANGED keeps gray images gray (no BGR round trip) and lets
       // FramePlanes bring 16-bit and alpha images to 8-bit on its own terms.
-      cv::imdecode(bytes_, cv::IMREAD_UNCHANGED, &decoded_);
+      cv::imdecode(bytes_, cv::IMREAD_UNCHANGED, &scratch_);
     } catch (const cv::Exception& error) {
       why = std::string("decoder error: ") + error.what();
       return false;
     }
-    if (decoded_.empty()) {
+    if (scratch_.empty()) {
       why = "is not a decodable image (corrupt, or a format this OpenCV cannot read)";
       return false;
     }
+    if (primed_size_ && scratch_.size() != first_size_) {
+      why = "is " + size_text(scratch_) + " but the folder started at " +
+            std::to_string(first_size_.width) + "x" + std::to_string(first_size_.height) +
+            "; every image of a clip must have the same size";
+      return false;
+    }
+    scratch_.copyTo(decoded_);
     return true;
   }
 
+  // Decodes the first image (the first that decodes, when skipping) so that a
+  // folder that cannot start is an InputError before the run.
   void prime() {
     std::string why;
-    if (!decode(0, why)) throw InputError({Diagnostic{images_[0], {}, "first image " + why}});
+    while (!decode(position_, why)) {
+      if (!skip_bad_frames_) {
+        throw InputError({Diagnostic{images_[position_], {}, "first image " + why + advice()}});
+      }
+      skip(why);
+      if (position_ >= images_.size()) {
+        throw InputError({Diagnostic{folder_, {}, "no image of the folder decodes"}});
+      }
+    }
     first_size_ = decoded_.size();
+    primed_size_ = true;
     primed_ = true;
   }
 
   bool next(CapturedFrame& frame) override {
     if (ended_) return false;
-    if (position_ >= images_.size()) {
-      ended_ = true;
-      spdlog::info("{}: end of folder after {} images", folder_.string(), position_);
-      return false;
-    }
     std::string why;
-    if (!primed_ && !decode(position_, why)) return fail_stream(why);
-    primed_ = false;
-    if (decoded_.size() != first_size_) {
-      return fail_stream("is " + size_text(decoded_) + " but the folder started at " +
-                         std::to_string(first_size_.width) + "x" +
-                         std::to_string(first_size_.height) +
-                         "; every image of a clip must have the same size");
+    while (!load(frame, why)) {
+      if (position_ >= images_.size()) {
+        ended_ = true;
+        spdlog::info("{}: end of folder after {} images", folder_.string(), position_);
+        return false;
+      }
+      if (!skip_bad_frames_) return fail_stream(why);
+      skip(why);
     }
-    if (!planes_.assign(decoded_, frame, why)) return fail_stream(why);
     frame.sequence = position_;
     frame.timestamp_s = static_cast<double>(position_) / fps_;
     ++position_;
@@ -112,12 +133,34 @@ class ImageFolderSource final : public FrameSource {
   [[nodiscard]] double nominal_fps() const noexcept override { return fps_; }
   [[nodiscard]] std::optional<uint64_t> expected_frames() const override { return images_.size(); }
   [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
+  [[nodiscard]] uint64_t skipped_frames() const override { return skipped_; }
 
  private:
+  // The image at position_ as frame; false with an empty `why` past the
+  // last image, with the reason when that image is bad.
+  bool load(CapturedFrame& frame, std::string& why) {
+    why.clear();
+    if (position_ >= images_.size()) return false;
+    if (!primed_ && !decode(position_, why)) return false;
+    primed_ = false;
+    return planes_.assign(decoded_, frame, why);
+  }
+
+  [[nodiscard]] static std::string advice() {
+    return "; replace or remove the image, or pass --skip-bad-frames to leave such images out";
+  }
+
+  void skip(const std::string& why) {
+    spdlog::warn("{}: {} (frame {}); skipped (--skip-bad-frames)", images_[position_].string(), why,
+                 position_);
+    ++skipped_;
+    ++position_;
+  }
+
   bool fail_stream(const std::string& why) {
     ended_ = true;
     failure_ = images_[position_].string() + ": " + why + " (frame " + std::to_string(position_) +
-               "); stopping here so frame numbers stay aligned";
+               ")" + advice();
     spdlog::error("{}", *failure_);
     return false;
   }
@@ -125,12 +168,16 @@ class ImageFolderSource final : public FrameSource {
   std::filesystem::path folder_;
   std::vector<std::filesystem::path> images_;
   double fps_;
+  bool skip_bad_frames_;
   std::vector<uchar> bytes_;  // encoded file, capacity kept between images
-  cv::Mat decoded_;           // imdecode reuses it while the size stays the same
+  cv::Mat scratch_;           // what imdecode made of the latest file
+  cv::Mat decoded_;           // the latest good image; same buffer while the size stays
   FramePlanes planes_;
   cv::Size first_size_;
+  bool primed_size_ = false;  // first_size_ is known
   size_t position_ = 0;
-  bool primed_ = false;
+  uint64_t skipped_ = 0;
+  bool primed_ = false;  // decoded_ holds image position_, decoded by prime()
   bool ended_ = false;
   std::optional<std::string> failure_;
 };
@@ -155,7 +202,8 @@ std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& fold
   }
   if (!problems.empty()) throw InputError(std::move(problems));
 
-  auto source = std::make_unique<ImageFolderSource>(folder, std::move(images), *options.fps);
+  auto source = std::make_unique<ImageFolderSource>(folder, std::move(images), *options.fps,
+                                                    options.skip_bad_frames);
   source->prime();
   return source;
 }

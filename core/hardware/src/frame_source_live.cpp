@@ -1,6 +1,6 @@
-// Frames from a camera, a GStreamer pipeline or a network stream, timed by
-// the steady clock: live sources have no container time worth trusting, and
-// the agents care about when a frame arrived.
+// Frames from a camera or a network stream, timed by the steady clock: live
+// sources have no container time worth trusting, and the agents care about
+// when a frame arrived. (GStreamer pipelines: frame_source_pipeline.cpp.)
 #include "frame_source_detail.hpp"
 
 #include "monocle/base/diagnostics.hpp"
@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <system_error>
 
@@ -75,13 +74,9 @@ void open_or_throw(cv::VideoCapture& capture, LiveKind kind, const std::string& 
       return;
     }
     case LiveKind::pipeline:
-      if (!capture.open(source, cv::CAP_GSTREAMER)) {
-        fail(source,
-             "cannot start GStreamer pipeline: check it with `gst-launch-1.0` (ending in "
-             "fakesink instead of appsink) and that OpenCV's GStreamer backend and the "
-             "plugins it names are installed");
-      }
-      return;
+      // Run by GstreamerPipeline (open_live_source), not through OpenCV:
+      // OpenCV's backend hides an element's error behind an end of stream.
+      fail(source, "internal: a pipeline reached the OpenCV live source");
     case LiveKind::stream_url:
       if (!capture.open(source, cv::CAP_FFMPEG) && !capture.open(source, cv::CAP_ANY)) {
         fail(source,
@@ -96,31 +91,31 @@ void open_or_throw(cv::VideoCapture& capture, LiveKind kind, const std::string& 
 class LiveSource final : public FrameSource {
  public:
   LiveSource(std::string source, const SourceOptions& options)
-      : source_(std::move(source)), kind_(live_kind_of(source_)), label_(label_of(kind_, source_)) {
+      : source_(std::move(source)),
+        kind_(live_kind_of(source_)),
+        stream_(label_of(kind_, source_)) {
     open_or_throw(capture_, kind_, source_);
     if (options.fps) {
-      spdlog::info("{}: --fps is ignored for live sources; frames are timed by the clock", label_);
+      spdlog::info("{}: --fps is ignored for live sources; frames are timed by the clock",
+                   stream_.label());
     }
     if (options.realtime) {
-      spdlog::debug("{}: live sources are paced by the sender; --realtime has no effect", label_);
+      spdlog::debug("{}: live sources are paced by the sender; --realtime has no effect",
+                    stream_.label());
     }
     backend_ = capture_.getBackendName();
   }
 
   bool next(CapturedFrame& frame) override {
-    if (ended_) return false;
+    if (stream_.ended()) return false;
     try {
       if (!capture_.read(decoded_) || decoded_.empty()) return end_of_frames();
       std::string why;
-      if (!planes_.assign(decoded_, frame, why)) return fail_stream(why);
+      if (!planes_.assign(decoded_, frame, why)) return stream_.fail(why);
     } catch (const cv::Exception& error) {
-      return fail_stream(std::string("capture error: ") + error.what());
+      return stream_.fail(std::string("capture error: ") + error.what());
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (delivered_ == 0) first_frame_time_ = now;
-    frame.sequence = delivered_;
-    frame.timestamp_s = std::chrono::duration<double>(now - first_frame_time_).count();
-    ++delivered_;
+    stream_.stamp(frame);
     return true;
   }
 
@@ -132,7 +127,7 @@ class LiveSource final : public FrameSource {
 
   [[nodiscard]] std::string describe() const override {
     const std::string size = decoded_.empty() ? "size not known yet" : size_text(decoded_);
-    return label_ + " (" + size + ", " + fps_text(nominal_fps()) + ", " + backend_ + ")";
+    return stream_.label() + " (" + size + ", " + fps_text(nominal_fps()) + ", " + backend_ + ")";
   }
 
   [[nodiscard]] double nominal_fps() const noexcept override {
@@ -144,7 +139,7 @@ class LiveSource final : public FrameSource {
     }
   }
 
-  [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
+  [[nodiscard]] std::optional<std::string> failure() const override { return stream_.failure(); }
 
  private:
   // A camera has no end: when it stops, it vanished (unplugged, driver
@@ -152,40 +147,36 @@ class LiveSource final : public FrameSource {
   // (num-buffers, a sender that finished), so only "nothing at all" fails.
   bool end_of_frames() {
     const bool is_camera = kind() == SourceKind::camera;
-    if (is_camera || delivered_ == 0) {
-      return fail_stream(delivered_ == 0 ? "delivered no frame"
+    const uint64_t delivered = stream_.delivered();
+    if (is_camera || delivered == 0) {
+      return stream_.fail(delivered == 0 ? "delivered no frame"
                                          : "stopped delivering frames after " +
-                                               std::to_string(delivered_) + " (disconnected?)");
+                                               std::to_string(delivered) + " (disconnected?)");
     }
-    ended_ = true;
-    spdlog::info("{}: end of stream after {} frames", label_, delivered_);
-    return false;
-  }
-
-  bool fail_stream(const std::string& why) {
-    ended_ = true;
-    failure_ = label_ + ": " + why;
-    spdlog::error("{}", *failure_);
-    return false;
+    return stream_.end();
   }
 
   std::string source_;
   LiveKind kind_;
-  std::string label_;
   cv::VideoCapture capture_;
   std::string backend_;
   cv::Mat decoded_;  // the backend writes into this buffer frame after frame
   FramePlanes planes_;
-  std::chrono::steady_clock::time_point first_frame_time_;
-  uint64_t delivered_ = 0;
-  bool ended_ = false;
-  std::optional<std::string> failure_;
+  LiveStream stream_;
 };
 
 }  // namespace
 
 std::unique_ptr<FrameSource> open_live_source(const std::string& source,
                                               const SourceOptions& options) {
+  if (live_kind_of(source) == LiveKind::pipeline) {
+    if (options.fps) {
+      spdlog::info(
+          "GStreamer pipeline: --fps is ignored for live sources; frames are timed by "
+          "the clock");
+    }
+    return open_pipeline_source(source);
+  }
   return std::make_unique<LiveSource>(source, options);
 }
 

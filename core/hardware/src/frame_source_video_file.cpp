@@ -2,6 +2,7 @@
 #include "frame_source_detail.hpp"
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/hardware/video_end.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -71,6 +72,7 @@ class VideoFileSource final : public FrameSource {
       return fail_stream(std::string("decoder error: ") + error.what());
     }
     frame.sequence = delivered_;
+    note_position();
     frame.timestamp_s = timestamp_of(delivered_);
     ++delivered_;
     return true;
@@ -104,6 +106,18 @@ class VideoFileSource final : public FrameSource {
     return has_container_fps() ? container_fps_ : assumed_fps;
   }
 
+  // Keeps the container's time of the latest frame (whatever --fps says) and
+  // whether it has kept increasing, for telling the end of the file from a cut.
+  void note_position() {
+    const double position_s = capture_.get(cv::CAP_PROP_POS_MSEC) / 1000.0;
+    if (delivered_ == 0) first_container_s_ = position_s;
+    const double t = position_s - first_container_s_;
+    if (!std::isfinite(t) || (delivered_ > 0 && !(t > last_container_s_))) {
+      container_times_usable_ = false;
+    }
+    last_container_s_ = t;
+  }
+
   // Seconds since the first frame: the container's timestamp while it keeps
   // increasing; from the first one that does not (missing, repeated, out of
   // order) onwards, counted frames at the nominal rate, continuing from the
@@ -133,13 +147,13 @@ class VideoFileSource final : public FrameSource {
 
   bool finish() {
     ended_ = true;
-    // The container's frame count is an estimate for some formats; only a
-    // clear shortfall means the file was cut short or a frame would not decode.
-    const auto delivered = static_cast<double>(delivered_);
-    if (expected_frames_ > 0.0 && delivered + 1.0 < expected_frames_) {
-      return fail_stream("stopped after " + std::to_string(delivered_) + " of " +
-                         std::to_string(static_cast<uint64_t>(expected_frames_)) +
-                         " frames: the file is truncated or a frame does not decode");
+    VideoEnd end;
+    end.decoded_frames = delivered_;
+    end.announced_frames = expected_frames_;
+    end.announced_fps = container_fps_;
+    if (container_times_usable_ && delivered_ > 0) end.last_frame_s = last_container_s_;
+    if (const std::optional<std::string> cut = video_cut_short(end)) {
+      return fail_stream(*cut + "; check it with `ffprobe " + file_.string() + "`");
     }
     spdlog::info("{}: end of video after {} frames", file_.string(), delivered_);
     return false;
@@ -167,6 +181,9 @@ class VideoFileSource final : public FrameSource {
   double first_position_s_ = 0.0;
   double last_timestamp_s_ = 0.0;
   bool counting_frames_ = false;
+  double first_container_s_ = 0.0;
+  double last_container_s_ = 0.0;
+  bool container_times_usable_ = true;
   uint64_t counting_base_index_ = 0;
   double counting_base_s_ = 0.0;
 };

@@ -45,6 +45,12 @@ std::vector<Field> split_fields(std::string_view line) {
   return fields;
 }
 
+// A number as the file wrote it, cut (and quoted) only when it is long: a
+// valid number may still be a million zeros.
+std::string as_written(std::string_view text) {
+  return text.size() <= kMaxQuotedChars ? std::string(text) : quote_input(text);
+}
+
 std::string format_range(double min, double max) {
   return fmt::format("{}..{}", min, max);  // shortest form: -90..90, 0..25.5
 }
@@ -75,8 +81,8 @@ class Parser {
     }
     if (normalized != header_) {
       problem(line_number, 1,
-              "expected the header '" + header_ + "', found '" + std::string(trim(line)) +
-                  "'; the first line must name the columns " + std::string(format_.header_help));
+              "expected the header '" + header_ + "', found " + quote_input(trim(line)) +
+                  "; the first line must name the columns " + std::string(format_.header_help));
     }
   }
 
@@ -88,8 +94,8 @@ class Parser {
     const auto [stop, error] = std::from_chars(begin, end, value);
     if (field.text.empty() || error != std::errc{} || stop != end || !std::isfinite(value)) {
       problem(line_number, field.column,
-              std::string(name) + " is '" + std::string(field.text) +
-                  "', not a finite number; write it as a decimal such as -12.5");
+              std::string(name) + " is " + quote_input(field.text) +
+                  ", not a finite number; write it as a decimal such as -12.5");
       return std::nullopt;
     }
     return value;
@@ -116,7 +122,7 @@ class Parser {
       }
       if (*value < column.min || *value > column.max) {
         problem(line_number, field.column,
-                std::string(column.name) + " " + std::string(field.text) + " is outside " +
+                std::string(column.name) + " " + as_written(field.text) + " is outside " +
                     format_range(column.min, column.max) + std::string(column.range_help));
         valid = false;
         continue;
@@ -126,7 +132,7 @@ class Parser {
     if (!t) return;
     if (!rows_.empty() && *t < rows_.back().t) {
       problem(line_number, fields[0].column,
-              "t goes backwards (" + std::string(fields[0].text) + " after " +
+              "t goes backwards (" + as_written(fields[0].text) + " after " +
                   std::to_string(rows_.back().t) + " on line " + std::to_string(last_row_line_) +
                   "); rows must be sorted by time");
       return;

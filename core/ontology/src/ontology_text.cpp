@@ -1,5 +1,7 @@
 #include "ontology_text.hpp"
 
+#include "monocle/base/diagnostics.hpp"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -62,13 +64,7 @@ std::string format_number(double value) {
 }
 
 std::string in_quotes(std::string_view text) {
-  // Built by appending: "'" + std::string(text) trips a false -Wrestrict in g++ 12.
-  std::string quoted;
-  quoted.reserve(text.size() + 2);
-  quoted += '\'';
-  quoted += text;
-  quoted += '\'';
-  return quoted;
+  return quote_input(text);  // a long scalar is cut, not echoed whole
 }
 
 std::string join(std::span<const std::string> items) {

@@ -30,6 +30,7 @@ nlohmann::json to_json(const RunSummary& summary) {
           {"frames", summary.frames},
           {"obstacle_frames", summary.obstacle_frames},
           {"unknown_frames", summary.unknown_frames},
+          {"frames_skipped", summary.frames_skipped},
           {"messages", summary.messages},
           {"wall_s", summary.wall_s},
           {"cpu_s", summary.cpu_s},
@@ -52,6 +53,10 @@ std::string to_text(const RunSummary& summary) {
       summary.unknown_frames, summary.wall_s, summary.fps, summary.cpu_s,
       summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0,
       summary.peak_rss_kib / 1024, summary.schedule, summary.output);
+  if (summary.frames_skipped > 0) {
+    text += fmt::format("  {} input frame(s) skipped as undecodable (--skip-bad-frames)\n",
+                        summary.frames_skipped);
+  }
   for (const AgentRunStats& agent : summary.agents) {
     text += fmt::format(
         "  {:<22} runs {:>6}  skipped {:>6}  failures {:>3}{}  cpu {:8.1f} ms "

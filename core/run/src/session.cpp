@@ -298,6 +298,7 @@ RunSummary Session::finish() {
   summary.fps = summary.wall_s > 0 ? static_cast<double>(summary.frames) / summary.wall_s : 0.0;
   summary.peak_rss_kib = peak_rss_kib();
   summary.messages = state.space.posted_count();
+  summary.frames_skipped = state.source->skipped_frames();
   for (size_t i = 0; i < state.agents.size(); ++i) {
     summary.agents[i].failures = state.agents[i]->failures();
     summary.agents[i].restarts = state.agents[i]->restarts();

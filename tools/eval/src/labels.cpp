@@ -45,7 +45,9 @@ std::optional<double> parse_number(std::string_view text, bool& ok) {
     return std::numeric_limits<double>::infinity();
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc{} || end != text.data() + text.size() || std::isnan(value)) ok = false;
+  // from_chars also reads "nan" and "-inf": neither is a distance or a time
+  // to contact ("inf", never, is the one infinity a label means).
+  if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(value)) ok = false;
   return value;
 }
 
@@ -69,8 +71,7 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
     const std::string_view line = trim(text);
     if (line_number == 1) {
       if (line != kHeader) {
-        problem(1,
-                "header must be '" + std::string(kHeader) + "', found '" + std::string(line) + "'");
+        problem(1, "header must be '" + std::string(kHeader) + "', found " + quote_input(line));
         break;
       }
       continue;
@@ -87,7 +88,7 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
         std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), frame);
     if (error != std::errc{} || end != fields[0].data() + fields[0].size() || frame >= kMaxFrames) {
       problem(line_number, "frame must be a whole number 0.." + std::to_string(kMaxFrames - 1) +
-                               ", found '" + std::string(fields[0]) + "'");
+                               ", found " + quote_input(fields[0]));
       continue;
     }
     FrameLabel label;
@@ -96,8 +97,7 @@ std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
     } else if (fields[1] == "0") {
       label.obstacle = false;
     } else if (!fields[1].empty()) {
-      problem(line_number,
-              "obstacle must be 1, 0 or empty, found '" + std::string(fields[1]) + "'");
+      problem(line_number, "obstacle must be 1, 0 or empty, found " + quote_input(fields[1]));
       continue;
     }
     bool distance_ok = true;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace monocle {
@@ -49,6 +50,14 @@ class OutputError : public std::runtime_error {
 
 // Joins diagnostics one per line.
 std::string format_diagnostics(const Diagnostics& diagnostics);
+
+// How much of a piece of the user's input a message quotes: enough to
+// recognise it, not a 50 MB scalar echoed whole.
+inline constexpr size_t kMaxQuotedChars = 80;
+
+// `text` in single quotes, cut after kMaxQuotedChars bytes (at a UTF-8
+// character boundary) with "..." and its full length: 'abc...' (5000000 bytes).
+std::string quote_input(std::string_view text);
 
 }  // namespace monocle
 

@@ -34,13 +34,16 @@ struct CapturedFrame {
 enum class SourceKind { video_file, image_folder, camera, pipeline_or_url };
 
 struct SourceOptions {
-  std::string source;                        // path, folder, index, /dev/videoN, pipeline, URL
-  std::optional<double> fps;                 // required for image folders; overrides files
-  std::optional<std::filesystem::path> imu;  // sidecar CSV t,pitch_deg,roll_deg
-  std::optional<float> fixed_pitch_deg;      // --pitch
+  std::string source;                             // path, folder, index, /dev/videoN, pipeline, URL
+  std::optional<double> fps;                      // required for image folders; overrides files
+  std::optional<std::filesystem::path> imu;       // sidecar CSV t,pitch_deg,roll_deg
+  std::optional<float> fixed_pitch_deg;           // --pitch
   std::optional<std::filesystem::path> odometry;  // sidecar CSV t,speed_mps
   std::optional<double> fixed_speed_mps;          // --speed
-  bool realtime = false;                     // pace files at their frame rate
+  bool realtime = false;                          // pace files at their frame rate
+  // An image of a folder that does not decode is skipped (counted, warned
+  // about) instead of ending the run (--skip-bad-frames).
+  bool skip_bad_frames = false;
 };
 
 class FrameSource {
@@ -68,6 +71,10 @@ class FrameSource {
   // file cut short, an image that does not decode). Lets the caller tell a run
   // that saw all of its input from one that did not, without exceptions.
   [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
+
+  // Frames of the input left out because they did not decode (only with
+  // skip_bad_frames); their sequence numbers are missing from the stream.
+  [[nodiscard]] virtual uint64_t skipped_frames() const { return 0; }
 };
 
 // How open_frame_source reads a --source string. Decided from the text first

@@ -31,6 +31,7 @@ struct RunSummary {
   uint64_t frames = 0;
   uint64_t obstacle_frames = 0;
   uint64_t unknown_frames = 0;  // decisions taken while no agent had an estimate
+  uint64_t frames_skipped = 0;  // input frames left out as undecodable (--skip-bad-frames)
   uint64_t messages = 0;
   double wall_s = 0.0;
   double cpu_s = 0.0;  // whole process, user + system

@@ -1,0 +1,29 @@
+// Clock timing and the end of a live stream, shared by the live sources.
+#include "frame_source_detail.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace monocle::detail {
+
+void LiveStream::stamp(CapturedFrame& frame) {
+  const auto now = std::chrono::steady_clock::now();
+  if (delivered_ == 0) first_frame_time_ = now;
+  frame.sequence = delivered_;
+  frame.timestamp_s = std::chrono::duration<double>(now - first_frame_time_).count();
+  ++delivered_;
+}
+
+bool LiveStream::fail(const std::string& why) {
+  ended_ = true;
+  failure_ = label_ + ": " + why;
+  spdlog::error("{}", *failure_);
+  return false;
+}
+
+bool LiveStream::end() {
+  ended_ = true;
+  spdlog::info("{}: end of stream after {} frames", label_, delivered_);
+  return false;
+}
+
+}  // namespace monocle::detail

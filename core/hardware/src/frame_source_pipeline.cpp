@@ -1,0 +1,58 @@
+// Frames from a GStreamer pipeline ending in appsink, timed by the steady
+// clock like every live source. Run through GstreamerPipeline, which reads
+// the pipeline's bus, so an element that fails mid-stream is an input
+// failure naming it, not a clean end.
+#include "frame_source_detail.hpp"
+#include "gstreamer_pipeline.hpp"
+
+namespace monocle::detail {
+namespace {
+
+class PipelineSource final : public FrameSource {
+ public:
+  explicit PipelineSource(const std::string& description)
+      : stream_("GStreamer pipeline '" + description + "'"), pipeline_(description) {}
+
+  bool next(CapturedFrame& frame) override {
+    if (stream_.ended()) return false;
+    std::string why;
+    switch (pipeline_.pull(decoded_, why)) {
+      case GstreamerPipeline::Pulled::end_of_stream:
+        // A pipeline may end on purpose (num-buffers, a file played out);
+        // one that ends before its first frame delivered nothing at all.
+        return stream_.delivered() == 0 ? stream_.fail("delivered no frame") : stream_.end();
+      case GstreamerPipeline::Pulled::error:
+        return stream_.fail("GStreamer error after " + std::to_string(stream_.delivered()) +
+                            " frames from " + why);
+      case GstreamerPipeline::Pulled::frame:
+        break;
+    }
+    if (!planes_.assign(decoded_, frame, why)) return stream_.fail(why);
+    stream_.stamp(frame);
+    return true;
+  }
+
+  [[nodiscard]] SourceKind kind() const noexcept override { return SourceKind::pipeline_or_url; }
+
+  [[nodiscard]] std::string describe() const override {
+    const std::string size = decoded_.empty() ? "size not known yet" : size_text(decoded_);
+    return stream_.label() + " (" + size + ", " + fps_text(nominal_fps()) + ", GStreamer)";
+  }
+
+  [[nodiscard]] double nominal_fps() const noexcept override { return pipeline_.fps(); }
+  [[nodiscard]] std::optional<std::string> failure() const override { return stream_.failure(); }
+
+ private:
+  LiveStream stream_;
+  GstreamerPipeline pipeline_;
+  cv::Mat decoded_;  // the pipeline's buffers are copied into this one
+  FramePlanes planes_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description) {
+  return std::make_unique<PipelineSource>(description);
+}
+
+}  // namespace monocle::detail
