@@ -29,7 +29,8 @@ TEST(VideoEnd, VariableFrameRateFileReadToItsDurationIsWhole) {
 TEST(VideoEnd, FewerFramesAndFewerSecondsIsACut) {
   const std::optional<std::string> cut = video_cut_short(end_of(15, 30, 25.0, 0.56));
   ASSERT_TRUE(cut.has_value());
-  EXPECT_NE(cut->find("stopped after 15 of 30 frames"), std::string::npos) << *cut;
+  EXPECT_NE(cut->find("stopped after 15 of 30 frames, at 0.56 s of 1.20 s"), std::string::npos)
+      << *cut;
   EXPECT_NE(cut->find("truncated"), std::string::npos) << *cut;
   EXPECT_TRUE(video_cut_short(end_of(120, 9295, 1000.0, 4.0)).has_value());
 }

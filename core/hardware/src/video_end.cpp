@@ -1,5 +1,7 @@
 #include "monocle/hardware/video_end.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,8 +37,8 @@ std::optional<std::string> video_cut_short(const VideoEnd& end) {
   if (*end.last_frame_s + end_tolerance_s(end.announced_fps, duration_s) >= duration_s) {
     return std::nullopt;  // read to the end: the count was an estimate (variable frame rate)
   }
-  return counts + ", at " + std::to_string(*end.last_frame_s) + " s of " +
-         std::to_string(duration_s) + " s: the file is truncated or a frame does not decode";
+  return counts + fmt::format(", at {:.2f} s of {:.2f} s", *end.last_frame_s, duration_s) +
+         ": the file is truncated or a frame does not decode";
 }
 
 }  // namespace monocle
