@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -43,6 +44,7 @@ struct BadInput {
   std::optional<std::pair<size_t, size_t>> lines;
   std::vector<std::pair<std::string, nlohmann::json>> summary;  // fields of --summary
   size_t max_err_bytes = 4000;                                  // no input is echoed whole
+  std::function<void(const fs::path&)> prepare;                 // writes what text files cannot be
 };
 
 // gtest names a failing row by this instead of dumping its bytes.
@@ -110,6 +112,25 @@ BadInput gstreamer_error_row() {
   return made;
 }
 
+// The bundled sample (150 MJPEG frames) with 4000 bytes zeroed in its
+// middle: FFmpeg drops the frame it cannot decode and OpenCV does not say.
+BadInput damaged_video_row() {
+  BadInput made = row("video_frame_damaged_mid_file", 0, {},
+                      {"decoded 149 of the 150 frames the container announced: a frame may not "
+                       "have decoded"});
+  made.source = "{dir}/damaged.avi";
+  made.lines = std::pair{size_t{149}, size_t{149}};
+  made.summary = {{"input_failed", false}};
+  made.prepare = [](const fs::path& dir) {
+    fs::copy_file(fs::path(MONOCLE_SOURCE_DIR) / "tests/data/sample/video.avi",
+                  dir / "damaged.avi");
+    std::fstream file(dir / "damaged.avi", std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(static_cast<std::streamoff>(fs::file_size(dir / "damaged.avi") / 2));
+    file << std::string(4000, '\0');
+  };
+  return made;
+}
+
 std::vector<BadInput> cases() {
   BadInput bad_first =
       row("bad_first_image", 2, {},
@@ -151,6 +172,7 @@ std::vector<BadInput> cases() {
                       "replace or remove the image, or pass --skip-bad-frames"}),
                  "..x.", 2, {{"input_failed", true}, {"frames", 2}, {"frames_skipped", 0}}),
       gstreamer_error_row(),
+      damaged_video_row(),
       frames_row(row("bad_image_mid_folder_skipped", 0, {"--skip-bad-frames"},
                      {"{dir}/frames/2.png: is not a decodable image", "skipped"}),
                  "..x.", 3, {{"input_failed", false}, {"frames", 3}, {"frames_skipped", 1}}),
@@ -164,6 +186,7 @@ TEST_P(BadInputs, ExitCodeAndMessage) {
   const TempDir dir;
   write_frames(dir / "frames", row.frames);
   for (const File& file : row.files) write_text(dir / file.name, file.text);
+  if (row.prepare) row.prepare(dir.path());
   std::vector<std::string> args{"run",
                                 "--config",
                                 std::string(MONOCLE_SOURCE_DIR) + "/config/ontology.yaml",
@@ -178,8 +201,9 @@ TEST_P(BadInputs, ExitCodeAndMessage) {
                                 "--log-level",
                                 "warn"};
   for (const std::string& arg : row.args) args.push_back(with_dir(arg, dir.path()));
-  // The folder's rate, unless the row's case is a bad one.
-  if (std::find(row.args.begin(), row.args.end(), "--fps") == row.args.end()) {
+  // The folder's rate, unless the row's case is a bad one or the source a file.
+  if (std::find(row.args.begin(), row.args.end(), "--fps") == row.args.end() &&
+      row.source == "{dir}/frames") {
     args.insert(args.end(), {"--fps", "10"});
   }
   const HostRun run = run_host(args);

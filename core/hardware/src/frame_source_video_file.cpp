@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <system_error>
 
@@ -155,8 +156,30 @@ class VideoFileSource final : public FrameSource {
     if (const std::optional<std::string> cut = video_cut_short(end)) {
       return fail_stream(*cut + "; check it with `ffprobe " + file_.string() + "`");
     }
+    report_count_mismatch();
     spdlog::info("{}: end of video after {} frames", file_.string(), delivered_);
     return false;
+  }
+
+  // A file read to its end with fewer frames than announced: either the
+  // count was an estimate (variable frame rate: far off) or FFmpeg dropped a
+  // frame it could not decode, which OpenCV does not report (a frame or a
+  // few short of an exact count). Only the second is worth a warning.
+  void report_count_mismatch() const {
+    if (!(expected_frames_ > 0.0 && std::isfinite(expected_frames_))) return;
+    const double missing = expected_frames_ - static_cast<double>(delivered_);
+    if (missing < 0.5) return;
+    const auto announced = static_cast<uint64_t>(std::llround(expected_frames_));
+    if (missing <= std::max(2.0, 0.02 * expected_frames_)) {
+      spdlog::warn(
+          "{}: decoded {} of the {} frames the container announced: a frame may not have "
+          "decoded (FFmpeg drops damaged frames without telling), so later frames may be "
+          "early against labels; check it with `ffprobe -count_frames {}`",
+          file_.string(), delivered_, announced, file_.string());
+    } else {
+      spdlog::info("{}: decoded {} frames where the container estimated {} (variable frame rate)",
+                   file_.string(), delivered_, announced);
+    }
   }
 
   bool fail_stream(const std::string& why) {
