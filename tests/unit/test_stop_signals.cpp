@@ -113,6 +113,27 @@ TEST_P(StopSignals, ASecondSignalEndsTheProcessAtOnceKeepingTheLines) {
               read_text(dir / "summary.json").empty());
 }
 
+// A live source with nothing to give (every buffer dropped before the
+// appsink): the wait for its next frame ends on the signal too.
+TEST(StopSignalsLive, SigintWhileAPipelineDeliversNothingEndsTheRun) {
+  const TempDir dir;
+  write_text(dir / "ontology.yaml", "version: 1\nagents:\n  test_good: {}\n");
+  HostChild host({"run", "--config", (dir / "ontology.yaml").string(), "--source",
+                  "videotestsrc is-live=true ! identity drop-probability=1.0 ! appsink",
+                  "--plugin-path", std::string(MONOCLE_TEST_PLUGIN_DIR) + "/good", "--out",
+                  (dir / "out.jsonl").string(), "--summary", (dir / "summary.json").string(),
+                  "--log-level", "info"});
+  // Started: the source is open and the run waits for its first frame.
+  ASSERT_TRUE(eventually([&] { return std::filesystem::exists(dir / "out.jsonl"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  host.signal(SIGINT);
+  const auto run = host.wait();
+  EXPECT_EQ(run.exit_code, 130) << run.err;
+  const auto summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(summary.at("end_reason"), "interrupted");
+  EXPECT_EQ(summary.at("frames"), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothSchedules, StopSignals, ::testing::Values("adaptive", "all-threads"),
                          [](const auto& test_param) {
                            return test_param.param == "adaptive" ? std::string("adaptive")

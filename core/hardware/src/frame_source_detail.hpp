@@ -79,7 +79,8 @@ std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& fold
 std::unique_ptr<FrameSource> open_live_source(const std::string& source,
                                               const SourceOptions& options);
 // A GStreamer pipeline ending in appsink (frame_source_pipeline.cpp).
-std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description);
+std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description,
+                                                  const std::atomic<bool>* stop);
 
 }  // namespace monocle::detail
 

@@ -175,7 +175,7 @@ std::unique_ptr<FrameSource> open_live_source(const std::string& source,
           "GStreamer pipeline: --fps is ignored for live sources; frames are timed by "
           "the clock");
     }
-    return open_pipeline_source(source);
+    return open_pipeline_source(source, options.stop);
   }
   return std::make_unique<LiveSource>(source, options);
 }

@@ -10,8 +10,8 @@ namespace {
 
 class PipelineSource final : public FrameSource {
  public:
-  explicit PipelineSource(const std::string& description)
-      : stream_("GStreamer pipeline '" + description + "'"), pipeline_(description) {}
+  PipelineSource(const std::string& description, const std::atomic<bool>* stop)
+      : stream_("GStreamer pipeline '" + description + "'"), pipeline_(description, stop) {}
 
   bool next(CapturedFrame& frame) override {
     if (stream_.ended()) return false;
@@ -51,8 +51,9 @@ class PipelineSource final : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description) {
-  return std::make_unique<PipelineSource>(description);
+std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description,
+                                                  const std::atomic<bool>* stop) {
+  return std::make_unique<PipelineSource>(description, stop);
 }
 
 }  // namespace monocle::detail

@@ -109,8 +109,8 @@ struct GstreamerPipeline::Handles {
   BusPtr bus;
 };
 
-GstreamerPipeline::GstreamerPipeline(const std::string& description)
-    : handles_(std::make_unique<Handles>()) {
+GstreamerPipeline::GstreamerPipeline(const std::string& description, const std::atomic<bool>* stop)
+    : handles_(std::make_unique<Handles>()), stop_(stop) {
   initialise_once(description);
   GError* raw = nullptr;
   handles_->pipeline.reset(gst_parse_launch(description.c_str(), &raw));
@@ -175,6 +175,7 @@ GstreamerPipeline::Pulled GstreamerPipeline::pull(cv::Mat& image, std::string& w
       why = *error_;
       return Pulled::error;
     }
+    if (!sample && stop_ != nullptr && stop_->load()) return Pulled::end_of_stream;
     if (!sample && gst_app_sink_is_eos(sink) != FALSE) {
       // The end of stream an element's failure sends may overtake its error.
       error_ = pending_error(handles_->bus.get());

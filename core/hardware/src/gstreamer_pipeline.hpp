@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,7 +20,9 @@ class GstreamerPipeline {
   // Parses and starts `description`. Throws InputError naming the pipeline
   // and GStreamer's reason when it does not parse, has no appsink or will
   // not start.
-  explicit GstreamerPipeline(const std::string& description);
+  // `stop`, when set, ends a wait for the next buffer (pull() answers
+  // end_of_stream); nullptr: pull() waits for a buffer, an error or the end.
+  GstreamerPipeline(const std::string& description, const std::atomic<bool>* stop);
   GstreamerPipeline(const GstreamerPipeline&) = delete;
   GstreamerPipeline& operator=(const GstreamerPipeline&) = delete;
   GstreamerPipeline(GstreamerPipeline&&) = delete;
@@ -40,6 +43,7 @@ class GstreamerPipeline {
   struct Handles;  // GStreamer objects, kept out of this header
   std::unique_ptr<Handles> handles_;
   std::optional<std::string> error_;  // seen on the bus, reported at the next pull
+  const std::atomic<bool>* stop_;
   double fps_ = 0.0;
 };
 

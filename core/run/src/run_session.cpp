@@ -61,7 +61,9 @@ RunSummary run_session(const RunOptions& options) {
 
   // Open everything that can fail on user input before creating any agent:
   // the source, the decisions file and the summary file.
-  std::unique_ptr<FrameSource> source = open_frame_source(options.source);
+  SourceOptions source_options = options.source;
+  source_options.stop = &stop_requested();  // a live source's wait ends on a signal
+  std::unique_ptr<FrameSource> source = open_frame_source(source_options);
   JsonLinesWriter decisions(options.out);
   std::ofstream summary_file;
   if (options.summary.has_value()) {

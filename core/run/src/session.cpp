@@ -253,6 +253,11 @@ const FrameRecord* Session::step() {
     return nullptr;
   }
   if (!state.source->next(state.captured)) {
+    if (stop_requested().load()) {  // a live source's wait, ended by the signal
+      summary.end_reason = "interrupted";
+      state.over = true;
+      return nullptr;
+    }
     if (const std::optional<std::string> failure = state.source->failure(); failure.has_value()) {
       summary.end_reason = "input failed: " + *failure;
       summary.input_failed = true;

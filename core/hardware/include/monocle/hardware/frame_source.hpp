@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -44,6 +45,10 @@ struct SourceOptions {
   // An image of a folder that does not decode is skipped (counted, warned
   // about) instead of ending the run (--skip-bad-frames).
   bool skip_bad_frames = false;
+  // Set when the run is to end (a signal): a source that waits for its next
+  // frame (a GStreamer pipeline with nothing to give) looks at it every
+  // 200 ms and then ends its stream. nullptr: nothing asks.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 class FrameSource {
