@@ -42,7 +42,7 @@ option(MONOCLE_UNITY_BUILD "Compile each host role as one translation unit" ON)
 
 set(MONOCLE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
-if(MONOCLE_UNITY_BUILD)
+if(MONOCLE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # In a unity build a .cpp is no longer the main file, so g++ warns about a
   # class of its own (AdaptiveScheduler::State) holding a type from its
   # anonymous namespace; both still live in that one .cpp.
@@ -62,6 +62,8 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+include(cmake/Sanitizers.cmake)
+
 add_subdirectory(sdk)
 add_subdirectory(core)
 add_subdirectory(plugins)
@@ -72,12 +74,16 @@ add_subdirectory(tools)
 get_property(_monocle_agents GLOBAL PROPERTY MONOCLE_BUILTIN_AGENTS)
 add_custom_target(host DEPENDS monocle monocle-agent-runner scenegen ${_monocle_agents})
 
-if(MONOCLE_BUILD_TESTS)
+if(MONOCLE_FUZZ)
+  # The fuzz build is the harnesses and what they link, nothing else.
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(MONOCLE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(MONOCLE_BUILD_BENCH)
+if(MONOCLE_BUILD_BENCH AND NOT MONOCLE_FUZZ)
   find_package(benchmark QUIET)
   add_subdirectory(bench)
 endif()

@@ -16,9 +16,32 @@ function(monocle_add_test source)
     MONOCLE_PLUGIN_DIR="${MONOCLE_PLUGIN_OUTPUT_DIR}"
     MONOCLE_TEST_PLUGIN_DIR="${MONOCLE_TEST_PLUGIN_DIR}"
     MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>")
-  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data;MONOCLE_PLUGIN_PATH=")
+  set(_environment
+    "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456"
+    "XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data" "MONOCLE_PLUGIN_PATH="
+    ${MONOCLE_SANITIZER_TEST_ENV})
+  if(_name IN_LIST MONOCLE_TESTS_EXPECTING_SIGSEGV AND MONOCLE_SANITIZE MATCHES "address")
+    # These tests crash a plugin on purpose and check that the process dies
+    # of SIGSEGV (139, "killed by signal 11"); ASan's own SEGV handler would
+    # turn that into exit status 1. The fault is the test's, not a finding.
+    list(TRANSFORM _environment REPLACE "^ASAN_OPTIONS=(.*)$" "ASAN_OPTIONS=\\1:handle_segv=0")
+  endif()
+  if(_name MATCHES "${MONOCLE_THREADED_TESTS}")
+    add_dependencies(monocle_threaded_tests ${_name})
+    gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "${_environment}" LABELS threads)
+  else()
+    gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_environment}")
+  endif()
 endfunction()
+
+# The tests of code that runs on several threads (the schedulers, the message
+# space between agents, agents in child processes): the ThreadSanitizer build
+# (tools/run-tests.sh --tsan) builds and runs only these, by label.
+set(MONOCLE_THREADED_TESTS
+  "^test_(scheduler_.*|agent_isolation|isolation_.*|agent_instance|agents_together)$")
+add_custom_target(monocle_threaded_tests)
+set(MONOCLE_TESTS_EXPECTING_SIGSEGV test_isolation_faults test_agent_isolation)
 
 # Helpers shared by the tests: frames from cv::Mat, synthetic scenes.
 file(GLOB _support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
@@ -140,5 +163,13 @@ add_test(NAME RunProgress.OnATerminalOnly
 get_property(_shell_tests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _shell_tests)
   set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT
-    "XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data" "MONOCLE_PLUGIN_PATH=")
+    "XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data" "MONOCLE_PLUGIN_PATH="
+    ${MONOCLE_SANITIZER_TEST_ENV})
 endforeach()
+
+# The packaging tests install and run the build as a user would get it: a
+# sanitized build is not that (its binaries need the sanitizer runtime and
+# its options), and they test CMake's and cpack's install rules, not code.
+# The sanitized suite leaves them out by this label (tools/run-tests.sh).
+set_tests_properties(Install.TreeRunsRelocatedAndBuildsAnAgent
+  Install.DebianPackagesInstallRunAndPurge PROPERTIES LABELS packaging)

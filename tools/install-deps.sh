@@ -16,6 +16,9 @@ packages=(
   python3-jsonschema bsdutils
   # The Debian packages: cpack needs dpkg-shlibdeps for their dependencies.
   dpkg-dev
+  # The sanitizer and fuzzing stages (tools/run-tests.sh --sanitize): clang's
+  # libFuzzer and its sanitizer runtimes; ccache for rebuilds.
+  clang libclang-rt-14-dev ccache
 )
 
 missing=()

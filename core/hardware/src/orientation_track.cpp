@@ -19,15 +19,23 @@ constexpr std::array<time_series_csv::Column, 2> kImuColumns{{
 constexpr time_series_csv::Format kImuFormat{
     "IMU", "--imu", "t (seconds from the first frame), pitch_deg and roll_deg", kImuColumns};
 
-}  // namespace
-
-OrientationTrack OrientationTrack::load(const std::filesystem::path& file) {
-  std::vector<Sample> samples;
-  for (const time_series_csv::Row& row : time_series_csv::read(file, kImuFormat)) {
+OrientationTrack orientation_from_rows(const std::vector<time_series_csv::Row>& rows) {
+  std::vector<OrientationTrack::Sample> samples;
+  for (const time_series_csv::Row& row : rows) {
     samples.push_back(
         {row.t, Orientation{static_cast<float>(row.values[0]), static_cast<float>(row.values[1])}});
   }
   return OrientationTrack(std::move(samples));
+}
+
+}  // namespace
+
+OrientationTrack OrientationTrack::load(const std::filesystem::path& file) {
+  return orientation_from_rows(time_series_csv::read(file, kImuFormat));
+}
+
+OrientationTrack OrientationTrack::parse(std::string_view text, const std::filesystem::path& file) {
+  return orientation_from_rows(time_series_csv::parse(text, file, kImuFormat));
 }
 
 OrientationTrack::OrientationTrack(std::vector<Sample> samples) : samples_(std::move(samples)) {

@@ -20,14 +20,20 @@ constexpr std::array<time_series_csv::Column, 1> kOdometryColumns{{
 constexpr time_series_csv::Format kOdometryFormat{
     "odometry", "--odometry", "t (seconds from the first frame) and speed_mps", kOdometryColumns};
 
+SpeedTrack speed_from_rows(const std::vector<time_series_csv::Row>& rows) {
+  std::vector<SpeedTrack::Sample> samples;
+  for (const time_series_csv::Row& row : rows) samples.push_back({row.t, row.values[0]});
+  return SpeedTrack(std::move(samples));
+}
+
 }  // namespace
 
 SpeedTrack SpeedTrack::load(const std::filesystem::path& file) {
-  std::vector<Sample> samples;
-  for (const time_series_csv::Row& row : time_series_csv::read(file, kOdometryFormat)) {
-    samples.push_back({row.t, row.values[0]});
-  }
-  return SpeedTrack(std::move(samples));
+  return speed_from_rows(time_series_csv::read(file, kOdometryFormat));
+}
+
+SpeedTrack SpeedTrack::parse(std::string_view text, const std::filesystem::path& file) {
+  return speed_from_rows(time_series_csv::parse(text, file, kOdometryFormat));
 }
 
 SpeedTrack::SpeedTrack(std::vector<Sample> samples) : samples_(std::move(samples)) {

@@ -161,13 +161,17 @@ class Parser {
 }  // namespace
 
 std::vector<Row> read(const std::filesystem::path& file, const Format& format) {
-  const std::string content = read_input_file(file, format.what, format.option, kMaxSidecarBytes);
+  return parse(read_input_file(file, format.what, format.option, kMaxSidecarBytes), file, format);
+}
+
+std::vector<Row> parse(std::string_view content, const std::filesystem::path& file,
+                       const Format& format) {
   Parser parser(file, format);
   int line_number = 0;
   size_t start = 0;
   while (start < content.size()) {
     const size_t end = std::min(content.find('\n', start), content.size());
-    std::string_view text(content.data() + start, end - start);
+    std::string_view text = content.substr(start, end - start);
     start = end + 1;
     ++line_number;
     if (line_number == 1 && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 BOM

@@ -38,6 +38,11 @@ struct Row {
 // Throws InputError listing every problem (at most 20).
 std::vector<Row> read(const std::filesystem::path& file, const Format& format);
 
+// Same, from the file's text (read() reads it with the sidecar checks, the
+// fuzz harness hands it bytes); `file` names it in diagnostics.
+std::vector<Row> parse(std::string_view content, const std::filesystem::path& file,
+                       const Format& format);
+
 // The value at `t` between samples sorted by `.t`, by `blend(before, after,
 // fraction)`; clamped to the first/last sample outside the recorded range
 // (and for NaN). `samples` must not be empty.

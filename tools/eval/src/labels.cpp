@@ -54,8 +54,12 @@ std::optional<double> parse_number(std::string_view text, bool& ok) {
 std::vector<FrameLabel> read_labels(const std::filesystem::path& file) {
   // Bounded and regular like every sidecar (base/input_file.hpp), so a wrong
   // path in a manifest can neither hang the evaluation nor fill its memory.
-  std::istringstream in(
-      read_input_file(file, "labels", "the manifest's labels key", kMaxSidecarBytes));
+  return parse_labels(
+      read_input_file(file, "labels", "the manifest's labels key", kMaxSidecarBytes), file);
+}
+
+std::vector<FrameLabel> parse_labels(std::string_view content, const std::filesystem::path& file) {
+  std::istringstream in{std::string(content)};
   Diagnostics problems;
   const auto problem = [&](int line, std::string message) {
     problems.push_back(Diagnostic{file, SourceMark{line, 0}, std::move(message)});

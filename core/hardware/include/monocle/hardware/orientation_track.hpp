@@ -6,6 +6,7 @@
 #include "monocle/hardware/frame_source.hpp"
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 namespace monocle {
@@ -20,6 +21,8 @@ class OrientationTrack {
   // Reads and validates the CSV. Throws InputError naming file:line and the
   // problem (bad header, non-numeric value, time going backwards, ...).
   static OrientationTrack load(const std::filesystem::path& file);
+  // Same, from the CSV's text; `file` names it in diagnostics.
+  static OrientationTrack parse(std::string_view text, const std::filesystem::path& file);
   explicit OrientationTrack(std::vector<Sample> samples);
 
   // Interpolated orientation at `t`; clamped to the first/last sample outside

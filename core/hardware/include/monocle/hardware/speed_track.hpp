@@ -5,6 +5,7 @@
 #define MONOCLE_HARDWARE_SPEED_TRACK_HPP
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 namespace monocle {
@@ -19,6 +20,8 @@ class SpeedTrack {
   // Reads and validates the CSV. Throws InputError naming file:line and the
   // problem (bad header, non-numeric value, time going backwards, ...).
   static SpeedTrack load(const std::filesystem::path& file);
+  // Same, from the CSV's text; `file` names it in diagnostics.
+  static SpeedTrack parse(std::string_view text, const std::filesystem::path& file);
   explicit SpeedTrack(std::vector<Sample> samples);
 
   // Interpolated speed at `t`; clamped to the first/last sample outside the

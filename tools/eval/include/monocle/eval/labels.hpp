@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace monocle {
@@ -20,6 +21,9 @@ struct FrameLabel {
 // stay unlabelled). Throws InputError naming file:line for a bad header, a
 // malformed number, a negative or repeated frame.
 std::vector<FrameLabel> read_labels(const std::filesystem::path& file);
+
+// Same, from the file's text; `file` names it in diagnostics.
+std::vector<FrameLabel> parse_labels(std::string_view text, const std::filesystem::path& file);
 
 // Scores by the question asked: each frame with a labelled distance or TTC
 // gets obstacle = distance < danger.distance_m or TTC < danger.ttc_s (no TTC

@@ -39,6 +39,10 @@ struct EvalManifest {
 // clip, not a broken manifest.
 EvalManifest read_manifest(const std::filesystem::path& file);
 
+// Same, from the manifest's text; `file` names it in diagnostics and its
+// folder is what relative paths (and included manifests) resolve against.
+EvalManifest parse_manifest(const std::string& text, const std::filesystem::path& file);
+
 // Keeps the clips of set `set` only. Throws InputError naming the sets the
 // manifest has when none of its clips is in `set`.
 void keep_set(EvalManifest& manifest, const std::string& set);

@@ -1,0 +1,2 @@
+clips: []
+extra: 1

@@ -1,0 +1,4 @@
+include:
+  - manifest: shared.yaml
+    set: train
+  - {manifest: /nonexistent/other.yaml}
