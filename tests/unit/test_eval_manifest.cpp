@@ -121,6 +121,24 @@ TEST(EvalManifest, CameraThatIsNotAPathIsAnErrorWithItsPlace) {
       << text;
 }
 
+// Found by fuzz_manifest (tests/fuzz/corpus/manifest/edge_map_key.yaml):
+// a list or map as a key made yaml-cpp throw BadConversion, not InputError.
+TEST(EvalManifest, AKeyThatIsAListOrAMapIsAnErrorWithItsPlace) {
+  const std::string clip_key = error_of(
+      [] { monocle::parse_manifest("clips:\n  - ? {name: a}\n    : source\n", "/m/m.yaml"); });
+  EXPECT_NE(clip_key.find("/m/m.yaml:2:7: error: a key must be a name"), std::string::npos)
+      << clip_key;
+  const std::string top_key = error_of([] {
+    monocle::parse_manifest("? [a, b]\n: 1\nclips:\n  - {name: a, source: a.avi}\n", "/m/m.yaml");
+  });
+  EXPECT_NE(top_key.find("/m/m.yaml:1:3: error: a key must be a name"), std::string::npos)
+      << top_key;
+  const std::string include_key = error_of(
+      [] { monocle::parse_manifest("include:\n  - {manifest: o.yaml, [set]: x}\n", "/m/m.yaml"); });
+  EXPECT_NE(include_key.find("/m/m.yaml:2:24: error: a key must be a name"), std::string::npos)
+      << include_key;
+}
+
 TEST(EvalLabels, ReadsValuesInfinityAndEmptyFields) {
   const TempDir dir;
   write_text(dir / "labels.csv", "frame,obstacle,distance_m,ttc_s\n0,1,1.5,3.0\n2,,,inf\n1,0,,\n");

@@ -42,7 +42,10 @@ class ManifestReader {
 
   EvalManifest read() {
     // Bounded and regular like the ontology (base/input_file.hpp).
-    const std::string text = read_input_file(file_, "manifest", "--manifest", kMaxConfigBytes);
+    return parse(read_input_file(file_, "manifest", "--manifest", kMaxConfigBytes));
+  }
+
+  EvalManifest parse(const std::string& text) {
     YAML::Node root;
     try {
       root = YAML::Load(text);
@@ -55,7 +58,9 @@ class ManifestReader {
       error(mark_of(root), "the manifest must be a map with a 'clips:' list (or 'include:')");
     } else {
       for (const auto& entry : root) {
-        const auto key = entry.first.as<std::string>();
+        const std::optional<std::string> name = key_of(entry.first);
+        if (!name) continue;
+        const std::string& key = *name;
         if (key != "clips" && key != "include")
           error(mark_of(entry.first),
                 "unknown key '" + key + "'; the top-level keys are 'clips' and 'include'");
@@ -100,7 +105,12 @@ class ManifestReader {
       std::optional<std::string> set;
       bool valid = true;
       for (const auto& entry : item) {
-        const auto key = entry.first.as<std::string>();
+        const std::optional<std::string> name = key_of(entry.first);
+        if (!name) {
+          valid = false;
+          continue;
+        }
+        const std::string& key = *name;
         if (key == "set") {
           set = scalar(entry.second, key);
           valid = valid && set.has_value() && is_clip_name(*set);
@@ -144,6 +154,15 @@ class ManifestReader {
     return path.is_absolute() ? path : (base_ / path).lexically_normal();
   }
 
+  // A map key as text. YAML allows a list or a map as a key (`? [a, b]`),
+  // which yaml-cpp cannot convert to a string: it throws BadConversion, which
+  // is not the InputError callers expect (found by fuzz_manifest).
+  std::optional<std::string> key_of(const YAML::Node& key) {
+    if (key.IsScalar()) return key.Scalar();
+    error(mark_of(key), "a key must be a name, not a list, a map or nothing");
+    return std::nullopt;
+  }
+
   std::optional<std::string> scalar(const YAML::Node& value, const std::string& key) {
     if (!value.IsScalar() || value.as<std::string>().empty()) {
       error(mark_of(value), "'" + key + "' must be a non-empty text value");
@@ -173,7 +192,9 @@ class ManifestReader {
     clip.line = mark_of(node).line;
     bool has_source = false;
     for (const auto& entry : node) {
-      const auto key = entry.first.as<std::string>();
+      const std::optional<std::string> key_name = key_of(entry.first);
+      if (!key_name) continue;
+      const std::string& key = *key_name;
       const YAML::Node& value = entry.second;
       if (key == "name") {
         if (const auto name = scalar(value, key)) {
@@ -240,6 +261,10 @@ class ManifestReader {
 
 EvalManifest read_manifest(const std::filesystem::path& file) {
   return ManifestReader(file).read();
+}
+
+EvalManifest parse_manifest(const std::string& text, const std::filesystem::path& file) {
+  return ManifestReader(file).parse(text);
 }
 
 void keep_set(EvalManifest& manifest, const std::string& set) {

@@ -1,0 +1,3 @@
+clips:
+  - ? {name: a}
+    : source
