@@ -20,11 +20,12 @@ function(monocle_add_test source)
     "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456"
     "XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-xdg-data" "MONOCLE_PLUGIN_PATH="
     ${MONOCLE_SANITIZER_TEST_ENV})
-  if(_name IN_LIST MONOCLE_TESTS_EXPECTING_SIGSEGV AND MONOCLE_SANITIZE MATCHES "address")
+  if(_name IN_LIST MONOCLE_TESTS_EXPECTING_SIGSEGV AND MONOCLE_SANITIZE)
     # These tests crash a plugin on purpose and check that the process dies
-    # of SIGSEGV (139, "killed by signal 11"); ASan's own SEGV handler would
-    # turn that into exit status 1. The fault is the test's, not a finding.
-    list(TRANSFORM _environment REPLACE "^ASAN_OPTIONS=(.*)$" "ASAN_OPTIONS=\\1:handle_segv=0")
+    # of SIGSEGV (139, "killed by signal 11"); the sanitizer's own SEGV
+    # handler would turn that into a report and exit status 1 (ASan) or 66
+    # (TSan). The fault is the test's, not a finding.
+    list(TRANSFORM _environment REPLACE "^([AT]SAN_OPTIONS)=(.*)$" "\\1=\\2:handle_segv=0")
   endif()
   if(_name MATCHES "${MONOCLE_THREADED_TESTS}")
     add_dependencies(monocle_threaded_tests ${_name})
