@@ -59,13 +59,13 @@ configure() {
 run_asan() {
   configure build-asan -DMONOCLE_SANITIZE=address,undefined
   cmake --build build-asan -j "$(nproc)"
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 900 -LE packaging
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 900 --no-tests=error -LE packaging
 }
 
 run_tsan() {
   configure build-tsan -DMONOCLE_SANITIZE=thread
   cmake --build build-tsan -j "$(nproc)" --target monocle_threaded_tests
-  ctest --test-dir build-tsan --output-on-failure -j "$(nproc)" --timeout 900 -L threads
+  ctest --test-dir build-tsan --output-on-failure -j "$(nproc)" --timeout 900 --no-tests=error -L threads
 }
 
 run_fuzz() {
@@ -73,7 +73,7 @@ run_fuzz() {
     -DMONOCLE_BUILD_TESTS=OFF
   cmake --build build-fuzz -j "$(nproc)" --target fuzzers
   # Each harness once over its seed corpus: the crashes found so far stay fixed.
-  ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" --timeout 300
+  ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" --timeout 300 --no-tests=error
   tools/fuzz.sh build-fuzz "$fuzz_seconds"
 }
 

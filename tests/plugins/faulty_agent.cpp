@@ -8,9 +8,10 @@
 // Built against sdk/ alone like any third-party plugin.
 #include <monocle/sdk/agent_plugin.hpp>
 
+#include <sys/mman.h>
+
 #include <chrono>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -40,21 +41,43 @@ const monocle_agent_descriptor kDescriptor = {
   for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
 }
 
-void crash() {
+// Not checked by UBSan (build-asan): its null check would end the process
+// with a report and status 1 before the store, and the tests need the
+// SIGSEGV a plugin's real null dereference gives.
+__attribute__((no_sanitize("undefined"))) void crash() {
   // Through a volatile address, so the compiler emits the store (and the
   // process gets SIGSEGV) instead of reasoning about a null pointer.
   volatile std::uintptr_t address = 0;
   *reinterpret_cast<volatile int*>(address) = 1;  // NOLINT: on purpose
 }
 
+// Anonymous memory made resident at once (MAP_POPULATE), not page by page:
+// touching each page through malloc took 0.3 s per 16 MiB on the loaded
+// 2-core machine (0.6 s under ASan), so the cap was not reached before the
+// call's 1.3 s hang deadline; populated, a chunk takes about 30 ms.
+class ResidentChunk {
+ public:
+  explicit ResidentChunk(std::size_t size)
+      : size_(size),
+        address_(mmap(nullptr, size, PROT_READ | PROT_WRITE,
+                      MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0)) {}
+  ResidentChunk(const ResidentChunk&) = delete;
+  ResidentChunk& operator=(const ResidentChunk&) = delete;
+  ~ResidentChunk() {
+    if (address_ != MAP_FAILED) munmap(address_, size_);
+  }
+
+ private:
+  std::size_t size_;
+  void* address_;
+};
+
 [[noreturn]] void eat_memory() {
   constexpr std::size_t kChunk = std::size_t{16} << 20;
   constexpr std::size_t kMaxChunks = 256;  // 4 GiB: a bound even if nothing stops it
-  std::vector<std::unique_ptr<char[]>> chunks;
-  for (std::size_t i = 0; i < kMaxChunks; ++i) {
-    chunks.push_back(std::make_unique<char[]>(kChunk));
-    std::memset(chunks.back().get(), 1, kChunk);  // resident, not just reserved
-  }
+  std::vector<std::unique_ptr<ResidentChunk>> chunks;
+  for (std::size_t i = 0; i < kMaxChunks; ++i)
+    chunks.push_back(std::make_unique<ResidentChunk>(kChunk));
   hang();
 }
 
