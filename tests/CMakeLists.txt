@@ -27,12 +27,16 @@ function(monocle_add_test source)
     # (TSan). The fault is the test's, not a finding.
     list(TRANSFORM _environment REPLACE "^([AT]SAN_OPTIONS)=(.*)$" "\\1=\\2:handle_segv=0")
   endif()
+  # The environment reaches each discovered test as `env VAR=value... test`:
+  # gtest_discover_tests(PROPERTIES ENVIRONMENT "A;B;C") keeps only the first
+  # variable (the others become stray property names), which had silently
+  # dropped XDG_DATA_HOME and MONOCLE_PLUGIN_PATH= from every GoogleTest test.
+  set_target_properties(${_name} PROPERTIES CROSSCOMPILING_EMULATOR "env;${_environment}")
   if(_name MATCHES "${MONOCLE_THREADED_TESTS}")
     add_dependencies(monocle_threaded_tests ${_name})
-    gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "${_environment}" LABELS threads)
+    gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
   else()
-    gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_environment}")
+    gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 
