@@ -52,7 +52,12 @@ set(_monocle_supp ${CMAKE_SOURCE_DIR}/tools/sanitizers)
 if(MONOCLE_SANITIZE MATCHES "address")
   list(APPEND MONOCLE_SANITIZER_TEST_ENV
     "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_init_order=1:check_initialization_order=1:detect_stack_use_after_return=1"
-    "LSAN_OPTIONS=suppressions=${_monocle_supp}/lsan.supp:print_suppressions=0")
+    "LSAN_OPTIONS=suppressions=${_monocle_supp}/lsan.supp:print_suppressions=0"
+    # Opening a source, Debian's OpenCV also probes its gPhoto2 backend
+    # (DSLR cameras), whose gp_camera_autodetect leaks 22 KB per process
+    # (libusb device lists, through a port module it has unloaded by exit,
+    # so no suppression can name it). No test uses a gPhoto2 camera.
+    "OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0")
 endif()
 if(MONOCLE_SANITIZE MATCHES "undefined")
   list(APPEND MONOCLE_SANITIZER_TEST_ENV
