@@ -137,6 +137,8 @@ struct Session::State {
   monocle_danger danger{};
   std::optional<Orientation> mounting;  // the ontology's camera pitch/roll
   CapturedFrame captured;
+  monocle_frame frame{};       // what the agents are handed this frame (step())
+  std::vector<Message> inbox;  // the messages delivered this frame (step())
   FrameRecord record;
   RunSummary summary;
   std::chrono::steady_clock::time_point wall_start;
@@ -276,8 +278,13 @@ const FrameRecord* Session::step() {
     }
     camera = &state.camera;
   }
-  const monocle_frame frame = to_abi(captured, camera, state.danger, state.mounting);
-  const std::vector<Message> inbox = state.space.drain();
+  // Members, not locals: a wait for the agents cut short by a stop, or a
+  // call abandoned by the hang guard, leaves agent work in flight that still
+  // reads the frame and the messages after step() has returned.
+  state.frame = to_abi(captured, camera, state.danger, state.mounting);
+  state.inbox = state.space.drain();
+  const monocle_frame& frame = state.frame;
+  const std::vector<Message>& inbox = state.inbox;
   if (const std::optional<std::string> failure = state.space.sink_failure()) {
     end_with_output_failure(*failure);
     return nullptr;
