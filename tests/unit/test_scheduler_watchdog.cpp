@@ -4,6 +4,7 @@
 #include <monocle/schedule/scheduler_factory.hpp>
 
 #include "agent_settings.hpp"
+#include "host_process.hpp"
 #include "test_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -51,7 +52,12 @@ TEST(SchedulerWatchdog, AgentStuckInACallIsQuarantinedAndTheOthersGoOn) {
     const std::vector<int> runs = run_live(scheduler, 60, agents.size());
     EXPECT_GE(runs[0], 30);  // the healthy agent kept running
     EXPECT_LE(runs[1], 1);   // the stuck one finished its one call at most
-  }                          // joins the pool: the stuck call ends on its own
+    EXPECT_EQ(scheduler.abandoned_calls(), 1U);
+    // The abandoned call must not outlive its agent (hang_guard.hpp): this
+    // one is slow, not hung, so wait for it to come back before the agents
+    // go; then the scheduler joins its pool as usual.
+    EXPECT_TRUE(monocle::test::eventually([&] { return scheduler.abandoned_calls() == 0; }));
+  }
   EXPECT_FALSE(agents[0]->quarantined());
   ASSERT_TRUE(agents[1]->quarantined());
   EXPECT_NE(agents[1]->quarantine_reason().find("watchdog"), std::string::npos)
