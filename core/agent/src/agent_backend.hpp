@@ -14,6 +14,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace monocle {
 
@@ -35,6 +36,20 @@ class AgentBackend {
   // Fresh child processes started after one was lost.
   [[nodiscard]] virtual uint64_t restarts() const noexcept { return 0; }
 };
+
+// The validated parameters as create() takes them: views into `params`,
+// which must outlive the result.
+[[nodiscard]] inline std::vector<monocle_param_value> abi_param_values(
+    const std::vector<ParamValue>& params) {
+  std::vector<monocle_param_value> values;
+  values.reserve(params.size());
+  for (const ParamValue& param : params) {
+    values.push_back(
+        monocle_param_value{param.key.c_str(), param.type, param.number,
+                            param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str() : nullptr});
+  }
+  return values;
+}
 
 // Creates the agent in this process (create() with `host`, which must
 // outlive the backend). Throws std::runtime_error when create() fails.

@@ -113,13 +113,7 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
     spdlog::debug("agent '{}': learned state in {}", id_, state_dir_);
   }
 
-  std::vector<monocle_param_value> values;
-  values.reserve(settings.params.size());
-  for (const ParamValue& param : settings.params) {
-    values.push_back(
-        monocle_param_value{param.key.c_str(), param.type, param.number,
-                            param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str() : nullptr});
-  }
+  const std::vector<monocle_param_value> values = abi_param_values(settings.params);
   if (isolation_ == IsolationKind::process) {
     const int64_t epoch_ns =
         std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_.time_since_epoch()).count();

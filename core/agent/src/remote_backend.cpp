@@ -105,13 +105,7 @@ class ProcessBackend final : public AgentBackend {
 
  private:
   void start() {
-    std::vector<monocle_param_value> values;
-    values.reserve(settings_.params.size());
-    for (const ParamValue& param : settings_.params) {
-      values.push_back(
-          monocle_param_value{param.key.c_str(), param.type, param.number,
-                              param.type == MONOCLE_PARAM_CHOICE ? param.text.c_str() : nullptr});
-    }
+    const std::vector<monocle_param_value> values = abi_param_values(settings_.params);
     remote_ = std::make_unique<RemoteAgent>(options_, values, epoch_ns_, services_);
     listens_ = remote_->listens();
     evaluate_clock_.restarted();
