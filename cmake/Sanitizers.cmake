@@ -65,5 +65,10 @@ if(MONOCLE_SANITIZE MATCHES "undefined")
 endif()
 if(MONOCLE_SANITIZE STREQUAL "thread")
   list(APPEND MONOCLE_SANITIZER_TEST_ENV
-    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${_monocle_supp}/tsan.supp")
+    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${_monocle_supp}/tsan.supp"
+    # OpenCV's parallel_for_ bodies run serially in the caller: TSan cannot
+    # see the synchronisation inside Debian's (uninstrumented) TBB, so its
+    # worker threads only bring false reports (tools/sanitizers/tsan.supp),
+    # and monocle's own threads are what these tests are for.
+    "OPENCV_FOR_THREADS_NUM=1")
 endif()

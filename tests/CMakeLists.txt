@@ -44,7 +44,7 @@ endfunction()
 # space between agents, agents in child processes): the ThreadSanitizer build
 # (tools/run-tests.sh --tsan) builds and runs only these, by label.
 set(MONOCLE_THREADED_TESTS
-  "^test_(scheduler_.*|agent_isolation|isolation_.*|agent_instance|agents_together)$")
+  "^test_(scheduler_.*|agent_isolation|isolation_.*|agent_instance|agents_together|hang_guard_.*)$")
 add_custom_target(monocle_threaded_tests)
 set(MONOCLE_TESTS_EXPECTING_SIGSEGV test_isolation_faults test_agent_isolation)
 

@@ -8,9 +8,13 @@
 // host log line, ANSI escapes and invalid UTF-8, also posted as a message (bad_text). With
 // after_destroy, destroy() leaves a thread of its own that goes on calling every host service, the
 // bug ABI hosts must survive; it writes what the host answered to the file
-// $MONOCLE_TEST_FAULTY_REPORT names. Otherwise a plain agent: confident, no obstacle, reporting the
-// frame and how many messages it was delivered (to check that on_message reaches an agent in its
-// own process). Built against sdk/ alone like any third-party plugin.
+// $MONOCLE_TEST_FAULTY_REPORT names. With slow_confidence, evaluate_confidence() on that frame
+// takes `slow_ms` (past the in-process hang deadline, so the host abandons the call) and then
+// checks that the frame it was handed is still the same frame with the same pixels, as the hang
+// guard promises an abandoned call; it writes the answer to the same report file. Otherwise a plain
+// agent: confident, no obstacle, reporting the frame and how many messages it was delivered (to
+// check that on_message reaches an agent in its own process). Built against sdk/ alone like any
+// third-party plugin.
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <sys/mman.h>
@@ -31,7 +35,8 @@ namespace {
 
 constexpr const char* kHow[] = {"none",      "crash",    "hang",           "memory",
                                 "throw",     "error",    "region_outside", "big_alloc",
-                                "log_flood", "bad_text", "after_destroy",  nullptr};
+                                "log_flood", "bad_text", "after_destroy",  "slow_confidence",
+                                nullptr};
 
 const monocle_param_decl kParams[] = {
     monocle::sdk::choice_param("how", "crash", kHow,
@@ -39,6 +44,7 @@ const monocle_param_decl kParams[] = {
                                "allocates until stopped"),
     monocle::sdk::int_param("on_frame", 10, 0, 1000000, "frame", "the frame the fault strikes on"),
     monocle::sdk::bool_param("repeat", false, "also on every frame after on_frame"),
+    monocle::sdk::int_param("slow_ms", 6000, 0, 60000, "ms", "how long slow_confidence takes"),
 };
 
 const monocle_agent_descriptor kDescriptor = {
@@ -54,6 +60,17 @@ const monocle_agent_descriptor kDescriptor = {
 constexpr const char* kBadText =
     "looks fine\n[00:00:00.000] [error] forged host line \x1b[31mred\x1b[0m \xff\xfe end";
 
+// Writes `text` to the file `path` names, whole or not at all.
+void write_report(const std::string& path, const std::string& text) {
+  if (path.empty()) return;
+  const std::string tmp = path + ".tmp";
+  if (std::FILE* out = std::fopen(tmp.c_str(), "w")) {
+    std::fputs(text.c_str(), out);
+    std::fclose(out);
+    std::rename(tmp.c_str(), path.c_str());
+  }
+}
+
 // What a plugin thread left running past destroy() does: call the host's
 // services, which must refuse safely, then say what they answered.
 void call_host_after_destroy(const monocle::sdk::Host host, const std::string report) {
@@ -67,14 +84,21 @@ void call_host_after_destroy(const monocle::sdk::Host host, const std::string re
     now = host.now_ns();
     state_dir_null = state_dir_null && !host.state_dir().has_value();
   }
-  if (report.empty()) return;
-  const std::string tmp = report + ".tmp";
-  if (std::FILE* out = std::fopen(tmp.c_str(), "w")) {
-    std::fprintf(out, "refused_posts %d\nnow_ns %lld\nstate_dir_null %d\n", refused_posts,
-                 static_cast<long long>(now), state_dir_null ? 1 : 0);
-    std::fclose(out);
-    std::rename(tmp.c_str(), report.c_str());  // whole, or not there
+  write_report(report, "refused_posts " + std::to_string(refused_posts) + "\nnow_ns " +
+                           std::to_string(now) + "\nstate_dir_null " +
+                           std::to_string(state_dir_null ? 1 : 0) + "\n");
+}
+
+// A sum of every pixel of the gray plane, to tell whether it was overwritten.
+uint64_t pixel_sum(const monocle_image_view& image) noexcept {
+  uint64_t sum = 0;
+  for (int32_t row = 0; row < image.height; ++row) {
+    const uint8_t* pixels = image.data + static_cast<std::ptrdiff_t>(row) * image.stride_bytes;
+    for (int32_t column = 0; column < image.width; ++column) {
+      sum = sum * 31 + pixels[column];
+    }
   }
+  return sum;
 }
 
 [[noreturn]] void hang() {
@@ -143,7 +167,8 @@ class FaultyAgent final : public monocle::sdk::Agent {
       : host_(host),
         how_(params.text("how")),
         on_frame_(static_cast<uint64_t>(params.integer("on_frame"))),
-        repeat_(params.flag("repeat")) {
+        repeat_(params.flag("repeat")),
+        slow_ms_(params.integer("slow_ms")) {
     if (const char* report = std::getenv("MONOCLE_TEST_FAULTY_REPORT")) report_ = report;
   }
   FaultyAgent(const FaultyAgent&) = delete;
@@ -154,7 +179,17 @@ class FaultyAgent final : public monocle::sdk::Agent {
     if (how_ == "after_destroy") std::thread(call_host_after_destroy, host_, report_).detach();
   }
 
-  float evaluate_confidence(const monocle_frame& /*frame*/) override { return 0.9F; }
+  float evaluate_confidence(const monocle_frame& frame) override {
+    if (how_ == "slow_confidence" && strikes(frame)) {
+      const uint64_t sequence = frame.sequence;
+      const uint64_t pixels = pixel_sum(frame.gray);
+      std::this_thread::sleep_for(std::chrono::milliseconds(slow_ms_));
+      write_report(report_, "frame_kept " + std::to_string(frame.sequence == sequence ? 1 : 0) +
+                                "\npixels_kept " +
+                                std::to_string(pixel_sum(frame.gray) == pixels ? 1 : 0) + "\n");
+    }
+    return 0.9F;
+  }
 
   void on_message(const monocle_message& /*message*/) override { ++messages_; }
 
@@ -199,6 +234,7 @@ class FaultyAgent final : public monocle::sdk::Agent {
   std::string how_;
   uint64_t on_frame_;
   bool repeat_;
+  int slow_ms_;
   std::string report_;
   uint64_t messages_ = 0;
 };

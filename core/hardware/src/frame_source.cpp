@@ -122,6 +122,7 @@ class ConfiguredSource final : public FrameSource {
   }
   [[nodiscard]] std::optional<std::string> failure() const override { return inner_->failure(); }
   [[nodiscard]] uint64_t skipped_frames() const override { return inner_->skipped_frames(); }
+  void detach_buffers() override { inner_->detach_buffers(); }
 
  private:
   std::unique_ptr<FrameSource> inner_;

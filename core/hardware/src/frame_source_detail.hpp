@@ -25,6 +25,13 @@ class FramePlanes {
   // Points frame.image and frame.gray at the converted planes. Returns false
   // (and sets `why`) for pixel formats there is no sensible 8-bit view of.
   bool assign(const cv::Mat& decoded, CapturedFrame& frame, std::string& why);
+  // Lets go of the planes handed out: the next assign() converts into new
+  // buffers (FrameSource::detach_buffers).
+  void detach() noexcept {
+    without_alpha_.release();
+    eight_bit_.release();
+    gray_.release();
+  }
 
  private:
   cv::Mat without_alpha_;  // BGR from BGRA

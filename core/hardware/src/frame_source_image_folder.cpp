@@ -134,6 +134,10 @@ class ImageFolderSource final : public FrameSource {
   [[nodiscard]] std::optional<uint64_t> expected_frames() const override { return images_.size(); }
   [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
   [[nodiscard]] uint64_t skipped_frames() const override { return skipped_; }
+  void detach_buffers() override {
+    if (!primed_) decoded_.release();  // a primed frame is not handed out yet
+    planes_.detach();
+  }
 
  private:
   // The image at position_ as frame; false with an empty `why` past the

@@ -140,6 +140,10 @@ class LiveSource final : public FrameSource {
   }
 
   [[nodiscard]] std::optional<std::string> failure() const override { return stream_.failure(); }
+  void detach_buffers() override {
+    decoded_.release();
+    planes_.detach();
+  }
 
  private:
   // A camera has no end: when it stops, it vanished (unplugged, driver

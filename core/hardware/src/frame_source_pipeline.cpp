@@ -41,6 +41,10 @@ class PipelineSource final : public FrameSource {
 
   [[nodiscard]] double nominal_fps() const noexcept override { return pipeline_.fps(); }
   [[nodiscard]] std::optional<std::string> failure() const override { return stream_.failure(); }
+  void detach_buffers() override {
+    decoded_.release();
+    planes_.detach();
+  }
 
  private:
   LiveStream stream_;

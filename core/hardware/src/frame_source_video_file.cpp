@@ -92,6 +92,10 @@ class VideoFileSource final : public FrameSource {
   }
 
   [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
+  void detach_buffers() override {
+    if (!primed_) decoded_.release();  // a primed frame is not handed out yet
+    planes_.detach();
+  }
 
   [[nodiscard]] std::optional<uint64_t> expected_frames() const override {
     if (!(expected_frames_ >= 1.0 && std::isfinite(expected_frames_))) return std::nullopt;

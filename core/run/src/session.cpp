@@ -21,12 +21,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 
 namespace monocle {
 namespace {
-
-// The frame as agents see it. `camera` and `danger` are the session's, valid
-// for as long as the frame is handed out.
+// The frame as agents see it. `camera` points into the frame's inputs and `danger` into the
+// session, valid for as long as the frame is handed out.
 monocle_frame to_abi(const CapturedFrame& captured, const monocle_camera* camera,
                      const monocle_danger& danger, const std::optional<Orientation>& mounting) {
   monocle_frame frame{};
@@ -112,6 +112,19 @@ void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameR
   }
 }
 
+// Everything the agents are handed for one frame. Members of the session,
+// not locals of step(): a wait for the agents cut short by a stop, or a call
+// abandoned by the hang guard, leaves agent work in flight that still reads
+// them after step() has returned. Reused frame after frame, until a call is
+// abandoned: then they are retired, kept as they are for the rest of the
+// process, and later frames get new ones (Scheduler::abandonments).
+struct FrameInputs {
+  CapturedFrame captured;      // its pixels are the source's buffers
+  monocle_camera camera{};     // the frame's camera, when the session has one
+  monocle_frame frame{};       // the ABI's view of the above
+  std::vector<Message> inbox;  // the messages delivered this frame
+};
+
 }  // namespace
 
 std::atomic<bool>& stop_requested() noexcept {
@@ -136,9 +149,9 @@ struct Session::State {
   int camera_height = 0;
   monocle_danger danger{};
   std::optional<Orientation> mounting;  // the ontology's camera pitch/roll
-  CapturedFrame captured;
-  monocle_frame frame{};       // what the agents are handed this frame (step())
-  std::vector<Message> inbox;  // the messages delivered this frame (step())
+  std::unique_ptr<FrameInputs> inputs = std::make_unique<FrameInputs>();
+  std::deque<std::unique_ptr<FrameInputs>> retired_inputs;  // read by abandoned calls
+  uint64_t abandonments_seen = 0;  // the scheduler's count when inputs were last retired
   FrameRecord record;
   RunSummary summary;
   std::chrono::steady_clock::time_point wall_start;
@@ -237,7 +250,7 @@ const std::vector<std::string>& Session::agent_ids() const noexcept {
 }
 
 const CapturedFrame& Session::frame() const noexcept {
-  return state_->captured;
+  return state_->inputs->captured;
 }
 
 const FrameRecord* Session::step() {
@@ -254,7 +267,17 @@ const FrameRecord* Session::step() {
     state.over = true;
     return nullptr;
   }
-  if (!state.source->next(state.captured)) {
+  if (const uint64_t abandonments = state.scheduler->abandonments();
+      abandonments != state.abandonments_seen) {
+    // A call abandoned on the last frame may still read it: it keeps that
+    // frame's inputs, pixels included, and this frame gets new ones.
+    state.abandonments_seen = abandonments;
+    state.retired_inputs.push_back(std::move(state.inputs));
+    state.inputs = std::make_unique<FrameInputs>();
+    state.source->detach_buffers();
+  }
+  FrameInputs& inputs = *state.inputs;
+  if (!state.source->next(inputs.captured)) {
     if (stop_requested().load()) {  // a live source's wait, ended by the signal
       summary.end_reason = "interrupted";
       state.over = true;
@@ -267,7 +290,7 @@ const FrameRecord* Session::step() {
     state.over = true;
     return nullptr;
   }
-  const CapturedFrame& captured = state.captured;
+  const CapturedFrame& captured = inputs.captured;
   FrameRecord& record = state.record;
   const monocle_camera* camera = nullptr;
   if (state.camera_settings.has_value()) {
@@ -276,15 +299,13 @@ const FrameRecord* Session::step() {
       state.camera_width = captured.image.cols;
       state.camera_height = captured.image.rows;
     }
-    camera = &state.camera;
+    inputs.camera = state.camera;
+    camera = &inputs.camera;
   }
-  // Members, not locals: a wait for the agents cut short by a stop, or a
-  // call abandoned by the hang guard, leaves agent work in flight that still
-  // reads the frame and the messages after step() has returned.
-  state.frame = to_abi(captured, camera, state.danger, state.mounting);
-  state.inbox = state.space.drain();
-  const monocle_frame& frame = state.frame;
-  const std::vector<Message>& inbox = state.inbox;
+  inputs.frame = to_abi(captured, camera, state.danger, state.mounting);
+  inputs.inbox = state.space.drain();
+  const monocle_frame& frame = inputs.frame;
+  const std::vector<Message>& inbox = inputs.inbox;
   if (const std::optional<std::string> failure = state.space.sink_failure()) {
     end_with_output_failure(*failure);
     return nullptr;

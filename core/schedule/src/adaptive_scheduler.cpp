@@ -205,7 +205,9 @@ struct AdaptiveScheduler::State {
   boost::asio::thread_pool pool;
   std::vector<std::unique_ptr<Lane>> lanes;  // after `pool`: strands go before it
   std::vector<const Message*> ordered;       // [host-main] this frame's messages, in delivery order
-  std::vector<bool> dispatched;              // [host-main] realtime: handed this frame
+  RetiredStorage<std::vector<const Message*>>
+      retired_orders;            // [host-main] read by abandoned calls
+  std::vector<bool> dispatched;  // [host-main] realtime: handed this frame
   mutable std::mutex mutex;
   std::condition_variable finished;
   AdaptiveSchedulerStats stats;  // [mutex]
@@ -268,6 +270,8 @@ void AdaptiveScheduler::State::work(Lane& lane, const monocle_frame& frame,
 void AdaptiveScheduler::State::abandon(Lane& lane, const char* why, Clock::time_point now,
                                        uint64_t frame) {
   lane.abandoned = true;
+  // Replays hand every lane a view of `ordered`: the call keeps reading it.
+  retired_orders.retire(ordered);
   const auto running = std::chrono::duration_cast<milliseconds>(now - lane.started_at);
   abandon_call(lane.agent, why, running, lane.deadline, frame);
   try {
@@ -441,6 +445,12 @@ void AdaptiveScheduler::settle() noexcept {
 uint64_t AdaptiveScheduler::abandoned_calls() const noexcept {
   const std::lock_guard lock(state_->mutex);
   return state_->abandoned_running_locked();
+}
+
+uint64_t AdaptiveScheduler::abandonments() const noexcept {
+  const std::lock_guard lock(state_->mutex);
+  return static_cast<uint64_t>(std::count_if(state_->lanes.begin(), state_->lanes.end(),
+                                             [](const auto& lane) { return lane->abandoned; }));
 }
 
 void AdaptiveScheduler::run_frame(const monocle_frame& frame, const std::vector<Message>& messages,

@@ -168,6 +168,11 @@ class AllThreadsScheduler final : public Scheduler {
     for (const auto& worker : workers_) count += worker->still_running_after_now() ? 1 : 0;
     return count;
   }
+  [[nodiscard]] uint64_t abandonments() const noexcept override {
+    uint64_t count = 0;
+    for (const auto& worker : workers_) count += worker->abandoned() ? 1 : 0;
+    return count;
+  }
 
  private:
   // Waits for the worker's work: true when it finished. False when it
@@ -178,7 +183,7 @@ class AllThreadsScheduler final : public Scheduler {
     std::optional<Clock::time_point> stop_seen;
     while (!worker.wait_for(kStopPoll)) {
       if (worker.overdue()) {
-        worker.abandon("hang", frame);
+        abandon(worker, "hang", frame);
         return false;
       }
       if (options_.stop != nullptr && options_.stop->load()) {
@@ -186,7 +191,7 @@ class AllThreadsScheduler final : public Scheduler {
         const auto now = Clock::now();
         if (!stop_seen.has_value()) stop_seen = now;
         if (now - *stop_seen > kStopGrace) {
-          worker.abandon("interrupted", frame);
+          abandon(worker, "interrupted", frame);
           return false;
         }
       }
@@ -194,9 +199,15 @@ class AllThreadsScheduler final : public Scheduler {
     return true;
   }
 
+  void abandon(DedicatedWorker& worker, const char* why, uint64_t frame) noexcept {
+    worker.abandon(why, frame);
+    retired_orders_.retire(ordered_);
+  }
+
   SchedulerOptions options_;
   std::vector<std::unique_ptr<DedicatedWorker>> workers_;
-  std::vector<const Message*> ordered_;
+  std::vector<const Message*> ordered_;  // this frame's messages, in delivery order
+  RetiredStorage<std::vector<const Message*>> retired_orders_;  // read by abandoned calls
   uint64_t last_frame_ = 0;
 };
 

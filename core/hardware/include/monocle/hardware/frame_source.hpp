@@ -80,6 +80,13 @@ class FrameSource {
   // Frames of the input left out because they did not decode (only with
   // skip_bad_frames); their sequence numbers are missing from the stream.
   [[nodiscard]] virtual uint64_t skipped_frames() const { return 0; }
+
+  // The frames handed out so far keep their pixels: the next frame is
+  // decoded into new buffers instead of over the last one. The session asks
+  // for this after the hang guard abandoned a call that may still read the
+  // last frame (schedule/hang_guard.hpp); otherwise a source reuses its
+  // buffers frame after frame.
+  virtual void detach_buffers() = 0;
 };
 
 // How open_frame_source reads a --source string. Decided from the text first

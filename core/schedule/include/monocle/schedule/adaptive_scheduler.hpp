@@ -42,6 +42,7 @@ class AdaptiveScheduler final : public Scheduler {
   [[nodiscard]] const char* name() const noexcept override;
   void settle() noexcept override;
   [[nodiscard]] uint64_t abandoned_calls() const noexcept override;
+  [[nodiscard]] uint64_t abandonments() const noexcept override;
 
   // [host-main] A consistent snapshot.
   [[nodiscard]] AdaptiveSchedulerStats stats() const;

@@ -15,6 +15,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
+#include <new>
+#include <utility>
 
 namespace monocle {
 
@@ -26,6 +29,29 @@ namespace monocle {
 // counts the call as abandoned.
 void abandon_call(AgentInstance& agent, const char* why, std::chrono::milliseconds running,
                   std::chrono::milliseconds deadline, uint64_t frame) noexcept;
+
+// [host-main] Storage an abandoned call may still read, kept for the life of
+// its owner (which is itself kept while the call runs): retire() moves the
+// contents here, where they never move again, and leaves `live` empty for
+// the next frame. Abandonments are rare (each agent at most once), so this
+// stays small.
+template <typename Storage>
+class RetiredStorage {
+ public:
+  void retire(Storage& live) noexcept {
+    try {
+      kept_.push_back(std::move(live));
+    } catch (...) {
+      // No memory for the deque node: leak the contents rather than free
+      // them under the call.
+      (void)new (std::nothrow) Storage(std::move(live));  // NOLINT(cppcoreguidelines-owning-memory)
+    }
+    live = Storage{};
+  }
+
+ private:
+  std::deque<Storage> kept_;  // a deque never moves its elements
+};
 
 }  // namespace monocle
 

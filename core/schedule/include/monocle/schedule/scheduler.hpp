@@ -42,6 +42,13 @@ class Scheduler {
   // running (hang_guard.hpp): their thread, the agent and what it was
   // handed must outlive the scheduler, so its owner must not destroy them.
   [[nodiscard]] virtual uint64_t abandoned_calls() const noexcept { return 0; }
+  // [host-main] Calls abandoned so far, come back or not (an agent is
+  // abandoned at most once). When it grows during run_frame(), the abandoned
+  // call may still read that frame, its pixels and its messages: their owner
+  // keeps them for the rest of the process and hands later frames in new
+  // storage (the session does). The scheduler keeps its own view of the
+  // messages the same way.
+  [[nodiscard]] virtual uint64_t abandonments() const noexcept { return 0; }
 };
 
 }  // namespace monocle
