@@ -7,3 +7,8 @@ foreach(_src IN LISTS _bench_sources)
 endforeach()
 # bench_isolation scales the sample to 640x480 itself.
 target_link_libraries(bench_isolation PRIVATE opencv_imgproc opencv_videoio)
+# bench_cell_statistics times appearance_variation's own classes.
+target_link_libraries(bench_cell_statistics PRIVATE monocle_agent_appearance_variation_impl
+  opencv_imgproc opencv_videoio)
+target_include_directories(bench_cell_statistics PRIVATE ${CMAKE_SOURCE_DIR}/plugins/appearance_variation)
+target_compile_definitions(bench_cell_statistics PRIVATE MONOCLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -2,5 +2,6 @@
 # (docs/agents-appearance-variation.md).
 monocle_add_builtin_agent(appearance_variation
   SOURCES appearance_variation_agent.cpp descriptor.cpp settings.cpp low_variation_region.cpp
+    cell_statistics.cpp
     floor_contact.cpp surface_track.cpp
   OPENCV core imgproc)

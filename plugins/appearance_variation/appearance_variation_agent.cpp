@@ -108,7 +108,7 @@ AppearanceVariationAgent::AppearanceVariationAgent(const sdk::Host& host, const 
       settings_(read_settings(params)),
       working_(settings_.working_width, settings_.blur_sigma),
       entropy_(settings_.bins),
-      region_finder_(settings_.grid_columns, settings_.grid_rows,
+      region_finder_(settings_.grid_columns, settings_.grid_rows, settings_.bins,
                      PlainCellRule{.entropy_threshold_bits = settings_.threshold_bits,
                                    .gradient_threshold_gray = settings_.plain_gradient_gray,
                                    .surface_step_gray = settings_.surface_step_gray}),
@@ -201,7 +201,7 @@ bool AppearanceVariationAgent::analyse(const monocle_frame& frame) {
   analysis_ = Analysis{};
   analysis_.whole_bits = entropy_.bits(working_.gray());
   analysis_.central_bits = entropy_.bits(working_.gray()(central));
-  analysis_.area = region_finder_.find(working_.gray(), entropy_, central);
+  analysis_.area = region_finder_.find(working_.gray(), central);
   analysis_.low_cells = region_finder_.low_cell_count();
   const double share = analysis_.area.has_value() ? analysis_.area->central_share : 0.0;
   analysis_.support = plain_surface_support(settings_, analysis_.central_bits, share);

@@ -25,10 +25,12 @@ constexpr double kSobelNorm = 1.0 / 8.0;
 
 }  // namespace
 
-LowVariationRegionFinder::LowVariationRegionFinder(int columns, int rows, PlainCellRule rule)
+LowVariationRegionFinder::LowVariationRegionFinder(int columns, int rows, int bins,
+                                                   PlainCellRule rule)
     : columns_(columns),
       rows_(rows),
       rule_(rule),
+      statistics_(columns, rows, bins),
       cell_means_(rows, columns, CV_32FC1),
       cell_gradient_(rows, columns, CV_32FC1),
       central_mask_(rows, columns, CV_8UC1),
@@ -94,29 +96,27 @@ void LowVariationRegionFinder::grow(int column, int row, int label, cv::Rect& ce
   cells = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
 }
 
-std::optional<LowVariationArea> LowVariationRegionFinder::find(
-    const cv::Mat& gray, plugins::common::GrayEntropy& entropy, const cv::Rect& central) {
+std::optional<LowVariationArea> LowVariationRegionFinder::find(const cv::Mat& gray,
+                                                               const cv::Rect& central) {
   low_cells_ = 0;
   surface_mask_.setTo(0);
   if (gray.cols < columns_ || gray.rows < rows_) return std::nullopt;
-  cv::Mat dx;
-  cv::Mat dy;
-  cv::Sobel(gray, dx, CV_32F, 1, 0, 3, kSobelNorm);
-  cv::Sobel(gray, dy, CV_32F, 0, 1, 3, kSobelNorm);
-  cv::magnitude(dx, dy, gradient_);
+  cv::Sobel(gray, dx_, CV_32F, 1, 0, 3, kSobelNorm);
+  cv::Sobel(gray, dy_, CV_32F, 0, 1, 3, kSobelNorm);
+  cv::magnitude(dx_, dy_, gradient_);
+  statistics_.compute(gray, gradient_);
   int central_total = 0;
   for (int row = 0; row < rows_; ++row) {
     for (int column = 0; column < columns_; ++column) {
       const cv::Rect cell = cell_rect(gray.size(), column, row);
-      const cv::Mat pixels = gray(cell);
-      cell_means_.at<float>(row, column) = static_cast<float>(cv::mean(pixels)[0]);
-      const double gradient = cv::mean(gradient_(cell))[0];
+      cell_means_.at<float>(row, column) = static_cast<float>(statistics_.mean_gray(column, row));
+      const double gradient = statistics_.mean_gradient(column, row);
       cell_gradient_.at<float>(row, column) = static_cast<float>(gradient);
       const bool central_cell = is_central(cell, central);
       central_mask_.at<uint8_t>(row, column) = central_cell ? 1 : 0;
       central_total += central_cell ? 1 : 0;
       const bool plain = gradient < rule_.gradient_threshold_gray &&
-                         entropy.bits(pixels) < rule_.entropy_threshold_bits;
+                         statistics_.entropy_bits(column, row) < rule_.entropy_threshold_bits;
       labels_.at<int>(row, column) = plain ? kUnvisited : kNotPlain;
       low_cells_ += plain ? 1 : 0;
     }

@@ -13,7 +13,7 @@
 #ifndef MONOCLE_APPEARANCE_VARIATION_LOW_VARIATION_REGION_HPP
 #define MONOCLE_APPEARANCE_VARIATION_LOW_VARIATION_REGION_HPP
 
-#include <monocle/plugins/common/entropy.hpp>
+#include "cell_statistics.hpp"
 
 #include <opencv2/core.hpp>
 
@@ -40,14 +40,13 @@ struct PlainCellRule {
 
 class LowVariationRegionFinder {
  public:
-  LowVariationRegionFinder(int columns, int rows, PlainCellRule rule);
+  // `bins`: the cells' gray histograms (as the agent's GrayEntropy).
+  LowVariationRegionFinder(int columns, int rows, int bins, PlainCellRule rule);
 
   // `central` is the central region in working pixels; a cell belongs to it
   // when at least half of the cell lies inside. Returns the chosen surface,
   // or nullopt when no plain cell lies in the central region.
-  [[nodiscard]] std::optional<LowVariationArea> find(const cv::Mat& gray,
-                                                     plugins::common::GrayEntropy& entropy,
-                                                     const cv::Rect& central);
+  [[nodiscard]] std::optional<LowVariationArea> find(const cv::Mat& gray, const cv::Rect& central);
 
   // Plain cells in the whole grid at the last find() (diagnostic).
   [[nodiscard]] int low_cell_count() const noexcept { return low_cells_; }
@@ -70,6 +69,9 @@ class LowVariationRegionFinder {
   int columns_;
   int rows_;
   PlainCellRule rule_;
+  CellStatistics statistics_;  // every cell's mean, gradient and entropy, in one pass
+  cv::Mat dx_;                 // working image gradients, CV_32F (reused)
+  cv::Mat dy_;
   cv::Mat gradient_;       // working image gradient magnitude, CV_32F
   cv::Mat cell_means_;     // rows_ x columns_, CV_32F
   cv::Mat cell_gradient_;  // rows_ x columns_, CV_32F, mean |gradient|
