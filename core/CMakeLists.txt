@@ -85,14 +85,18 @@ target_link_libraries(monocle PRIVATE monocle_run monocle_eval Boost::program_op
 # `isolation: process` agents need the runner beside the host.
 add_dependencies(monocle monocle-agent-runner)
 # What `monocle --version` names: the project version and, from a git
-# checkout, the commit it was configured at (nothing is fetched).
-execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
-  OUTPUT_VARIABLE MONOCLE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MONOCLE_GIT_COMMIT)
-  set(MONOCLE_GIT_COMMIT "unknown")
-endif()
-target_compile_definitions(monocle PRIVATE MONOCLE_VERSION="${PROJECT_VERSION}"
-  MONOCLE_GIT_COMMIT="${MONOCLE_GIT_COMMIT}")
+# checkout, the commit the binary was built from, read at every build
+# (cmake/BuildCommit.cmake; nothing is fetched).
+set(_build_commit_source ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)
+add_custom_target(monocle_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${_build_commit_source}
+    -P ${CMAKE_SOURCE_DIR}/cmake/BuildCommit.cmake
+  BYPRODUCTS ${_build_commit_source}
+  COMMENT "Reading the commit for monocle --version")
+target_sources(monocle PRIVATE ${_build_commit_source})
+target_include_directories(monocle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app)
+add_dependencies(monocle monocle_build_commit)
+target_compile_definitions(monocle PRIVATE MONOCLE_VERSION="${PROJECT_VERSION}")
 
 install(TARGETS monocle monocle-agent-runner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   COMPONENT runtime)

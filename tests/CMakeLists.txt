@@ -125,6 +125,10 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR}
           ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)
 
+# The commit `monocle --version` names is read at every build.
+add_test(NAME Version.BuildCommitFollowsTheCheckout
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_commit.sh ${CMAKE_SOURCE_DIR})
+
 # `cmake --install` into a prefix: layout, relocation, the installed default
 # ontology, and an agent built against the installed CMake package.
 add_test(NAME Install.TreeRunsRelocatedAndBuildsAnAgent

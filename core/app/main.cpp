@@ -1,4 +1,5 @@
 // monocle: is something in my way, and how soon do I hit it?
+#include "build_commit.hpp"
 #include "commands.hpp"
 
 #include <monocle/base/diagnostics.hpp>
@@ -112,9 +113,8 @@ int main(int argc, char** argv) {
     if (command == "calibrate-confidence")
       return end_process(monocle::app::calibrate_command(args));
     if (command == "--version" || command == "version") {
-      // The commit is the one the build was configured at.
       std::fputs(fmt::format("monocle {} (commit {}), agent ABI revisions {}..{}, OpenCV {}\n",
-                             MONOCLE_VERSION, MONOCLE_GIT_COMMIT, monocle::kHostAbiMin,
+                             MONOCLE_VERSION, monocle::kBuildCommit, monocle::kHostAbiMin,
                              monocle::kHostAbiMax, CV_VERSION)
                      .c_str(),
                  stdout);
