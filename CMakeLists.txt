@@ -32,6 +32,8 @@ set(MONOCLE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/monocle)
 # source's config/ (a link, so an edited ontology is used without a rebuild).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/monocle)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/share/monocle/config SYMBOLIC)
+# And share/monocle/template, the agent project `monocle new-agent` fills in.
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/sdk/template ${CMAKE_BINARY_DIR}/share/monocle/template SYMBOLIC)
 
 option(MONOCLE_BUILD_TESTS "Build the test suite" ON)
 option(MONOCLE_BUILD_BENCH "Build the benchmarks" ON)

@@ -12,6 +12,9 @@ target_include_directories(monocle_sdk INTERFACE
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/MonocleAgent.cmake)
 
 install(DIRECTORY include/monocle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+# The agent project `monocle new-agent NAME` fills in: with the SDK, since
+# what it makes builds against the SDK and nothing else.
+install(DIRECTORY template/ DESTINATION ${MONOCLE_INSTALL_SHAREDIR}/template COMPONENT dev)
 install(TARGETS monocle_sdk EXPORT monocleTargets COMPONENT dev)
 install(EXPORT monocleTargets NAMESPACE monocle:: DESTINATION ${MONOCLE_INSTALL_CMAKEDIR}
   COMPONENT dev)

@@ -130,6 +130,12 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
 add_test(NAME Install.TreeRunsRelocatedAndBuildsAnAgent
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 
+# `monocle new-agent` from an installed prefix: the generated project builds
+# against the installed package, passes its own tests and runs beside the
+# shipped agents through MONOCLE_PLUGIN_PATH.
+add_test(NAME Install.NewAgentBuildsTestsAndRunsBesideTheShippedOnes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/new_agent.sh ${CMAKE_BINARY_DIR})
+
 # The .deb packages: built with cpack, installed with apt-get, run, purged
 # (as root only; skipped elsewhere).
 add_test(NAME Install.DebianPackagesInstallRunAndPurge
@@ -177,4 +183,5 @@ endforeach()
 # its options), and they test CMake's and cpack's install rules, not code.
 # The sanitized suite leaves them out by this label (tools/run-tests.sh).
 set_tests_properties(Install.TreeRunsRelocatedAndBuildsAnAgent
+  Install.NewAgentBuildsTestsAndRunsBesideTheShippedOnes
   Install.DebianPackagesInstallRunAndPurge PROPERTIES LABELS packaging)

@@ -23,6 +23,7 @@ int check_command(const std::vector<std::string>& args);
 int plugins_command(const std::vector<std::string>& args);
 int eval_command(const std::vector<std::string>& args);
 int calibrate_command(const std::vector<std::string>& args);
+int new_agent_command(const std::vector<std::string>& args);
 
 // Applies --log-level (trace|debug|info|warn|error|off); throws on a bad name.
 void set_log_level(const std::string& level);

@@ -36,6 +36,8 @@ constexpr const char* kUsage =
     "  calibrate-confidence\n"
     "           fit what each agent's confidence means on labelled clips, for the\n"
     "           calibrated and fused arbiters\n"
+    "  new-agent\n"
+    "           make a new agent project (CMake, tests, README) from the SDK's template\n"
     "\n"
     "'monocle <command> --help' shows the command's options; 'monocle --version' the\n"
     "version, commit, agent ABI revisions and OpenCV this build has.\n";
@@ -111,6 +113,7 @@ int main(int argc, char** argv) {
     if (command == "eval") return end_process(monocle::app::eval_command(args));
     if (command == "calibrate-confidence")
       return end_process(monocle::app::calibrate_command(args));
+    if (command == "new-agent") return monocle::app::new_agent_command(args);
     if (command == "--version" || command == "version") {
       // The commit is the one the build was configured at.
       std::fputs(fmt::format("monocle {} (commit {}), agent ABI revisions {}..{}, OpenCV {}\n",
