@@ -78,6 +78,20 @@ TEST(PluginSearchPath, AbsentOptionalFoldersAreSkippedAndAGivenOneMustExist) {
       monocle::InputError);
 }
 
+TEST(PluginSearchPath, AFolderReachedThroughALinkIsScannedOnce) {
+  // config/../build/lib/monocle/plugins in an ontology, a linked checkout or
+  // a user folder linked to the shipped one: the same files, not a second
+  // provider of every agent.
+  TempDir dir;
+  fs::create_directory_symlink(kGood, dir / "linked");
+  const monocle::PluginCatalog catalog = monocle::PluginCatalog::search(
+      {{dir / "linked", "--plugin-path", true}, {kGood, "the shipped folder", false}},
+      std::vector<std::string>{"test_good"});
+  EXPECT_EQ(catalog.folders().size(), 1U);
+  EXPECT_NE(catalog.find("test_good"), nullptr);
+  EXPECT_TRUE(catalog.problems().empty());
+}
+
 TEST(PluginSearchPath, AnIdInTwoFoldersIsAnErrorNamingBothUnlessPinned) {
   TempDir dir;
   fs::create_directories(dir / "mine");

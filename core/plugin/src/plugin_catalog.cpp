@@ -99,10 +99,14 @@ PluginCatalog PluginCatalog::search(const std::vector<PluginFolder>& search,
       spdlog::debug("plugins: {} ({}) does not exist, skipped", entry.path.string(), entry.origin);
       continue;
     }
-    const std::filesystem::path folder = std::filesystem::absolute(entry.path).lexically_normal();
+    // By its canonical path: the same folder reached twice (given and
+    // shipped, say), or through a symbolic link, is scanned once, not
+    // taken for a second folder that provides every agent again.
+    std::filesystem::path folder = std::filesystem::canonical(entry.path, ec);
+    if (ec) folder = std::filesystem::absolute(entry.path).lexically_normal();
     if (std::find(catalog.folders_.begin(), catalog.folders_.end(), folder) !=
         catalog.folders_.end()) {
-      continue;  // the same folder reached twice (given and shipped, say)
+      continue;
     }
     catalog.folders_.push_back(folder);
     spdlog::debug("plugins: scanning {} ({})", folder.string(), entry.origin);
