@@ -169,6 +169,16 @@ add_test(NAME RunProgress.OnATerminalOnly
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_terminal.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
 
+# Every fenced command and YAML block of README.md and docs/ runs against the
+# built tree, or carries a visible no-run line with its reason
+# (tests/docs_examples.py, docs/architecture.md "Examples that run"); and
+# the check fails, naming page and line, when an example is broken.
+add_test(NAME Docs.EveryExampleRunsOrSaysWhyNot
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_examples.py --source ${CMAKE_SOURCE_DIR}
+          --build ${CMAKE_BINARY_DIR})
+add_test(NAME Docs.ABrokenExampleFailsNamingPageAndLine
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_examples_fail.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
 # No user plugin folder or MONOCLE_PLUGIN_PATH of the machine's leaks into a
 # test: the shell tests get the same environment as the GoogleTest ones.
 get_property(_shell_tests DIRECTORY PROPERTY TESTS)
@@ -182,6 +192,13 @@ endforeach()
 # sanitized build is not that (its binaries need the sanitizer runtime and
 # its options), and they test CMake's and cpack's install rules, not code.
 # The sanitized suite leaves them out by this label (tools/run-tests.sh).
+# So are the docs' examples: they install, build agents and run benchmarks,
+# which a sanitized build (no benchmarks) does not have.
 set_tests_properties(Install.TreeRunsRelocatedAndBuildsAnAgent
   Install.NewAgentBuildsTestsAndRunsBesideTheShippedOnes
   Install.DebianPackagesInstallRunAndPurge PROPERTIES LABELS packaging)
+set_tests_properties(Docs.EveryExampleRunsOrSaysWhyNot Docs.ABrokenExampleFailsNamingPageAndLine
+  PROPERTIES LABELS "packaging;docs")
+# About 5 minutes on a busy 2-core machine (every example in turn; the
+# benchmarks' are the longest): more than run-tests.sh's default timeout.
+set_tests_properties(Docs.EveryExampleRunsOrSaysWhyNot PROPERTIES TIMEOUT 1200)

@@ -13,8 +13,9 @@ packages=(
   # the host runs pipelines itself (appsink, the bus), so it builds against them.
   gstreamer1.0-plugins-base libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
   # Tests: decision lines are validated against docs/schema/ with the
-  # jsonschema module; `script` gives the progress-line test a terminal.
-  python3-jsonschema bsdutils
+  # jsonschema module; `script` gives the progress-line test a terminal;
+  # the docs' YAML examples are read with python3-yaml (tests/docs_examples.py).
+  python3-jsonschema python3-yaml bsdutils
   # The Debian packages: cpack needs dpkg-shlibdeps for their dependencies.
   dpkg-dev
   # The sanitizer and fuzzing stages (tools/run-tests.sh --sanitize): clang's
