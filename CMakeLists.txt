@@ -28,6 +28,10 @@ include(GNUInstallDirs)
 set(MONOCLE_INSTALL_PLUGINDIR lib/monocle/plugins)
 set(MONOCLE_INSTALL_SHAREDIR ${CMAKE_INSTALL_DATADIR}/monocle)
 set(MONOCLE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/monocle)
+# libmonocle finds bin/ from its libdir (base/install_layout.hpp), in the
+# build tree as in an install.
+file(RELATIVE_PATH MONOCLE_LIBDIR_TO_BINDIR
+  /prefix/${CMAKE_INSTALL_LIBDIR} /prefix/${CMAKE_INSTALL_BINDIR})
 # The build tree mirrors the install there too: share/monocle/config is the
 # source's config/ (a link, so an edited ontology is used without a rebuild).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/monocle)

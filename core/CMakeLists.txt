@@ -48,6 +48,9 @@ endfunction()
 # spdlog's headers must see the same configuration (SPDLOG_COMPILED_LIB).
 monocle_add_role(base
   PUBLIC_LIBS monocle::sdk spdlog::spdlog nlohmann_json::nlohmann_json)
+# Where the executable is, from libmonocle (base/install_layout.hpp).
+target_compile_definitions(monocle_base PRIVATE MONOCLE_LIBDIR_TO_BINDIR="${MONOCLE_LIBDIR_TO_BINDIR}")
+target_link_libraries(monocle_base PRIVATE ${CMAKE_DL_LIBS})
 monocle_add_role(plugin DEPENDS base
   PRIVATE_LIBS Boost::filesystem ${CMAKE_DL_LIBS})
 monocle_add_role(ontology DEPENDS base plugin

@@ -1,16 +1,11 @@
 #include "default_config.hpp"
 
+#include <monocle/base/install_layout.hpp>
+
 #include <cstdio>
 #include <system_error>
 
 namespace monocle::app {
-
-std::filesystem::path installed_share_folder() {
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  const std::filesystem::path bin = error ? std::filesystem::current_path() : exe.parent_path();
-  return (bin / ".." / "share" / "monocle").lexically_normal();
-}
 
 std::filesystem::path choose_config(const std::optional<std::string>& given, bool quiet) {
   if (given.has_value()) return *given;

@@ -13,9 +13,6 @@
 
 namespace monocle::app {
 
-// The installed share folder, <prefix>/share/monocle, from the executable's place.
-std::filesystem::path installed_share_folder();
-
 // `given` when set; else the default above, named on stderr (unless `quiet`)
 // so the user knows which file ran.
 std::filesystem::path choose_config(const std::optional<std::string>& given, bool quiet);

@@ -52,4 +52,7 @@ foreach(_role base plugin isolation messages agent)
   target_include_directories(test_abi_growth PRIVATE ${CMAKE_SOURCE_DIR}/core/${_role}/include)
 endforeach()
 target_include_directories(test_abi_growth PRIVATE ${CMAKE_SOURCE_DIR}/core/ontology/include)
+# What core/CMakeLists.txt gives the base role.
+target_compile_definitions(test_abi_growth PRIVATE
+  MONOCLE_LIBDIR_TO_BINDIR="${MONOCLE_LIBDIR_TO_BINDIR}")
 add_dependencies(test_abi_growth monocle_test_plugins)

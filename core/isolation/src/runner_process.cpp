@@ -1,5 +1,7 @@
 #include "monocle/isolation/runner_process.hpp"
 
+#include "monocle/base/install_layout.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -106,10 +108,7 @@ class Spawner {
 }  // namespace
 
 std::filesystem::path runner_executable() {
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  const std::filesystem::path bin = error ? std::filesystem::current_path() : exe.parent_path();
-  return bin / "monocle-agent-runner";
+  return installed_bin_folder() / "monocle-agent-runner";
 }
 
 std::string describe_wait_status(int status) {

@@ -1,6 +1,7 @@
 #include "monocle/plugin/plugin_catalog.hpp"
 
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/base/install_layout.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -33,10 +34,7 @@ std::vector<std::filesystem::path> shared_objects_in(const std::filesystem::path
 }  // namespace
 
 std::filesystem::path default_plugin_folder() {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::filesystem::path bin = ec ? std::filesystem::current_path() : exe.parent_path();
-  return (bin / ".." / "lib" / "monocle" / "plugins").lexically_normal();
+  return (installed_bin_folder() / ".." / "lib" / "monocle" / "plugins").lexically_normal();
 }
 
 namespace {

@@ -14,8 +14,9 @@
 
 namespace monocle {
 
-// The runner executable: beside the running executable (build/bin and an
-// install's bin alike), as the plugin folder is found relative to it.
+// The runner executable: in installed_bin_folder() (build/bin and an
+// install's bin alike, also for libmonocle), as the plugin folder is found
+// relative to it.
 std::filesystem::path runner_executable();
 
 // How a child ended, in words: "exited with code 3", "killed by signal 11

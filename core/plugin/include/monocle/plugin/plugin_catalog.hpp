@@ -62,7 +62,8 @@ class PluginCatalog {
   std::vector<PluginProblem> problems_;
 };
 
-// The folder the build (or an install) puts plugins in: <exe>/../lib/monocle/plugins.
+// The folder the build (or an install) puts plugins in:
+// <bin>/../lib/monocle/plugins, <bin> the installed_bin_folder() (base/install_layout.hpp).
 std::filesystem::path default_plugin_folder();
 
 }  // namespace monocle
