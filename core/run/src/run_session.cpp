@@ -16,26 +16,6 @@
 namespace monocle {
 namespace {
 
-// floor_detection finds the floor from the camera's pitch; with the
-// orientation unknown its confidence stays 0 on every frame, which a user
-// would otherwise only discover from the decisions.
-void warn_if_orientation_unknown(const PreparedHost& host, const RunOptions& options) {
-  if (options.source.imu.has_value() || options.source.fixed_pitch_deg.has_value()) return;
-  // A camera section's mounting pitch is the orientation when nothing
-  // measures one (session.cpp), so the agent can run.
-  if (host.ontology.camera.has_value() && host.ontology.camera->pitch_deg.has_value()) return;
-  constexpr const char* kNeedsPitch = "floor_detection";
-  const bool active = options.session.only.has_value()
-                          ? *options.session.only == kNeedsPitch
-                          : std::find(host.active_ids.begin(), host.active_ids.end(),
-                                      kNeedsPitch) != host.active_ids.end();
-  if (!active) return;
-  spdlog::warn(
-      "floor_detection is enabled but the camera orientation is unknown (no --imu, no --pitch): "
-      "it finds the floor from the camera's pitch, so it cannot run as designed and its "
-      "confidence stays 0; pass --imu FILE or --pitch DEG, or disable it in the ontology");
-}
-
 // What the progress line counts: a camera or a stream has no end to count
 // down to; a file has its frames, or fewer with --max-frames.
 struct ProgressPlan {
@@ -62,7 +42,7 @@ RunSummary run_session(const RunOptions& options) {
   // Open everything that can fail on user input before creating any agent:
   // the source, the decisions file and the summary file.
   SourceOptions source_options = options.source;
-  source_options.stop = &stop_requested();  // a live source's wait ends on a signal
+  source_options.stop = options.session.stop.get();  // a live source's wait ends on a signal
   std::unique_ptr<FrameSource> source = open_frame_source(source_options);
   JsonLinesWriter decisions(options.out);
   std::ofstream summary_file;
@@ -77,7 +57,7 @@ RunSummary run_session(const RunOptions& options) {
   }
   std::optional<OverlayVideo> overlay;
   if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
-  warn_if_orientation_unknown(host, options);
+  warn_if_orientation_unknown(host, options.source, options.session);
 
   const ProgressPlan plan = progress_plan(options, *source);
 

@@ -114,9 +114,35 @@ void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameR
 
 }  // namespace
 
+// floor_detection finds the floor from the camera's pitch; with the
+// orientation unknown its confidence stays 0 on every frame, which a user
+// would otherwise only discover from the decisions.
+void warn_if_orientation_unknown(const PreparedHost& host, const SourceOptions& source,
+                                 const SessionOptions& session) {
+  if (source.imu.has_value() || source.fixed_pitch_deg.has_value()) return;
+  // A camera section's mounting pitch is the orientation when nothing
+  // measures one (session.cpp), so the agent can run.
+  if (host.ontology.camera.has_value() && host.ontology.camera->pitch_deg.has_value()) return;
+  constexpr const char* kNeedsPitch = "floor_detection";
+  const bool active = session.only.has_value()
+                          ? *session.only == kNeedsPitch
+                          : std::find(host.active_ids.begin(), host.active_ids.end(),
+                                      kNeedsPitch) != host.active_ids.end();
+  if (!active) return;
+  spdlog::warn(
+      "floor_detection is enabled but the camera orientation is unknown (no --imu, no --pitch): "
+      "it finds the floor from the camera's pitch, so it cannot run as designed and its "
+      "confidence stays 0; pass --imu FILE or --pitch DEG, or disable it in the ontology");
+}
+
 std::atomic<bool>& stop_requested() noexcept {
   static std::atomic<bool> flag{false};
   return flag;
+}
+
+std::shared_ptr<std::atomic<bool>> process_stop_flag() noexcept {
+  // The aliasing constructor with no owner: a pointer that frees nothing.
+  return {std::shared_ptr<void>(), &stop_requested()};
 }
 
 struct Session::State {
@@ -130,6 +156,7 @@ struct Session::State {
   std::unique_ptr<Scheduler> scheduler;
   std::unique_ptr<Arbiter> arbiter;
   std::optional<uint64_t> max_frames;
+  std::shared_ptr<std::atomic<bool>> stop;  // SessionOptions::stop
   std::optional<CameraSettings> camera_settings;
   monocle_camera camera{};  // for the current frame size, when camera_settings
   int camera_width = 0;     // the size `camera` was computed for
@@ -152,6 +179,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   State& state = *state_;
   state.source = std::move(source);
   state.max_frames = options.max_frames;
+  state.stop = options.stop != nullptr ? options.stop : process_stop_flag();
   state.camera_settings = options.camera.has_value() ? options.camera : host.ontology.camera;
   state.danger = danger_for(options.danger.value_or(host.ontology.danger));
   if (state.camera_settings.has_value() && state.camera_settings->pitch_deg.has_value()) {
@@ -176,6 +204,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   if (options.messages.has_value()) {
     state.space.add_sink(make_recording_sink(options.messages->string()));
   }
+  if (options.message_sink) state.space.add_sink(options.message_sink);
 
   for (const std::string& id : state.active_ids) {
     const AgentSettings* settings = host.ontology.find_agent(id);
@@ -188,7 +217,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
                         state.source->kind() == SourceKind::pipeline_or_url;
   scheduling.frame_budget = frame_budget_for(state.source->nominal_fps());
   scheduling.watchdog = watchdog_for(scheduling.frame_budget);
-  scheduling.stop = &stop_requested();
+  scheduling.stop = state.stop.get();
   state.scheduler = make_scheduler(options.schedule.value_or(host.ontology.host.schedule),
                                    state.agents, host.ontology.host, scheduling);
   HostSettings deciding = host.ontology.host;
@@ -244,7 +273,7 @@ const FrameRecord* Session::step() {
   State& state = *state_;
   RunSummary& summary = state.summary;
   if (state.over) return nullptr;
-  if (stop_requested().load()) {
+  if (state.stop->load()) {
     summary.end_reason = "interrupted";
     state.over = true;
     return nullptr;
@@ -255,7 +284,7 @@ const FrameRecord* Session::step() {
     return nullptr;
   }
   if (!state.source->next(state.captured)) {
-    if (stop_requested().load()) {  // a live source's wait, ended by the signal
+    if (state.stop->load()) {  // a live source's wait, ended by the signal
       summary.end_reason = "interrupted";
       state.over = true;
       return nullptr;
@@ -290,7 +319,7 @@ const FrameRecord* Session::step() {
     return nullptr;
   }
   state.scheduler->run_frame(frame, inbox, record.agents);
-  if (stop_requested().load()) {
+  if (state.stop->load()) {
     // The wait for the agents was cut short: this frame is not decided.
     summary.end_reason = "interrupted";
     state.over = true;

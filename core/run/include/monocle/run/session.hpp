@@ -10,6 +10,7 @@
 
 #include "monocle/decide/decision.hpp"
 #include "monocle/hardware/frame_source.hpp"
+#include "monocle/messages/message_space.hpp"
 #include "monocle/output/run_summary.hpp"
 #include "monocle/run/host_setup.hpp"
 
@@ -20,6 +21,12 @@
 #include <string>
 
 namespace monocle {
+
+// Set from a signal handler to end every session that watches it (the
+// default, SessionOptions::stop) after its current frame.
+std::atomic<bool>& stop_requested() noexcept;
+// stop_requested() as a SessionOptions::stop (owning nothing: it is static).
+std::shared_ptr<std::atomic<bool>> process_stop_flag() noexcept;
 
 struct SessionOptions {
   std::optional<std::string> only;                // one of the host's active agents, alone
@@ -39,10 +46,21 @@ struct SessionOptions {
   // --learned-state DIR: each agent of ABI revision 3 or later may keep what
   // it learnt in DIR/<agent id>/ (created), from one run to the next.
   std::optional<std::filesystem::path> learned_state;
+  // The flag that ends the session when set, from any thread: the process's
+  // signal flag for the command line; its own for a session that a program
+  // embeds (host/host.hpp), which a signal of the program's must not end.
+  // Shared, because a session kept in memory after its end (an agent call
+  // that could not be stopped, ~Session) still has threads that read it.
+  std::shared_ptr<std::atomic<bool>> stop = process_stop_flag();
+  // One more sink of the message space (an embedding program's callback).
+  std::shared_ptr<MessageSink> message_sink;
 };
 
-// Set from a signal handler to end every session after its current frame.
-std::atomic<bool>& stop_requested() noexcept;
+// floor_detection finds the floor from the camera's pitch: warns when it is
+// among the agents and nothing gives the orientation (no IMU file, no fixed
+// pitch, no mounting pitch in the camera section). Before a session starts.
+void warn_if_orientation_unknown(const PreparedHost& host, const SourceOptions& source,
+                                 const SessionOptions& session);
 
 class Session {
  public:
