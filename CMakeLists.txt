@@ -80,7 +80,7 @@ add_subdirectory(tools)
 # What a first run needs and nothing more (tools/setup.sh): the host, the
 # scene generator and the shipped agents, not the tests and benchmarks.
 get_property(_monocle_agents GLOBAL PROPERTY MONOCLE_BUILTIN_AGENTS)
-add_custom_target(host DEPENDS monocle monocle-agent-runner scenegen ${_monocle_agents})
+add_custom_target(host DEPENDS monocle monocle-agent-runner monocle_host scenegen ${_monocle_agents})
 
 if(MONOCLE_FUZZ)
   # The fuzz build is the harnesses and what they link, nothing else.

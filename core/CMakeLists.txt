@@ -17,7 +17,9 @@
 #                              of decisions: the overlay video, drawing shared
 #                              with the evaluation's plots
 #   run                        host setup and the session: frames in, decisions out
-#   app                        the monocle executable (links run and tools/eval)
+#   host | app                 libmonocle, the session for programs that embed the
+#                              host (one public header) | the monocle executable
+#                              (links run and tools/eval)
 
 # monocle_add_role(<role> [DIR <folder>] [DEPENDS <role>...]
 #                  [PUBLIC_LIBS <lib>...] [PRIVATE_LIBS <lib>...])
@@ -99,3 +101,41 @@ target_compile_definitions(monocle PRIVATE MONOCLE_VERSION="${PROJECT_VERSION}"
 
 install(TARGETS monocle monocle-agent-runner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   COMPONENT runtime)
+
+# libmonocle: the session (open a source or push frames, run the agents, get
+# decisions) for a program that embeds the host (docs/embedding.md). Its one
+# header, host/include/monocle/host/host.hpp, needs only the standard
+# library; the role libraries are linked inside, and only the header's API
+# is exported (hidden visibility, --exclude-libs for the archives, and the
+# version script for what the compiler would still export).
+file(GLOB MONOCLE_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/src/*.cpp)
+add_library(monocle_host SHARED ${MONOCLE_HOST_SOURCES})
+add_library(monocle::host ALIAS monocle_host)
+set(_host_map ${CMAKE_CURRENT_SOURCE_DIR}/host/libmonocle.map)
+# In the libdir of the build tree too, so that it finds bin/ (the runner)
+# and lib/monocle/plugins the way the installed one does (base/install_layout.hpp).
+set_target_properties(monocle_host PROPERTIES
+  OUTPUT_NAME monocle EXPORT_NAME host VERSION ${PROJECT_VERSION} SOVERSION 0
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}
+  LINK_DEPENDS ${_host_map})
+target_compile_definitions(monocle_host PRIVATE MONOCLE_HOST_BUILDING)
+target_compile_options(monocle_host PRIVATE ${MONOCLE_WARNINGS})
+target_include_directories(monocle_host
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/host/src)
+target_link_libraries(monocle_host PRIVATE monocle_run opencv_imgproc)
+target_link_options(monocle_host PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs
+  -Wl,--version-script=${_host_map})
+add_dependencies(monocle_host monocle-agent-runner)
+
+install(TARGETS monocle_host EXPORT monocleTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev)
+install(FILES host/include/monocle/host/host.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monocle/host COMPONENT dev)
+# Relative to the .pc file itself, so a relocated prefix still works (as monocle-sdk.pc).
+file(RELATIVE_PATH MONOCLE_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+configure_file(host/monocle-host.pc.in ${CMAKE_CURRENT_BINARY_DIR}/monocle-host.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/monocle-host.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)

@@ -64,19 +64,25 @@ add_subdirectory(abi)
 
 # Host unit and end-to-end tests: link the host library (test_eval_* the
 # evaluation library, test_scene_* the scene renderer and yaml-cpp to read
-# what it writes).
+# what it writes, test_host_library the shared libmonocle).
 file(GLOB _real_plugin_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/plugins/*)
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(_src IN LISTS _unit_tests)
   get_filename_component(_name ${_src} NAME_WE)
+  set(_support monocle_test_support)
   if(_name MATCHES "^test_eval_")
     set(_libraries monocle_eval)
   elseif(_name MATCHES "^test_scene_")
     set(_libraries monocle_scenegen yaml-cpp)
+  elseif(_name STREQUAL "test_host_library")
+    # Only libmonocle and its public header, as an embedding program has
+    # them (OpenCV decodes the frames it pushes; nlohmann/json compares lines).
+    set(_libraries monocle_host opencv_videoio nlohmann_json::nlohmann_json)
+    set(_support)
   else()
     set(_libraries monocle_run)
   endif()
-  monocle_add_test(${_src} ${_libraries} monocle_test_support)
+  monocle_add_test(${_src} ${_libraries} ${_support})
   add_dependencies(${_name} monocle monocle_test_plugins)
   # End-to-end tests use the real agents from the default plugin folder.
   foreach(_plugin_dir IN LISTS _real_plugin_dirs)

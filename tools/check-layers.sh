@@ -24,6 +24,7 @@ declare -A allowed=(
   [output]="base plugin isolation ontology messages agent decide"
   [view]="base plugin isolation ontology messages agent decide"
   [run]="base plugin isolation ontology messages hardware agent schedule decide output view"
+  [host]="base plugin isolation ontology messages hardware agent schedule decide output view run"
   [eval]="base plugin isolation ontology messages hardware agent schedule decide output view run"
   [scenegen]=""
 )
