@@ -2,8 +2,9 @@
 # The Debian packages, installed the way a user would: cpack builds monocle
 # and monocle-dev from the build tree, apt-get installs both (their
 # dependencies are installed already), the installed host runs the installed
-# sample with the installed default ontology, an agent builds against the
-# installed CMake package, and both packages are purged again.
+# sample with the installed default ontology, an agent and a program that
+# embeds the host (docs/examples/embed) build against the installed CMake
+# package, and both packages are purged again.
 # Skipped (exit 77) unless run as root with apt-get, or when a monocle package
 # is installed already (the test never replaces a user's installation).
 #   deb_package.sh <source dir> <build dir>
@@ -41,6 +42,19 @@ cmake -S "$work/agent" -B "$work/agent-build" > "$work/agent.log"
 cmake --build "$work/agent-build" >> "$work/agent.log"
 nm -D --defined-only "$work/agent-build/monocle_agent_edge_density.so" | grep -q " T monocle_agent_entry_v1$"
 
+# The host as a library: monocle carries libmonocle.so.0, monocle-dev its
+# header, the .so link and the CMake target; the embedding example builds
+# against the installed package and runs.
+dpkg -L monocle | grep -q '/usr/lib/libmonocle.so.0$'
+dpkg -L monocle-dev | grep -q '/usr/lib/libmonocle.so$'
+dpkg -L monocle-dev | grep -q '/usr/include/monocle/host/host.hpp$'
+cmake -S "$source_dir/docs/examples/embed" -B "$work/embed-build" > "$work/embed.log"
+cmake --build "$work/embed-build" >> "$work/embed.log"
+(cd "$work" && "$work/embed-build/embed" > "$work/embed.out" 2> "$work/embed.err") \
+  || { echo "the embedding example failed:"; cat "$work/embed.err"; exit 1; }
+grep -q "^150 frames, " "$work/embed.out"
+[ "$(grep -c '^frame ' "$work/embed.out")" -eq 170 ]
+
 apt-get purge -y -qq monocle-dev monocle > "$work/purge.log" 2>&1
 [ ! -e /usr/bin/monocle ] || { echo "purge left /usr/bin/monocle"; exit 1; }
-echo "deb: monocle and monocle-dev built, installed with apt-get, run on the sample, an agent built with find_package(monocle), purged"
+echo "deb: monocle and monocle-dev built, installed with apt-get, run on the sample, an agent and the embedding example built with find_package(monocle), purged"

@@ -16,7 +16,9 @@ for path in bin/monocle bin/monocle-agent-runner bin/scenegen lib/monocle/plugin
             share/monocle/config/examples share/monocle/sample/video.avi \
             include/monocle/agent_abi.h include/monocle/sdk/agent_plugin.hpp \
             lib/cmake/monocle/monocleConfig.cmake lib/cmake/monocle/monocleConfigVersion.cmake \
-            lib/pkgconfig/monocle-sdk.pc share/doc/monocle/README.md; do
+            lib/pkgconfig/monocle-sdk.pc share/doc/monocle/README.md \
+            lib/libmonocle.so.0 lib/libmonocle.so include/monocle/host/host.hpp \
+            lib/pkgconfig/monocle-host.pc; do
   [ -e "$work/prefix/$path" ] || { echo "install lacks $path"; exit 1; }
 done
 
@@ -65,4 +67,34 @@ printf 'version: 1\nagents:\n  optical_flow: {}\n  edge_density: {}\n' > "$work/
 "$work/moved/bin/monocle" run --config "$work/both.yaml" --source "$sample/video.avi" \
   --max-frames 5 --out "$work/both.jsonl" --quiet
 grep -q '"edge_density":{' "$work/both.jsonl" && grep -q '"optical_flow":{' "$work/both.jsonl"
-echo "install: layout complete, relocatable, default ontology found and named, an agent built with find_package(monocle) and with pkg-config runs beside the shipped ones"
+
+# libmonocle exports its public API only (monocle::host), nothing of the
+# role libraries linked inside it.
+leaked=$(nm -D --defined-only -C "$work/moved/lib/libmonocle.so.0" | awk '{$1=""; $2=""; print}' \
+  | grep -v -E '^  (monocle::host::|typeinfo for monocle::host::|typeinfo name for monocle::host::|vtable for monocle::host::)' || true)
+[ -z "$leaked" ] || { echo "libmonocle exports more than monocle::host:"; echo "$leaked" | head; exit 1; }
+objdump -p "$work/moved/lib/libmonocle.so.0" | grep -q "SONAME *libmonocle.so.0"
+
+# A program that embeds the host, docs/examples/embed, built against the
+# relocated prefix: it finds the installed ontology, sample and plugins
+# relative to the library, pulls the sample's decisions and pushes frames.
+cmake -S "$source_dir/docs/examples/embed" -B "$work/embed-build" -DCMAKE_PREFIX_PATH="$work/moved" \
+  > "$work/embed.log"
+cmake --build "$work/embed-build" >> "$work/embed.log"
+(cd "$work/elsewhere" && "$work/embed-build/embed" > "$work/embed.out" 2> "$work/embed.err") \
+  || { echo "the embedding example failed:"; cat "$work/embed.err"; exit 1; }
+[ "$(grep -c '^frame ' "$work/embed.out")" -eq 170 ] \
+  || { echo "expected 150 pulled and 20 pushed decisions:"; cat "$work/embed.out"; exit 1; }
+grep -q "^150 frames, " "$work/embed.out"
+# As many obstacle frames as `monocle run` found on the sample above
+# (test_host_library compares every field).
+cli_obstacles=$(grep -c '"decision":"obstacle"' "$work/out.jsonl")
+embed_obstacles=$(grep '^frame ' "$work/embed.out" | head -150 | grep -c ' obstacle ')
+[ "$cli_obstacles" -eq "$embed_obstacles" ] \
+  || { echo "monocle run found $cli_obstacles obstacle frames, the embedded host $embed_obstacles"; exit 1; }
+# And with pkg-config.
+g++ -std=c++20 -O2 "$source_dir/docs/examples/embed/embed.cpp" -o "$work/pc_embed" \
+  $(pkg-config --cflags --libs monocle-host) -Wl,-rpath,"$work/moved/lib" 2> "$work/pc-embed.log"
+"$work/pc_embed" > "$work/pc_embed.out" 2> "$work/pc_embed.err"
+grep -q "^150 frames, " "$work/pc_embed.out"
+echo "install: layout complete, relocatable, default ontology found and named, an agent built with find_package(monocle) and with pkg-config runs beside the shipped ones, libmonocle exports only monocle::host and the embedding example runs against it"
