@@ -28,6 +28,10 @@ include(GNUInstallDirs)
 set(MONOCLE_INSTALL_PLUGINDIR lib/monocle/plugins)
 set(MONOCLE_INSTALL_SHAREDIR ${CMAKE_INSTALL_DATADIR}/monocle)
 set(MONOCLE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/monocle)
+# libmonocle finds bin/ from its libdir (base/install_layout.hpp), in the
+# build tree as in an install.
+file(RELATIVE_PATH MONOCLE_LIBDIR_TO_BINDIR
+  /prefix/${CMAKE_INSTALL_LIBDIR} /prefix/${CMAKE_INSTALL_BINDIR})
 # The build tree mirrors the install there too: share/monocle/config is the
 # source's config/ (a link, so an edited ontology is used without a rebuild).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/monocle)
@@ -78,7 +82,7 @@ add_subdirectory(tools)
 # What a first run needs and nothing more (tools/setup.sh): the host, the
 # scene generator and the shipped agents, not the tests and benchmarks.
 get_property(_monocle_agents GLOBAL PROPERTY MONOCLE_BUILTIN_AGENTS)
-add_custom_target(host DEPENDS monocle monocle-agent-runner scenegen ${_monocle_agents})
+add_custom_target(host DEPENDS monocle monocle-agent-runner monocle_host scenegen ${_monocle_agents})
 
 if(MONOCLE_FUZZ)
   # The fuzz build is the harnesses and what they link, nothing else.
