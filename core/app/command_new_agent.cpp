@@ -5,6 +5,8 @@
 #include "default_config.hpp"
 #include "options.hpp"
 
+#include <monocle/base/install_layout.hpp>
+
 #include <fmt/format.h>
 
 #include <cstdio>
