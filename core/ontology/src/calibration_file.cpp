@@ -271,7 +271,12 @@ using calibration_file::yaml_quoted;
 
 ConfidenceCalibration load_confidence_calibration(const std::filesystem::path& file,
                                                   std::string_view given_by) {
-  const std::string text = read_input_file(file, "calibration", given_by, kMaxConfigBytes);
+  return parse_confidence_calibration(
+      read_input_file(file, "calibration", given_by, kMaxConfigBytes), file);
+}
+
+ConfidenceCalibration parse_confidence_calibration(const std::string& text,
+                                                   const std::filesystem::path& file) {
   ontology_yaml::check_document_shape(text, file, "a calibration");
   YAML::Node root;
   try {

@@ -52,8 +52,7 @@ constexpr std::array<std::string_view, 6> kLogLevels{"trace", "debug", "info",
 
 // Relative to the YAML's folder, not the working directory, so a file means
 // the same thing wherever the host is started from.
-std::filesystem::path resolve_path(const std::string& text,
-                                          const std::filesystem::path& file) {
+std::filesystem::path resolve_path(const std::string& text, const std::filesystem::path& file) {
   const std::filesystem::path path(text);
   if (path.is_absolute()) return path.lexically_normal();
   std::error_code error;
@@ -356,7 +355,10 @@ Ontology load_ontology(const std::filesystem::path& file) {
 }
 
 CameraFile load_camera_file(const std::filesystem::path& file, std::string_view given_by) {
-  const std::string text = read_input_file(file, "camera", given_by, kMaxConfigBytes);
+  return parse_camera_file(read_input_file(file, "camera", given_by, kMaxConfigBytes), file);
+}
+
+CameraFile parse_camera_file(const std::string& text, const std::filesystem::path& file) {
   ontology_yaml::check_document_shape(text, file, "a camera");
   YAML::Node root;
   try {

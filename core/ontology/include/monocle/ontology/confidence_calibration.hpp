@@ -79,6 +79,10 @@ struct ConfidenceCalibration {
 // file:line:column; a missing file is named with `given_by`.
 ConfidenceCalibration load_confidence_calibration(const std::filesystem::path& file,
                                                   std::string_view given_by);
+// The same for a calibration file's text, named `file` in the diagnostics
+// (the fuzzer's entry point).
+ConfidenceCalibration parse_confidence_calibration(const std::string& text,
+                                                   const std::filesystem::path& file);
 
 // The file's text, as load_confidence_calibration reads it back.
 std::string confidence_calibration_text(const ConfidenceCalibration& calibration);

@@ -48,6 +48,9 @@ struct CameraFile {
 // file is named with `given_by` (where the path came from).
 CameraFile load_camera_file(const std::filesystem::path& file,
                             std::string_view given_by = "the manifest's camera key");
+// The same for a camera file's text, named `file` in the diagnostics (what
+// load_camera_file runs on the file's bytes; the fuzzer's entry point).
+CameraFile parse_camera_file(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace monocle
 
