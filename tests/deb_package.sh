@@ -9,6 +9,8 @@
 # is installed already (the test never replaces a user's installation).
 #   deb_package.sh <source dir> <build dir>
 set -euo pipefail
+# A check that fails says where, not only that the script stopped.
+trap 'echo "$(basename "$0"):$LINENO: failed: $BASH_COMMAND" >&2' ERR
 source_dir=$1 build_dir=$2
 if [ "$(id -u)" -ne 0 ] || ! command -v apt-get > /dev/null || ! command -v cpack > /dev/null; then
   echo "skipped: needs root, apt-get and cpack"; exit 77
@@ -29,7 +31,7 @@ dev=$(ls "$work"/packages/monocle-dev_*.deb)
 DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$runtime" "$dev" \
   > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; exit 1; }
 
-/usr/bin/monocle --version | grep -q "^monocle 0\."
+/usr/bin/monocle --version | grep -c "^monocle 0\." >/dev/null
 [ -f /usr/lib/monocle/plugins/monocle_agent_optical_flow.so ]
 sample=/usr/share/monocle/sample
 (cd "$work" && /usr/bin/monocle run --source "$sample/video.avi" --imu "$sample/imu.csv" \
@@ -40,14 +42,14 @@ grep -q "using /usr/share/monocle/config/ontology.yaml" "$work/run.err"
 cp -r "$source_dir/sdk/examples/edge_density_agent" "$work/agent"
 cmake -S "$work/agent" -B "$work/agent-build" > "$work/agent.log"
 cmake --build "$work/agent-build" >> "$work/agent.log"
-nm -D --defined-only "$work/agent-build/monocle_agent_edge_density.so" | grep -q " T monocle_agent_entry_v1$"
+nm -D --defined-only "$work/agent-build/monocle_agent_edge_density.so" | grep -c " T monocle_agent_entry_v1$" >/dev/null
 
 # The host as a library: monocle carries libmonocle.so.0, monocle-dev its
 # header, the .so link and the CMake target; the embedding example builds
 # against the installed package and runs.
-dpkg -L monocle | grep -q '/usr/lib/libmonocle.so.0$'
-dpkg -L monocle-dev | grep -q '/usr/lib/libmonocle.so$'
-dpkg -L monocle-dev | grep -q '/usr/include/monocle/host/host.hpp$'
+dpkg -L monocle | grep -c '/usr/lib/libmonocle.so.0$' >/dev/null
+dpkg -L monocle-dev | grep -c '/usr/lib/libmonocle.so$' >/dev/null
+dpkg -L monocle-dev | grep -c '/usr/include/monocle/host/host.hpp$' >/dev/null
 cmake -S "$source_dir/docs/examples/embed" -B "$work/embed-build" > "$work/embed.log"
 cmake --build "$work/embed-build" >> "$work/embed.log"
 (cd "$work" && "$work/embed-build/embed" > "$work/embed.out" 2> "$work/embed.err") \

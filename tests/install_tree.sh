@@ -6,6 +6,8 @@
 # with pkg-config, and runs beside the shipped agents.
 #   install_tree.sh <source dir> <build dir>
 set -euo pipefail
+# A check that fails says where, not only that the script stopped.
+trap 'echo "$(basename "$0"):$LINENO: failed: $BASH_COMMAND" >&2' ERR
 source_dir=$1 build_dir=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -34,7 +36,7 @@ grep -q "using $work/moved/share/monocle/config/ontology.yaml (the installed def
 lines=$(wc -l < "$work/out.jsonl")
 [ "$lines" -eq 150 ] || { echo "expected 150 decisions, got $lines"; exit 1; }
 grep -q '"arbiter":"fused"' "$work/out.jsonl" || { echo "the installed default did not decide with fused"; exit 1; }
-"$work/moved/bin/monocle" --version | grep -q "^monocle 0\."
+"$work/moved/bin/monocle" --version | grep -c "^monocle 0\." >/dev/null
 
 # A ./monocle.yaml in the working folder wins over the installed default.
 printf 'version: 1\nagents:\n  appearance_variation: {}\n' > "$work/elsewhere/monocle.yaml"
@@ -48,7 +50,7 @@ cmake -S "$work/agent" -B "$work/agent-build" -DCMAKE_PREFIX_PATH="$work/moved" 
 grep -q "CMAKE_BUILD_TYPE:STRING=Release" "$work/agent-build/CMakeCache.txt" \
   || { echo "the package did not default the agent's build to Release"; exit 1; }
 cmake --build "$work/agent-build" >> "$work/agent.log"
-nm -D --defined-only "$work/agent-build/monocle_agent_edge_density.so" | grep -q " T monocle_agent_entry_v1$"
+nm -D --defined-only "$work/agent-build/monocle_agent_edge_density.so" | grep -c " T monocle_agent_entry_v1$" >/dev/null
 [ "$(nm -D --defined-only "$work/agent-build/monocle_agent_edge_density.so" | grep -c ' T ')" -eq 1 ] \
   || { echo "the agent exports more than its entry point"; exit 1; }
 
@@ -58,7 +60,7 @@ g++ -std=c++20 -O2 -shared -fPIC -fvisibility=hidden $(pkg-config --cflags monoc
   $(pkg-config --cflags opencv4) "$work/agent/edge_density_agent.cpp" -o "$work/pc_agent.so" \
   -Wl,-z,defs -Wl,--version-script="$(pkg-config --variable=agent_map monocle-sdk)" \
   $(pkg-config --libs opencv4) 2> "$work/pkg-config-build.log"
-nm -D --defined-only "$work/pc_agent.so" | grep -q " T monocle_agent_entry_v1$"
+nm -D --defined-only "$work/pc_agent.so" | grep -c " T monocle_agent_entry_v1$" >/dev/null
 
 # Dropped beside the installed agents, it runs with them.
 plugins="$work/moved/lib/monocle/plugins"
@@ -73,7 +75,7 @@ grep -q '"edge_density":{' "$work/both.jsonl" && grep -q '"optical_flow":{' "$wo
 leaked=$(nm -D --defined-only -C "$work/moved/lib/libmonocle.so.0" | awk '{$1=""; $2=""; print}' \
   | grep -v -E '^  (monocle::host::|typeinfo for monocle::host::|typeinfo name for monocle::host::|vtable for monocle::host::)' || true)
 [ -z "$leaked" ] || { echo "libmonocle exports more than monocle::host:"; echo "$leaked" | head; exit 1; }
-objdump -p "$work/moved/lib/libmonocle.so.0" | grep -q "SONAME *libmonocle.so.0"
+objdump -p "$work/moved/lib/libmonocle.so.0" | grep -c "SONAME *libmonocle.so.0" >/dev/null
 
 # A program that embeds the host, docs/examples/embed, built against the
 # relocated prefix: it finds the installed ontology, sample and plugins
@@ -89,7 +91,7 @@ grep -q "^150 frames, " "$work/embed.out"
 # As many obstacle frames as `monocle run` found on the sample above
 # (test_host_library compares every field).
 cli_obstacles=$(grep -c '"decision":"obstacle"' "$work/out.jsonl")
-embed_obstacles=$(grep '^frame ' "$work/embed.out" | head -150 | grep -c ' obstacle ')
+embed_obstacles=$(grep '^frame ' "$work/embed.out" | sed -n '1,150p' | grep -c ' obstacle ')
 [ "$cli_obstacles" -eq "$embed_obstacles" ] \
   || { echo "monocle run found $cli_obstacles obstacle frames, the embedded host $embed_obstacles"; exit 1; }
 # And with pkg-config.

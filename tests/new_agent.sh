@@ -6,6 +6,8 @@
 # refused with a message that says what to do.
 #   new_agent.sh <build dir>
 set -euo pipefail
+# A check that fails says where, not only that the script stopped.
+trap 'echo "$(basename "$0"):$LINENO: failed: $BASH_COMMAND" >&2' ERR
 build_dir=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -56,7 +58,7 @@ cmake --build "$project/build" -j2 > "$work/build.log" 2>&1 || { cat "$work/buil
 if grep -q "warning:" "$work/build.log"; then cat "$work/build.log"; fail "the generated project builds with warnings"; fi
 plugin="$project/build/plugins/monocle_agent_wall_near.so"
 [ "$(nm -D --defined-only "$plugin" | grep -c ' T ')" -eq 1 ] \
-  && nm -D --defined-only "$plugin" | grep -q " T monocle_agent_entry_v1$" \
+  && nm -D --defined-only "$plugin" | grep -c " T monocle_agent_entry_v1$" >/dev/null \
   || fail "the plugin exports more or other than its entry point"
 ctest --test-dir "$project/build" --output-on-failure > "$work/ctest.log" 2>&1 \
   || { cat "$work/ctest.log"; fail "the generated project's tests fail"; }

@@ -17,7 +17,7 @@ cmake --build "$work/build" > "$work/build.log"
 # folder, searched after the given one.
 mkdir -p "$work/plugins"
 cp "$work/build/monocle_agent_edge_density.so" "$work/plugins/"
-nm -D --defined-only "$work/plugins/monocle_agent_edge_density.so" | grep -q " T monocle_agent_entry_v1$"
+nm -D --defined-only "$work/plugins/monocle_agent_edge_density.so" | grep -c " T monocle_agent_entry_v1$" >/dev/null
 
 "$host" plugins --plugin-path "$work/plugins" > "$work/plugins.txt"
 grep -qE "^edge_density 0\.1\.0 \(ABI [0-9]+\)" "$work/plugins.txt"
