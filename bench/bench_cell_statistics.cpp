@@ -54,9 +54,7 @@ std::vector<WorkingFrame> working_frames(const std::string& video, int width) {
     cv::resize(gray, frame.gray, {width, height}, 0, 0, cv::INTER_AREA);
     cv::Mat dx;
     cv::Mat dy;
-    cv::Sobel(frame.gray, dx, CV_32F, 1, 0, 3, 1.0 / 8.0);
-    cv::Sobel(frame.gray, dy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-    cv::magnitude(dx, dy, frame.gradient);
+    av::gradient_magnitude(frame.gray, dx, dy, frame.gradient);
     frames.push_back(std::move(frame));
   }
   return frames;

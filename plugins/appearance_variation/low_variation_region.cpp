@@ -25,6 +25,12 @@ constexpr double kSobelNorm = 1.0 / 8.0;
 
 }  // namespace
 
+void gradient_magnitude(const cv::Mat& gray, cv::Mat& dx, cv::Mat& dy, cv::Mat& magnitude) {
+  cv::Sobel(gray, dx, CV_32F, 1, 0, 3, kSobelNorm);
+  cv::Sobel(gray, dy, CV_32F, 0, 1, 3, kSobelNorm);
+  cv::magnitude(dx, dy, magnitude);
+}
+
 LowVariationRegionFinder::LowVariationRegionFinder(int columns, int rows, int bins,
                                                    PlainCellRule rule)
     : columns_(columns),
@@ -101,9 +107,7 @@ std::optional<LowVariationArea> LowVariationRegionFinder::find(const cv::Mat& gr
   low_cells_ = 0;
   surface_mask_.setTo(0);
   if (gray.cols < columns_ || gray.rows < rows_) return std::nullopt;
-  cv::Sobel(gray, dx_, CV_32F, 1, 0, 3, kSobelNorm);
-  cv::Sobel(gray, dy_, CV_32F, 0, 1, 3, kSobelNorm);
-  cv::magnitude(dx_, dy_, gradient_);
+  gradient_magnitude(gray, dx_, dy_, gradient_);
   statistics_.compute(gray, gradient_);
   int central_total = 0;
   for (int row = 0; row < rows_; ++row) {

@@ -38,6 +38,11 @@ struct PlainCellRule {
   double surface_step_gray = 12.0;       // largest mean step between neighbours
 };
 
+// The gradient magnitude the finder judges cells by, in gray levels per
+// working pixel (3x3 Sobel, normalised), into `magnitude` (CV_32F); `dx` and
+// `dy` are scratch buffers kept by the caller so a frame allocates nothing.
+void gradient_magnitude(const cv::Mat& gray, cv::Mat& dx, cv::Mat& dy, cv::Mat& magnitude);
+
 class LowVariationRegionFinder {
  public:
   // `bins`: the cells' gray histograms (as the agent's GrayEntropy).

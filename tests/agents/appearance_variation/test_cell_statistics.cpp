@@ -41,9 +41,7 @@ cv::Mat gradient_of(const cv::Mat& gray) {
   cv::Mat dx;
   cv::Mat dy;
   cv::Mat magnitude;
-  cv::Sobel(gray, dx, CV_32F, 1, 0, 3, 1.0 / 8.0);
-  cv::Sobel(gray, dy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-  cv::magnitude(dx, dy, magnitude);
+  av::gradient_magnitude(gray, dx, dy, magnitude);
   return magnitude;
 }
 
