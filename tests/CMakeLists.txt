@@ -84,6 +84,9 @@ foreach(_src IN LISTS _unit_tests)
   endif()
   monocle_add_test(${_src} ${_libraries} ${_support})
   add_dependencies(${_name} monocle monocle_test_plugins)
+  if(_name STREQUAL "test_decision_freshness")
+    add_dependencies(${_name} scenegen)  # renders the clips it runs
+  endif()
   # End-to-end tests use the real agents from the default plugin folder.
   foreach(_plugin_dir IN LISTS _real_plugin_dirs)
     get_filename_component(_agent ${_plugin_dir} NAME)

@@ -1,6 +1,7 @@
 // The decision must not rest on a stale answer: the agent the host chose last
 // frame, and any agent whose scene judgement could now beat that choice, run
-// their full estimation this frame whatever their execution rate says.
+// their full estimation this frame whatever their execution rate says,
+// unless the urgency rule lets their answer stand (clear, far from danger).
 #include <monocle/agent/agent_instance.hpp>
 #include <monocle/plugin/plugin_library.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
@@ -62,6 +63,39 @@ TEST(SchedulerFreshness, AChallengerThatCouldWinRunsEveryFrame) {
   const int runs = unsure_agent_runs({from_host("", monocle::kDecisionConcept, 0.15),
                                       from_host("sure", monocle::kLeaderConcept, 0.15)});
   EXPECT_EQ(runs, 30);
+}
+
+// Counts the leader's estimations over 30 frames of `gray_level` (the good
+// agent answers TTC 1.5 s on a dark frame, an infinite TTC on a bright one)
+// under the danger rule of 1 m and 2 s, with the leader message on every frame.
+int leader_runs(int gray_level) {
+  monocle::MessageSpace space;
+  std::vector<std::unique_ptr<monocle::AgentInstance>> agents;
+  agents.push_back(make_agent(space, "sure", 0.9));
+  const auto scheduler = monocle::make_scheduler(monocle::ScheduleKind::adaptive, agents, {});
+  const cv::Mat image(48, 64, CV_8UC1, cv::Scalar(gray_level));
+  const monocle_danger danger{sizeof(monocle_danger), 1.0, 2.0};
+  const std::vector<monocle::Message> inbox{from_host("", monocle::kDecisionConcept, 0.9),
+                                            from_host("sure", monocle::kLeaderConcept, 0.9)};
+  std::vector<monocle::AgentFrameReport> reports;
+  int runs = 0;
+  for (int i = 0; i < 30; ++i) {
+    const monocle::test::TestFrame frame(image, static_cast<uint64_t>(i), i / 15.0);
+    monocle_frame with_danger = frame.frame();
+    with_danger.danger = &danger;
+    scheduler->run_frame(with_danger, inbox, reports);
+    runs += reports[0].ran ? 1 : 0;
+  }
+  return runs;
+}
+
+TEST(SchedulerFreshness, ACalmLeaderLetsItsAnswerStandForAFewFrames) {
+  // Clear, never reached: every fifth frame (an answer stands 0.3 s, 4 frames at 15 fps).
+  EXPECT_EQ(leader_runs(200), 6);
+}
+
+TEST(SchedulerFreshness, ALeaderNearDangerRunsEveryFrame) {
+  EXPECT_EQ(leader_runs(40), 30);  // TTC 1.5 s: an obstacle by the 2 s rule
 }
 
 }  // namespace

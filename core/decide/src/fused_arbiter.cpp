@@ -30,6 +30,7 @@ FusedArbiter::FusedArbiter(double hysteresis, std::optional<ConfidenceCalibratio
     : hysteresis_(hysteresis), probability_(std::move(calibration)) {}
 
 Decision FusedArbiter::decide(uint64_t frame, const std::vector<AgentFrameReport>& reports) {
+  last_answer_before_ = last_answer_;
   Decision decision;
   decision.arbiter = arbiter_name(ArbiterKind::fused);
   decision.probability_right.reserve(reports.size());

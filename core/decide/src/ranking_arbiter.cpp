@@ -20,6 +20,7 @@ Decision RankingArbiter::decide(uint64_t frame, const std::vector<AgentFrameRepo
   const auto score_of = [this](const AgentFrameReport& report) {
     return answer_value(report) * report.weight;
   };
+  leader_before_ = leader_;
   Decision decision;
   decision.arbiter = arbiter_name(kind_);
   if (kind_ != ArbiterKind::most_confident) {

@@ -81,6 +81,7 @@ nlohmann::json to_json(const FrameRecord& record) {
   why["runner_up_score"] = decision.runner_up_score;
   why["held_by_hysteresis"] = decision.held_by_hysteresis;
   why["arbiter"] = decision.arbiter;
+  if (decision.carried != nullptr) why["carried"] = decision.carried;
   if (decision.obstacle_probability.has_value()) {
     why["obstacle_probability"] = *decision.obstacle_probability;
     nlohmann::json contributions = nlohmann::json::object();

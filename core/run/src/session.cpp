@@ -10,6 +10,7 @@
 #include "monocle/schedule/scheduler_factory.hpp"
 
 #include "frame_geometry.hpp"
+#include "fresh_decision.hpp"
 
 #include <monocle/sdk/opencv.hpp>
 
@@ -168,6 +169,7 @@ struct Session::State {
   std::vector<std::unique_ptr<AgentInstance>> agents;
   std::unique_ptr<Scheduler> scheduler;
   std::unique_ptr<Arbiter> arbiter;
+  bool live = false;  // frames have a deadline: nothing is recomputed for the decision
   std::optional<uint64_t> max_frames;
   std::shared_ptr<std::atomic<bool>> stop;  // SessionOptions::stop
   std::optional<CameraSettings> camera_settings;
@@ -231,6 +233,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   scheduling.frame_budget = frame_budget_for(state.source->nominal_fps());
   scheduling.watchdog = watchdog_for(scheduling.frame_budget);
   scheduling.stop = state.stop.get();
+  state.live = scheduling.realtime;
   state.scheduler = make_scheduler(options.schedule.value_or(host.ontology.host.schedule),
                                    state.agents, host.ontology.host, scheduling);
   HostSettings deciding = host.ontology.host;
@@ -348,7 +351,8 @@ const FrameRecord* Session::step() {
   }
   record.frame = captured.sequence;
   record.t = captured.timestamp_s;
-  record.decision = state.arbiter->decide(captured.sequence, record.agents);
+  record.decision = decide_fresh_enough(*state.arbiter, *state.scheduler, state.agents, frame,
+                                        record.agents, state.live);
   post_frame_messages(state.space, record);
   accumulate(summary.agents, record.agents);
   ++summary.frames;

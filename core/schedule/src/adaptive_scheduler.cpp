@@ -5,6 +5,7 @@
 #include "monocle/schedule/execution_rate.hpp"
 #include "monocle/schedule/hang_guard.hpp"
 #include "monocle/schedule/scheduler_options.hpp"
+#include "monocle/schedule/urgency.hpp"
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
@@ -94,17 +95,23 @@ bool challenges(const AgentInstance& agent, float confidence,
   });
 }
 
-// The paper's execution rate plus the freshness rule: the agent whose answer
-// the host took last frame, and any agent whose judgement of the scene could
-// now beat it, keep their answer fresh. A carried result is fine for an agent
-// nobody listens to, not for one the decision may rest on.
+// The paper's execution rate, the urgency rule and the freshness rule. An
+// agent whose last answer is calm (clear, far beyond the danger thresholds,
+// the scene unchanged: urgency.hpp) lets it stand, whatever its rate or role:
+// nothing it could see in the next frames would change what the robot does.
+// Otherwise the agent whose answer the host took last frame, and any agent
+// whose judgement of the scene could now beat it, keep their answer fresh;
+// a carried result is fine for an agent nobody listens to, not for one the
+// decision may rest on.
 class AdaptiveRule final : public EstimationRule {
  public:
   AdaptiveRule(int min_period, int max_period) noexcept : rate_(min_period, max_period) {}
 
-  [[nodiscard]] bool due(const AgentInstance& agent, const AgentFrameReport& report,
+  [[nodiscard]] bool due(const AgentInstance& agent, const monocle_frame& frame,
+                         const AgentFrameReport& report,
                          std::span<const Message* const> messages) override {
     const bool scheduled = rate_.observe(report.gate_confidence);
+    if (judge_carry(report, frame, agent.max_period()) == CarryVerdict::calm) return false;
     return scheduled || leads(agent, messages) ||
            challenges(agent, report.gate_confidence, messages);
   }
@@ -177,9 +184,15 @@ struct AdaptiveScheduler::State {
 
   void run_replay_frame(const monocle_frame& frame, std::vector<AgentFrameReport>& reports);
   void run_realtime_frame(const monocle_frame& frame, std::vector<AgentFrameReport>& reports);
+  // [host-main] Replays: the full estimation of one lane's agent again on
+  // the frame just run, waited for like a frame's work.
+  bool refresh_replay(size_t index, const monocle_frame& frame, AgentFrameReport& report);
   // [pool thread] One lane's work on one frame, timed for the hang guard.
   void work(Lane& lane, const monocle_frame& frame,
             std::span<const Message* const> messages) noexcept;
+  // [pool thread] `step` as a lane's work, timed for the hang guard.
+  template <typename Step>
+  void timed(Lane& lane, const Step& step) noexcept;
   void finish(Lane& lane) noexcept;
   // [host-main, mutex held] Quarantines the lane's agent and leaves its call
   // running; a spare thread joins the pool in place of the one it holds.
@@ -256,15 +269,47 @@ void AdaptiveScheduler::State::run_replay_frame(const monocle_frame& frame,
   stats.max_pending_per_agent = std::max(stats.max_pending_per_agent, lanes.empty() ? 0 : 1);
 }
 
-void AdaptiveScheduler::State::work(Lane& lane, const monocle_frame& frame,
-                                    std::span<const Message* const> messages) noexcept {
+template <typename Step>
+void AdaptiveScheduler::State::timed(Lane& lane, const Step& step) noexcept {
   {
     const std::lock_guard lock(mutex);
     lane.started = true;
     lane.started_at = Clock::now();
   }
-  run_step(lane, frame, messages);
+  step();
   finish(lane);
+}
+
+void AdaptiveScheduler::State::work(Lane& lane, const monocle_frame& frame,
+                                    std::span<const Message* const> messages) noexcept {
+  timed(lane, [&]() noexcept { run_step(lane, frame, messages); });
+}
+
+bool AdaptiveScheduler::State::refresh_replay(size_t index, const monocle_frame& frame,
+                                              AgentFrameReport& report) {
+  Lane& lane = *lanes.at(index);
+  {
+    const std::lock_guard lock(mutex);
+    if (lane.busy || lane.abandoned || lane.agent.quarantined()) return false;
+    lane.busy = true;
+    lane.started = false;
+    lane.deadline = lane.deadline_rule.deadline(period_s());
+    ++lane.in_flight;
+  }
+  const auto refresh = [this, &lane, &frame]() noexcept {
+    timed(lane, [&]() noexcept { refresh_agent_step(lane.agent, frame, lane.rule, lane.work); });
+  };
+  try {
+    boost::asio::post(lane.strand, refresh);
+  } catch (...) {
+    refresh();  // could not queue: nothing else runs this agent now
+  }
+  wait_for_work(frame.sequence, false);
+  const std::lock_guard lock(mutex);
+  lane.fresh = false;
+  if (lane.busy || lane.abandoned) return false;
+  report = lane.work;
+  return report.ran;
 }
 
 void AdaptiveScheduler::State::abandon(Lane& lane, const char* why, Clock::time_point now,
@@ -464,6 +509,14 @@ void AdaptiveScheduler::run_frame(const monocle_frame& frame, const std::vector<
   } else {
     state.run_replay_frame(frame, reports);
   }
+}
+
+bool AdaptiveScheduler::refresh(size_t index, const monocle_frame& frame,
+                                std::vector<AgentFrameReport>& reports) {
+  State& state = *state_;
+  // Live sources: the frame's time is spent; the result stands (latest frame wins).
+  if (state.options.realtime || index >= reports.size()) return false;
+  return state.refresh_replay(index, frame, reports[index]);
 }
 
 const char* AdaptiveScheduler::name() const noexcept {

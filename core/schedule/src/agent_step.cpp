@@ -9,7 +9,8 @@ namespace {
 
 class EveryFrameRule final : public EstimationRule {
  public:
-  [[nodiscard]] bool due(const AgentInstance& /*agent*/, const AgentFrameReport& /*report*/,
+  [[nodiscard]] bool due(const AgentInstance& /*agent*/, const monocle_frame& /*frame*/,
+                         const AgentFrameReport& /*report*/,
                          std::span<const Message* const> /*messages*/) override {
     return true;
   }
@@ -60,6 +61,8 @@ void run_estimation(AgentInstance& agent, const monocle_frame& frame, AgentFrame
     report.ran = true;
     report.has_result = true;
     report.result_frame = frame.sequence;
+    report.result_t = frame.timestamp_s;
+    report.result_gate_confidence = report.gate_confidence;
     report.result = fresh;
   } else {
     report.error = full.error;
@@ -101,11 +104,23 @@ void run_agent_step(AgentInstance& agent, const monocle_frame& frame,
   try {
     if (begin_agent_frame(agent, report)) {
       deliver_messages(agent, messages);
-      if (check_confidence(agent, frame, report) && rule.due(agent, report, messages)) {
+      if (check_confidence(agent, frame, report) && rule.due(agent, frame, report, messages)) {
         run_estimation(agent, frame, report);
         rule.estimated();
       }
     }
+    report.period = rule.period();
+  } catch (...) {
+    record_step_failure(report);
+  }
+}
+
+void refresh_agent_step(AgentInstance& agent, const monocle_frame& frame, EstimationRule& rule,
+                        AgentFrameReport& report) noexcept {
+  try {
+    if (agent.quarantined()) return;
+    run_estimation(agent, frame, report);
+    rule.estimated();
     report.period = rule.period();
   } catch (...) {
     record_step_failure(report);

@@ -91,8 +91,11 @@ CalibrateOutcome calibrate_confidence(const CalibrateOptions& options) {
     }
     const ClipTruth truth = read_clip_truth(clip);
     SessionOptions session;
-    // The confidences as the agents state them are what is being fitted.
+    // The confidences as the agents state them are what is being fitted, on
+    // every frame: the adaptive schedule lets calm answers stand, so the
+    // fresh answers it gives are a sample skewed towards danger.
     session.arbiter = ArbiterKind::most_confident;
+    session.schedule = ScheduleKind::all_threads;
     try {
       spdlog::info("calibrate: {}", clip.name);
       (void)trace_clip(host, clip, truth, session, trace, nullptr);

@@ -19,8 +19,10 @@ struct AgentFrameReport {
   bool ran = false;              // process() ran and succeeded this frame
   bool has_result = false;       // a result exists: fresh, or carried forward
   uint64_t result_frame = 0;     // the frame the result was computed on
-  monocle_result result{};       // the latest result
-  int period = 1;                // frames between full estimations at this moment
+  double result_t = 0.0;         // that frame's time, seconds
+  float result_gate_confidence = 0.0F;  // the scene judgement on that frame
+  monocle_result result{};              // the latest result
+  int period = 1;                       // frames between full estimations at this moment
   double confidence_cpu_ms = 0.0;
   double process_cpu_ms = 0.0;
   std::string error;  // this frame's failure, if any

@@ -40,6 +40,10 @@ class Arbiter {
   // in ontology order). Without any report taking part the decision is
   // unknown (Decision::known false).
   virtual Decision decide(uint64_t frame, const std::vector<AgentFrameReport>& reports) = 0;
+  // [host-main] At most once after each decide(): forgets what it kept for the next frame, so
+  // the same frame can be decided again from the state before it: the
+  // session does when it refreshed a carried result the decision rested on.
+  virtual void undo_last() noexcept = 0;
   [[nodiscard]] virtual ArbiterKind kind() const noexcept = 0;
 };
 

@@ -34,6 +34,11 @@ struct Decision {
   double runner_up_score = 0.0;
   bool held_by_hysteresis = false;  // the leader kept its place within the margin
   uint64_t result_age = 0;          // frames since the chosen result was computed
+  // Why a carried result (result_age > 0) decided, as `why.carried` says it:
+  // "calm" (the urgency rule let it stand), "live" (a live source's agent
+  // was still busy: latest frame wins) or what stopped a refresh
+  // ("refresh failed", "not refreshable"). Static text; null when fresh.
+  const char* carried = nullptr;
   // Per report, in the record's agent order: the calibrated probability that
   // its answer is right; empty (or an empty entry) where no calibration applies.
   std::vector<std::optional<double>> probability_right;

@@ -22,12 +22,14 @@ class FusedArbiter final : public Arbiter {
   FusedArbiter(double hysteresis, std::optional<ConfidenceCalibration> calibration);
 
   Decision decide(uint64_t frame, const std::vector<AgentFrameReport>& reports) override;
+  void undo_last() noexcept override { last_answer_ = last_answer_before_; }
   [[nodiscard]] ArbiterKind kind() const noexcept override { return ArbiterKind::fused; }
 
  private:
   double hysteresis_;
   AnswerProbability probability_;
   std::optional<bool> last_answer_;
+  std::optional<bool> last_answer_before_;  // last_answer_ before the last decide()
 };
 
 }  // namespace monocle

@@ -23,6 +23,7 @@ class RankingArbiter : public Arbiter {
                  ArbiterKind kind);
 
   Decision decide(uint64_t frame, const std::vector<AgentFrameReport>& reports) override;
+  void undo_last() noexcept override { leader_.swap(leader_before_); }
   [[nodiscard]] ArbiterKind kind() const noexcept override { return kind_; }
 
  private:
@@ -32,6 +33,7 @@ class RankingArbiter : public Arbiter {
   AnswerProbability probability_;
   ArbiterKind kind_;
   std::optional<std::string> leader_;
+  std::optional<std::string> leader_before_;  // leader_ before the last decide()
 };
 
 class MostConfidentArbiter final : public RankingArbiter {

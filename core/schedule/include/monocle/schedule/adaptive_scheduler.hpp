@@ -39,6 +39,8 @@ class AdaptiveScheduler final : public Scheduler {
 
   void run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
                  std::vector<AgentFrameReport>& reports) override;
+  bool refresh(size_t index, const monocle_frame& frame,
+               std::vector<AgentFrameReport>& reports) override;
   [[nodiscard]] const char* name() const noexcept override;
   void settle() noexcept override;
   [[nodiscard]] uint64_t abandoned_calls() const noexcept override;

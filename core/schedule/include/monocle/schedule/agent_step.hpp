@@ -28,8 +28,10 @@ class EstimationRule {
   virtual ~EstimationRule() = default;
 
   // [agent thread] `report` holds this frame's scene judgement
-  // (gate_confidence); `messages` are the ones delivered this frame.
-  [[nodiscard]] virtual bool due(const AgentInstance& agent, const AgentFrameReport& report,
+  // (gate_confidence) and the result carried so far; `messages` are the ones
+  // delivered this frame.
+  [[nodiscard]] virtual bool due(const AgentInstance& agent, const monocle_frame& frame,
+                                 const AgentFrameReport& report,
                                  std::span<const Message* const> messages) = 0;
   // [agent thread] The full estimation was attempted this frame.
   virtual void estimated() noexcept {}
@@ -59,6 +61,13 @@ void order_for_delivery(const std::vector<Message>& messages, std::vector<const 
 void run_agent_step(AgentInstance& agent, const monocle_frame& frame,
                     std::span<const Message* const> messages, EstimationRule& rule,
                     AgentFrameReport& report) noexcept;
+
+// [agent thread] The full estimation alone, on a frame whose step has run
+// without it: the host found that this frame's decision would rest on the
+// agent's carried result and the urgency rule (urgency.hpp) does not allow
+// that. Never throws, like run_agent_step.
+void refresh_agent_step(AgentInstance& agent, const monocle_frame& frame, EstimationRule& rule,
+                        AgentFrameReport& report) noexcept;
 
 // The report of an agent that did nothing this frame (busy elsewhere, or
 // quarantined): this frame's figures zero, its last result and scene

@@ -12,6 +12,7 @@
 
 #include <monocle/agent_abi.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +32,17 @@ class Scheduler {
   // construction; results not refreshed this frame are carried forward).
   virtual void run_frame(const monocle_frame& frame, const std::vector<Message>& messages,
                          std::vector<AgentFrameReport>& reports) = 0;
+  // [host-main] After run_frame() on `frame` (still valid): runs agent
+  // `index`'s full estimation on it again and updates reports[index], when
+  // the schedule can. The session calls it when the frame's decision would
+  // rest on a carried result the urgency rule does not allow (urgency.hpp).
+  // Replays of the adaptive schedule can; the other schedules estimate every
+  // agent every frame, and a live source's frame has no time left. Returns
+  // whether a fresh result is now in reports[index].
+  virtual bool refresh(size_t /*index*/, const monocle_frame& /*frame*/,
+                       std::vector<AgentFrameReport>& /*reports*/) {
+    return false;
+  }
   [[nodiscard]] virtual const char* name() const noexcept = 0;
   // [host-main] Waits for every agent's work in flight to end: what
   // overruns its deadline, or goes on for half a second after `stop` was
