@@ -67,6 +67,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# --publish sends decisions to an MQTT broker (core/publish only; Debian
+# libpaho-mqttpp-dev).
+find_package(PahoMqttCpp REQUIRED)
 # GStreamer pipelines are run by the hardware role itself (its bus tells an
 # element's error from an end of stream, which OpenCV's backend does not).
 find_package(PkgConfig REQUIRED)

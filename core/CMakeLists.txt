@@ -16,6 +16,7 @@
 #   output | view              decisions and the run summary as JSON | pictures
 #                              of decisions: the overlay video, drawing shared
 #                              with the evaluation's plots
+#   publish                    decisions sent to a robot (--publish, MQTT over Paho)
 #   run                        host setup and the session: frames in, decisions out
 #   host | app                 libmonocle, the session for programs that embed the
 #                              host (one public header) | the monocle executable
@@ -80,7 +81,11 @@ monocle_add_role(output DEPENDS decide)
 monocle_add_role(view DEPENDS decide
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_videoio)
-monocle_add_role(run DEPENDS hardware schedule decide output view
+# The Paho MQTT client stays in this role: the others see only the
+# DecisionPublisher interface and the factory.
+monocle_add_role(publish DEPENDS output
+  PRIVATE_LIBS PahoMqttCpp::paho-mqttpp3)
+monocle_add_role(run DEPENDS hardware schedule decide output view publish
   PRIVATE_LIBS opencv_core)
 
 file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

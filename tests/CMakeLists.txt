@@ -179,6 +179,14 @@ add_test(NAME RunProgress.OnATerminalOnly
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_terminal.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
 
+# --publish against a real mosquitto the test starts on a free loopback port
+# (Debian mosquitto, mosquitto-clients): every decision arrives in order and
+# equal to its line, a broker killed mid-run is reconnected to, an absent one
+# does not stop the run, a bad URL exits 2.
+add_test(NAME MqttPublish.RealBrokerInOrderReconnectsAndSurvivesItsLoss
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mqtt_publish.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
+
 # Every fenced command and YAML block of README.md and docs/ runs against the
 # built tree, or carries a visible no-run line with its reason
 # (tests/docs_examples.py, docs/architecture.md "Examples that run"); and

@@ -31,6 +31,8 @@ expect_violation core/schedule/src/agent_step.cpp '#include "monocle/decide/arbi
 expect_violation core/ontology/src/ontology.cpp '#include <monocle/agent/agent_instance.hpp>'
 expect_violation core/view/src/drawing.cpp '#include "monocle/run/session.hpp"'
 expect_violation core/output/src/decision_json.cpp '#include "monocle/view/overlay.hpp"'
+expect_violation core/run/src/run_session.cpp '#include <mqtt/async_client.h>'
+expect_violation core/publish/include/monocle/publish/mqtt_publisher.hpp '#include <mqtt/async_client.h>'
 expect_violation sdk/include/monocle/sdk/opencv.hpp '#include <monocle/plugin/plugin_library.hpp>'
 expect_violation plugins/common/entropy.cpp '#include <spdlog/spdlog.h>'
 expect_violation plugins/optical_flow/plugin.cpp '#include "monocle/base/diagnostics.hpp"'

@@ -23,9 +23,10 @@ declare -A allowed=(
   [decide]="base plugin isolation ontology messages agent"
   [output]="base plugin isolation ontology messages agent decide"
   [view]="base plugin isolation ontology messages agent decide"
-  [run]="base plugin isolation ontology messages hardware agent schedule decide output view"
-  [host]="base plugin isolation ontology messages hardware agent schedule decide output view run"
-  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view run"
+  [publish]="base plugin isolation ontology messages agent decide output"
+  [run]="base plugin isolation ontology messages hardware agent schedule decide output view publish"
+  [host]="base plugin isolation ontology messages hardware agent schedule decide output view publish run"
+  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view publish run"
   [scenegen]=""
 )
 host_roles="${!allowed[*]}"
@@ -72,6 +73,12 @@ while IFS=: read -r file line text; do
     */*) report "$file:$line: a plugin may include only sdk/, plugins/common, OpenCV and the standard library ($text)" ;;
   esac
 done < <(grep -rnE '^#include [<"][^>"]*/' plugins sdk/examples || true)
+
+# The MQTT client library (Paho) is the publish role's own: the others see
+# its interface (publish/decision_publisher.hpp), not the library.
+while IFS=: read -r file line text; do
+  report "$file:$line: only core/publish/src may include the MQTT client library ($text)"
+done < <(grep -rnE '^#include [<"]mqtt/' core tools plugins sdk | grep -v '^core/publish/src/' || true)
 
 if [ "$violations" -gt 0 ]; then
   echo "check-layers: $violations violation(s); see core/CMakeLists.txt for the layering" >&2

@@ -12,6 +12,12 @@ packages=(
   # GStreamer elements (videotestsrc, appsink) let tests stand in for a camera;
   # the host runs pipelines itself (appsink, the bus), so it builds against them.
   gstreamer1.0-plugins-base libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
+  # --publish sends decisions over MQTT with the Eclipse Paho C++ client
+  # (core/publish); its test runs a real broker and subscribes with
+  # mosquitto_sub (tests/mqtt_publish.sh). Debian's libpaho-mqttpp-dev does
+  # not depend on the C library's headers, nor on libssl-dev, which its CMake
+  # package looks for (it was built with SSL): both are named here.
+  libpaho-mqttpp-dev libpaho-mqtt-dev libssl-dev mosquitto mosquitto-clients
   # Tests: decision lines are validated against docs/schema/ with the
   # jsonschema module; `script` gives the progress-line test a terminal;
   # the docs' YAML examples are read with python3-yaml (tests/docs_examples.py).

@@ -3,6 +3,7 @@
 #include "options.hpp"
 
 #include <monocle/ontology/ontology_parse.hpp>
+#include <monocle/publish/mqtt_url.hpp>
 #include <monocle/run/run_session.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
 
@@ -22,6 +23,36 @@ ScheduleKind parse_schedule(const std::string& name) {
   if (name == "adaptive") return ScheduleKind::adaptive;
   if (name == "all-threads") return ScheduleKind::all_threads;
   throw po::error("--schedule '" + name + "': use adaptive or all-threads");
+}
+
+// --publish and its companions (docs/mqtt.md); nullopt without --publish.
+std::optional<MqttPublishOptions> publish_options(const po::variables_map& values) {
+  if (values.count("publish") == 0) {
+    for (const char* companion : {"publish-qos", "publish-client-id", "publish-queue"}) {
+      if (values.count(companion) > 0 && !values[companion].defaulted()) {
+        throw po::error(std::string("--") + companion + " needs --publish");
+      }
+    }
+    return std::nullopt;
+  }
+  MqttPublishOptions publish;
+  const std::string url = values["publish"].as<std::string>();
+  try {
+    publish.url = parse_mqtt_url(url);
+  } catch (const std::invalid_argument& error) {
+    throw po::error("--publish '" + url + "': " + error.what() +
+                    "; expected mqtt://HOST:PORT/TOPIC_PREFIX, e.g. mqtt://127.0.0.1:1883/robot");
+  }
+  publish.qos = values["publish-qos"].as<int>();
+  if (publish.qos < 0 || publish.qos > 2) throw po::error("--publish-qos must be 0, 1 or 2");
+  if (values.count("publish-client-id") > 0) {
+    publish.client_id = values["publish-client-id"].as<std::string>();
+    if (publish.client_id.empty()) throw po::error("--publish-client-id must not be empty");
+  }
+  const int64_t queue = values["publish-queue"].as<int64_t>();
+  if (queue < 1 || queue > 1000000) throw po::error("--publish-queue must be within 1..1000000");
+  publish.queue_capacity = static_cast<size_t>(queue);
+  return publish;
 }
 
 }  // namespace
@@ -55,6 +86,13 @@ int run_command(const std::vector<std::string>& args) {
     ("overlay", po::value<std::string>(),
      "write every frame with its decision drawn on it as a video here (.mp4 or .avi)")
     ("messages", po::value<std::string>(), "record the message space as JSON lines here")
+    ("publish", po::value<std::string>(),
+     "send decisions, agents' reports, messages and a retained status to an MQTT broker: "
+     "mqtt://HOST:PORT/TOPIC_PREFIX (docs/mqtt.md)")
+    ("publish-qos", po::value<int>()->default_value(1), "MQTT quality of service for --publish: 0, 1 or 2")
+    ("publish-client-id", po::value<std::string>(), "MQTT client id for --publish (default monocle-<pid>)")
+    ("publish-queue", po::value<int64_t>()->default_value(1000),
+     "messages --publish keeps while the broker is away; the oldest are dropped beyond it")
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
     ("max-frames", po::value<int64_t>(), "stop after this many frames (1 or more)")
@@ -118,6 +156,7 @@ int run_command(const std::vector<std::string>& args) {
   if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
   if (values.count("overlay") > 0) options.overlay = values["overlay"].as<std::string>();
   if (values.count("messages") > 0) options.session.messages = values["messages"].as<std::string>();
+  options.publish = publish_options(values);
   options.session.show_messages = values["show-messages"].as<std::string>();
   if (options.session.show_messages != "off" && options.session.show_messages != "decisions" &&
       options.session.show_messages != "all") {

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 namespace monocle {
+namespace {
 
-nlohmann::json to_json(const RunSummary& summary) {
+// Every field but the optional ones.
+nlohmann::json required_fields(const RunSummary& summary) {
   nlohmann::json agents = nlohmann::json::array();
   for (const AgentRunStats& agent : summary.agents) {
     agents.push_back({{"id", agent.id},
@@ -44,6 +46,21 @@ nlohmann::json to_json(const RunSummary& summary) {
           {"agents", agents}};
 }
 
+}  // namespace
+
+nlohmann::json to_json(const RunSummary& summary) {
+  nlohmann::json json = required_fields(summary);
+  if (summary.publish.has_value()) {
+    const PublishAccount& publish = *summary.publish;
+    json["publish"] = {{"target", publish.target},
+                       {"queued", publish.queued},
+                       {"sent", publish.sent},
+                       {"dropped", publish.dropped},
+                       {"connections", publish.connections}};
+  }
+  return json;
+}
+
 std::string to_text(const RunSummary& summary) {
   std::string text = fmt::format(
       "monocle: {} frames from {} ({}), {} with an obstacle, {} unknown; {:.2f} s wall, {:.1f} "
@@ -66,6 +83,15 @@ std::string to_text(const RunSummary& summary) {
                                      : std::string(),
         agent.confidence_cpu_ms + agent.process_cpu_ms, agent.confidence_cpu_ms,
         agent.process_cpu_ms, agent.quarantined ? "  QUARANTINED: " + agent.quarantine_reason : "");
+  }
+  if (summary.publish.has_value()) {
+    const PublishAccount& publish = *summary.publish;
+    text += fmt::format("  published to {}: {} of {} messages sent, {} dropped{}\n", publish.target,
+                        publish.sent, publish.queued, publish.dropped,
+                        publish.connections == 0 ? " (the broker never answered)"
+                        : publish.connections > 1
+                            ? fmt::format(" ({} reconnections)", publish.connections - 1)
+                            : std::string());
   }
   return text;
 }

@@ -4,6 +4,8 @@
 #include "monocle/base/json_lines_writer.hpp"
 #include "monocle/output/decision_json.hpp"
 #include "monocle/output/progress.hpp"
+#include "monocle/publish/config_digest.hpp"
+#include "monocle/publish/decision_publisher.hpp"
 #include "monocle/view/overlay.hpp"
 
 #include <spdlog/spdlog.h>
@@ -63,18 +65,34 @@ RunSummary run_session(const RunOptions& options) {
 
   SessionOptions session_options = options.session;
   session_options.realtime = options.source.realtime;
+  // Before the session, which it outlives: the message space's sink queues into it.
+  std::unique_ptr<DecisionPublisher> publisher;
+  if (options.publish.has_value()) {
+    MqttPublishOptions publish = *options.publish;
+    publish.config_digest = config_digest(host.ontology.file);
+    try {
+      publisher = make_mqtt_publisher(publish);
+    } catch (const std::invalid_argument& error) {
+      throw InputError({Diagnostic{"--publish", {}, error.what()}});
+    }
+    // run_session's callers set no sink of their own (an embedding program's
+    // goes through host/, not here).
+    session_options.message_sink = publisher->message_sink();
+  }
   Session session(host, std::move(source), session_options);
   std::optional<ProgressLine> progress;
   if (options.progress) progress.emplace(plan.total, plan.live);
   uint64_t frames = 0;
   uint64_t obstacle_frames = 0;
   while (const FrameRecord* record = session.step()) {
+    const nlohmann::json line = to_json(*record);
     try {
-      decisions.write(to_json(*record));
+      decisions.write(line);
     } catch (const OutputError& error) {
       session.end_with_output_failure(error.what());
       continue;  // step() returns nullptr now
     }
+    if (publisher) publisher->publish_decision(line);  // queues: never waits on the broker
     ++frames;
     if (record->decision.obstacle) ++obstacle_frames;
     if (progress.has_value()) progress->update(frames, obstacle_frames);
@@ -93,6 +111,7 @@ RunSummary run_session(const RunOptions& options) {
     }
   }
   RunSummary summary = session.finish();
+  if (publisher) summary.publish = publisher->finish();  // after the last frame's messages
   if (progress.has_value()) progress->finish();
   summary.output = options.out == "-" ? "stdout" : options.out;
 

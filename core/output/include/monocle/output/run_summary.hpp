@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,17 @@ struct AgentRunStats {
   std::string quarantine_reason;
 };
 
+// What --publish sent (publish/decision_publisher.hpp). Every message
+// handed to the publisher is either sent or dropped by the end.
+struct PublishAccount {
+  std::string target;        // the URL, mqtt://HOST:PORT/PREFIX
+  uint64_t queued = 0;       // messages handed over (decisions, agents' reports, messages)
+  uint64_t sent = 0;         // acknowledged by the broker (QoS 1, 2) or written to it (QoS 0)
+  uint64_t dropped = 0;      // the oldest of a full queue while the broker was away, lost with
+                             // a connection, or still queued when the run ended without one
+  uint64_t connections = 0;  // 2 or more: it reconnected
+};
+
 struct RunSummary {
   std::string source;
   std::string schedule;
@@ -41,6 +53,7 @@ struct RunSummary {
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
+  std::optional<PublishAccount> publish;  // with --publish
 };
 
 // The version the summary JSON carries as "schema" (docs/output.md); raised

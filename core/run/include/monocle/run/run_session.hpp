@@ -5,6 +5,7 @@
 
 #include "monocle/hardware/frame_source.hpp"
 #include "monocle/output/run_summary.hpp"
+#include "monocle/publish/mqtt_publisher.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
 
@@ -21,6 +22,9 @@ struct RunOptions {
   std::string out = "-";                         // JSONL decisions, "-" = stdout
   std::optional<std::filesystem::path> summary;  // JSON summary file
   std::optional<std::filesystem::path> overlay;  // overlay video (.mp4 or .avi), view/overlay.hpp
+  // --publish: every decision, agents' report and message to an MQTT broker
+  // (publish/mqtt_publisher.hpp); its config_digest is filled in here.
+  std::optional<MqttPublishOptions> publish;
   // The progress line on stderr (output/progress.hpp); the caller turns it on
   // only when stderr is a terminal.
   bool progress = false;
