@@ -4,6 +4,7 @@
 #   1. every decision of the bundled sample arrives at QoS 1, in frame order,
 #      byte for byte the JSONL line of its frame; the agents' reports and the
 #      messages arrive too; the retained status says "stopped" afterwards;
+#      monocle killed mid-run leaves the last will, {"state":"lost"}, retained;
 #   2. a broker killed mid-run (--realtime, so the run lasts 10 s) does not
 #      stop the run, which ends with exit 0; restarted on the same port, it is
 #      reconnected to, decisions after the restart arrive, and the summary
@@ -130,6 +131,16 @@ PY
 retained=$(mosquitto_sub -h 127.0.0.1 -p "$port" -C 1 -W 5 -t whole/status)
 python3 -c 'import json, sys; s = json.loads(sys.argv[1]); assert s["state"] == "stopped" and s["config_digest"].startswith("fnv1a64:"), s' "$retained" ||
   fail "the retained status after the run is $retained"
+
+# 1b. monocle killed mid-run: the broker publishes its last will, retained.
+"${run[@]}" --realtime --publish "mqtt://127.0.0.1:$port/will" --out "$work/will.jsonl" 2>/dev/null &
+run_pid=$!
+wait_for_lines "$work/will.jsonl" 10
+kill -9 "$run_pid"
+wait "$run_pid" 2>/dev/null || true
+run_pid=
+retained=$(mosquitto_sub -h 127.0.0.1 -p "$port" -C 1 -W 5 -t will/status)
+[ "$retained" = '{"state":"lost"}' ] || fail "the retained status after monocle was killed is $retained"
 
 # 2. The broker killed mid-run and restarted on the same port.
 "${run[@]}" --realtime --publish "mqtt://127.0.0.1:$port/away" --publish-queue 20 \
