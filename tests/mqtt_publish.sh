@@ -37,15 +37,27 @@ mosquitto=$(command -v mosquitto || echo /usr/sbin/mosquitto)
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 printf 'listener %s 127.0.0.1\nallow_anonymous true\npersistence false\n' "$port" >"$work/mosquitto.conf"
 
+# Runs the command until it succeeds, every 0.1 s, at most 30 s; else fails saying WHAT.
+wait_until() {
+  local what=$1
+  shift
+  for _ in $(seq 300); do
+    "$@" && return 0
+    sleep 0.1
+  done
+  fail "$what"
+}
+has_line() { [ -f "$1" ] && grep -c -- "$2" "$1" >/dev/null; }
+has_lines() { [ -f "$1" ] && [ "$(wc -l <"$1")" -ge "$2" ]; }
+# Waits until FILE holds a line matching PATTERN.
+wait_for_line() { wait_until "no line matching '$2' in $1" has_line "$1" "$2"; }
+# Waits until FILE has at least N lines.
+wait_for_lines() { wait_until "$1 did not reach $2 lines" has_lines "$1" "$2"; }
+broker_answers() { mosquitto_pub -h 127.0.0.1 -p "$port" -t probe -m up 2>/dev/null; }
 start_broker() {
   "$mosquitto" -c "$work/mosquitto.conf" >>"$work/mosquitto.log" 2>&1 &
   broker_pid=$!
-  for _ in $(seq 100); do
-    mosquitto_pub -h 127.0.0.1 -p "$port" -t probe -m up 2>/dev/null && return 0
-    sleep 0.1
-  done
-  cat "$work/mosquitto.log"
-  fail "mosquitto did not come up on port $port"
+  wait_until "mosquitto did not come up on port $port" broker_answers
 }
 stop_broker() {
   kill -9 "$broker_pid"
@@ -59,29 +71,7 @@ subscribe() {
   mosquitto_pub -h 127.0.0.1 -p "$port" -q 1 -r -t "$prefix/ready" -m ready
   mosquitto_sub -h 127.0.0.1 -p "$port" -q 1 -v -t "$prefix/#" >"$file" &
   subscriber_pid=$!
-  for _ in $(seq 100); do
-    grep -c "^$prefix/ready ready" "$file" >/dev/null && return 0
-    sleep 0.1
-  done
-  fail "mosquitto_sub did not subscribe"
-}
-# Waits until FILE holds a line matching PATTERN (at most 20 s).
-wait_for_line() {
-  local file=$1 pattern=$2
-  for _ in $(seq 200); do
-    grep -c -- "$pattern" "$file" >/dev/null && return 0
-    sleep 0.1
-  done
-  fail "no line matching '$pattern' in $file"
-}
-# Waits until FILE has at least N lines (at most 30 s).
-wait_for_lines() {
-  local file=$1 count=$2
-  for _ in $(seq 300); do
-    [ -f "$file" ] && [ "$(wc -l <"$file")" -ge "$count" ] && return 0
-    sleep 0.1
-  done
-  fail "$file did not reach $count lines"
+  wait_for_line "$file" "^$prefix/ready ready"
 }
 stop_subscriber() {
   kill "$subscriber_pid"
