@@ -8,10 +8,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace monocle {
@@ -307,13 +309,64 @@ TEST(SourceOrientation, MalformedImuFailsBeforeTheVideoOpens) {
 TEST(SourcePacing, RealtimeKeepsFramesAndTimestamps) {
   const TempDir dir;
   const fs::path file = write_video(dir, "clip.avi", "MJPG", 4);
-  const auto source = open_frame_source(Options(file.string()).fps(100.0).realtime());
+  // 50 ms a frame: a frame is dropped only when the reader is 100 ms late.
+  const auto source = open_frame_source(Options(file.string()).fps(20.0).realtime());
   const std::vector<CapturedFrame> frames = read_all(*source);
   ASSERT_EQ(frames.size(), 4U);
+  EXPECT_EQ(source->dropped_frames(), 0U);
   for (size_t i = 0; i < frames.size(); ++i) {
-    EXPECT_DOUBLE_EQ(frames[i].timestamp_s, static_cast<double>(i) / 100.0);
+    EXPECT_DOUBLE_EQ(frames[i].timestamp_s, static_cast<double>(i) / 20.0);
     EXPECT_EQ(index_of(frames[i].gray), static_cast<int>(i));
   }
+}
+
+// What a reader slower than the source gets: the frames it takes, in order,
+// each the one its number says; the others dropped and counted.
+struct SlowRead {
+  std::vector<uint64_t> sequences;
+  bool pictures_match_numbers = true;  // index_of(gray) == sequence (numbered_frame clips)
+};
+
+SlowRead read_slowly(FrameSource& source, std::chrono::milliseconds per_frame,
+                     bool numbered_pictures) {
+  SlowRead read;
+  CapturedFrame frame;
+  while (source.next(frame)) {
+    read.sequences.push_back(frame.sequence);
+    if (numbered_pictures && index_of(frame.gray) != static_cast<int>(frame.sequence)) {
+      read.pictures_match_numbers = false;
+    }
+    EXPECT_LE(frame.captured_at, std::chrono::steady_clock::now());
+    std::this_thread::sleep_for(per_frame);
+  }
+  return read;
+}
+
+void expect_increasing(const std::vector<uint64_t>& sequences) {
+  for (size_t i = 1; i < sequences.size(); ++i) EXPECT_GT(sequences[i], sequences[i - 1]);
+}
+
+TEST(SourcePacing, RealtimeFileDropsTheFramesWhoseTimeHasPassed) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 30);
+  // 5 ms a frame, read every 20 ms or more: at least one frame is stale at every read.
+  const auto source = open_frame_source(Options(file.string()).fps(200.0).realtime());
+  const SlowRead read = read_slowly(*source, std::chrono::milliseconds(20), true);
+  EXPECT_GT(source->dropped_frames(), 0U);
+  EXPECT_EQ(read.sequences.size() + source->dropped_frames(), 30U)
+      << "every frame of the file is either delivered or counted as dropped";
+  expect_increasing(read.sequences);
+  EXPECT_TRUE(read.pictures_match_numbers) << "a skipped frame still advances the numbering";
+  EXPECT_FALSE(source->failure().has_value());
+}
+
+TEST(SourcePacing, FileWithoutRealtimeIsNeverDropped) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 6);
+  const auto source = open_frame_source(Options(file.string()).fps(200.0));
+  const SlowRead read = read_slowly(*source, std::chrono::milliseconds(20), true);
+  EXPECT_EQ(read.sequences, (std::vector<uint64_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(source->dropped_frames(), 0U);
 }
 
 // ---- image folders --------------------------------------------------------
@@ -496,6 +549,35 @@ TEST(LiveSource, GStreamerPipelineYieldsItsBuffers) {
   expect_clock_timestamps(frames);
   EXPECT_EQ(frames.front().gray.size(), cv::Size(160, 120));
   EXPECT_FALSE(source->failure().has_value()) << "EOS is an end, not a failure";
+}
+
+// A live pipeline is never held back: appsink keeps the latest buffer, the
+// ones the reader was too slow for are counted and their numbers missing.
+TEST(LiveSource, LivePipelineDropsWhatASlowReaderCannotTake) {
+  const std::string pipeline =
+      "videotestsrc is-live=true num-buffers=40 ! "
+      "video/x-raw,format=BGR,width=64,height=48,framerate=200/1 ! appsink";
+  const std::unique_ptr<FrameSource> source = open_frame_source(Options(pipeline));
+  EXPECT_TRUE(contains(source->describe(), "latest frame wins")) << source->describe();
+  const SlowRead read = read_slowly(*source, std::chrono::milliseconds(20), false);
+  EXPECT_GT(source->dropped_frames(), 0U);
+  EXPECT_EQ(read.sequences.size() + source->dropped_frames(), 40U);
+  ASSERT_FALSE(read.sequences.empty());
+  EXPECT_EQ(read.sequences.back(), 39U) << "the last buffer is delivered";
+  expect_increasing(read.sequences);
+  EXPECT_FALSE(source->failure().has_value());
+}
+
+// One that is not live (a file, a generator) waits for the reader instead.
+TEST(LiveSource, PipelineThatIsNotLiveIsHeldBackNotDropped) {
+  const std::string pipeline =
+      "videotestsrc num-buffers=8 ! video/x-raw,format=BGR,width=64,height=48,framerate=200/1 ! "
+      "appsink";
+  const std::unique_ptr<FrameSource> source = open_frame_source(Options(pipeline));
+  EXPECT_FALSE(contains(source->describe(), "latest frame wins")) << source->describe();
+  const SlowRead read = read_slowly(*source, std::chrono::milliseconds(20), false);
+  EXPECT_EQ(read.sequences, (std::vector<uint64_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(source->dropped_frames(), 0U);
 }
 
 TEST(LiveSource, GStreamerErrorMidStreamIsAFailureNamingTheElement) {

@@ -48,6 +48,13 @@ TEST(ProgressText, LiveSourcesAndUnknownLengthsShowFramesAndRateOnly) {
   EXPECT_EQ(progress_text(state(300, 1000, 10.0, true)).find("ETA"), std::string::npos);
 }
 
+TEST(ProgressText, DroppedFramesAreShownOnceThereAreAny) {
+  ProgressState live = state(300, std::nullopt, 10.0, true);
+  EXPECT_EQ(progress_text(live).find("dropped"), std::string::npos);
+  live.dropped_frames = 450;
+  EXPECT_EQ(progress_text(live), "monocle 300 frames  30.0 fps  0:10  obstacles 12  dropped 450");
+}
+
 TEST(ProgressText, StaysNarrowerThanTheTerminal) {
   const std::string text = progress_text(state(75, 150, 5.0), 40);
   EXPECT_EQ(text.size(), 39U);

@@ -76,24 +76,58 @@ class SpeedSource {
   std::optional<double> fixed_;
 };
 
-// Holds frames from recorded sources back until their timestamp, measured
-// from when the first frame came out, so a file plays like a camera.
+// Plays a recorded source like a camera: each frame is held back until its
+// timestamp, measured from when the first frame came out, and a frame whose
+// successor is already due when it would be read is passed over (latest
+// frame wins), so a run slower than the file falls behind by at most one
+// frame instead of queueing.
 class RealtimePacer {
  public:
-  void wait_for(double timestamp_s) {
-    const auto now = std::chrono::steady_clock::now();
-    if (!start_) {
-      start_ = now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                         std::chrono::duration<double>(timestamp_s));
-      return;
+  using Clock = std::chrono::steady_clock;
+
+  // Passes over the frames of `source` that are already stale (the one after
+  // them is due): `last_timestamp_s` is the last frame's, `fps` the nominal
+  // rate (0: unknown, then nothing is passed over). False at the end of the input.
+  bool skip_stale(FrameSource& source, double fps) {
+    if (!start_ || !(fps > 0.0)) return true;
+    const double period_s = 1.0 / fps;
+    // Frame n+1 (at last + period) is stale when frame n+2 is due already.
+    while (due(last_timestamp_s_ + 2.0 * period_s) <= Clock::now()) {
+      const std::optional<double> skipped = source.skip_next();
+      if (!skipped) return false;
+      last_timestamp_s_ = *skipped;
+      ++dropped_;
     }
-    const auto due = *start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(timestamp_s));
-    if (due > now) std::this_thread::sleep_until(due);
+    return true;
   }
 
+  // Waits until `timestamp_s` is due; returns when it was due (the frame's
+  // capture time).
+  Clock::time_point wait_for(double timestamp_s) {
+    last_timestamp_s_ = timestamp_s;
+    if (!start_) {
+      const Clock::time_point now = Clock::now();
+      start_ = now - seconds(timestamp_s);
+      return now;
+    }
+    const Clock::time_point when = due(timestamp_s);
+    if (when > Clock::now()) std::this_thread::sleep_until(when);
+    return when;
+  }
+
+  [[nodiscard]] uint64_t dropped() const noexcept { return dropped_; }
+
  private:
-  std::optional<std::chrono::steady_clock::time_point> start_;
+  static Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
+  [[nodiscard]] Clock::time_point due(double timestamp_s) const {
+    return *start_ + seconds(timestamp_s);
+  }
+
+  std::optional<Clock::time_point> start_;
+  double last_timestamp_s_ = 0.0;
+  uint64_t dropped_ = 0;
 };
 
 class ConfiguredSource final : public FrameSource {
@@ -103,14 +137,21 @@ class ConfiguredSource final : public FrameSource {
       : inner_(std::move(inner)),
         orientation_(std::move(orientation)),
         speed_(std::move(speed)),
-        pace_(options.realtime && inner_->kind() != SourceKind::camera &&
-              inner_->kind() != SourceKind::pipeline_or_url) {}
+        live_(inner_->kind() == SourceKind::camera ||
+              inner_->kind() == SourceKind::pipeline_or_url),
+        pace_(options.realtime && !live_) {}
 
   bool next(CapturedFrame& frame) override {
+    if (pace_ && !pacer_.skip_stale(*inner_, inner_->nominal_fps())) return false;
     if (!inner_->next(frame)) return false;
     frame.orientation = orientation_.at(frame.timestamp_s);
     frame.speed_mps = speed_.at(frame.timestamp_s);
-    if (pace_) pacer_.wait_for(frame.timestamp_s);
+    // Live sources stamp the time they got the frame themselves.
+    if (pace_) {
+      frame.captured_at = pacer_.wait_for(frame.timestamp_s);
+    } else if (!live_) {
+      frame.captured_at = std::chrono::steady_clock::now();
+    }
     return true;
   }
 
@@ -122,12 +163,16 @@ class ConfiguredSource final : public FrameSource {
   }
   [[nodiscard]] std::optional<std::string> failure() const override { return inner_->failure(); }
   [[nodiscard]] uint64_t skipped_frames() const override { return inner_->skipped_frames(); }
+  [[nodiscard]] uint64_t dropped_frames() const override {
+    return inner_->dropped_frames() + pacer_.dropped();
+  }
   void detach_buffers() override { inner_->detach_buffers(); }
 
  private:
   std::unique_ptr<FrameSource> inner_;
   OrientationSource orientation_;
   SpeedSource speed_;
+  bool live_;
   bool pace_;
   RealtimePacer pacer_;
 };

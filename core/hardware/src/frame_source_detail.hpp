@@ -47,6 +47,10 @@ class LiveStream {
 
   // Numbers `frame` and stamps it with the clock's time since the first frame.
   void stamp(CapturedFrame& frame);
+  // The same for a frame that arrived at `arrived` as the source's frame
+  // `sequence` (counting the ones dropped before it).
+  void stamp(CapturedFrame& frame, std::chrono::steady_clock::time_point arrived,
+             uint64_t sequence);
   // Ends the stream as failed: logs the reason (after the label); false.
   bool fail(const std::string& why);
   // Ends the stream cleanly (info log); false.
@@ -86,8 +90,10 @@ std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& fold
 std::unique_ptr<FrameSource> open_live_source(const std::string& source,
                                               const SourceOptions& options);
 // A GStreamer pipeline ending in appsink (frame_source_pipeline.cpp).
+// `latest_wins`: drop buffers the run has not taken in time (live
+// pipelines always do; --realtime asks for it on the others).
 std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description,
-                                                  const std::atomic<bool>* stop);
+                                                  const std::atomic<bool>* stop, bool latest_wins);
 
 }  // namespace monocle::detail
 

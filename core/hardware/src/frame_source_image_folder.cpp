@@ -122,6 +122,15 @@ class ImageFolderSource final : public FrameSource {
     return true;
   }
 
+  // A stale frame of a --realtime folder is not read at all.
+  std::optional<double> skip_next() override {
+    if (ended_ || position_ >= images_.size()) return std::nullopt;
+    primed_ = false;
+    const double timestamp_s = static_cast<double>(position_) / fps_;
+    ++position_;
+    return timestamp_s;
+  }
+
   [[nodiscard]] SourceKind kind() const noexcept override { return SourceKind::image_folder; }
 
   [[nodiscard]] std::string describe() const override {

@@ -179,7 +179,7 @@ std::unique_ptr<FrameSource> open_live_source(const std::string& source,
           "GStreamer pipeline: --fps is ignored for live sources; frames are timed by "
           "the clock");
     }
-    return open_pipeline_source(source, options.stop);
+    return open_pipeline_source(source, options.stop, options.realtime);
   }
   return std::make_unique<LiveSource>(source, options);
 }

@@ -6,10 +6,15 @@
 namespace monocle::detail {
 
 void LiveStream::stamp(CapturedFrame& frame) {
-  const auto now = std::chrono::steady_clock::now();
-  if (delivered_ == 0) first_frame_time_ = now;
-  frame.sequence = delivered_;
-  frame.timestamp_s = std::chrono::duration<double>(now - first_frame_time_).count();
+  stamp(frame, std::chrono::steady_clock::now(), delivered_);
+}
+
+void LiveStream::stamp(CapturedFrame& frame, std::chrono::steady_clock::time_point arrived,
+                       uint64_t sequence) {
+  if (delivered_ == 0) first_frame_time_ = arrived;
+  frame.sequence = sequence;
+  frame.timestamp_s = std::chrono::duration<double>(arrived - first_frame_time_).count();
+  frame.captured_at = arrived;
   ++delivered_;
 }
 

@@ -10,13 +10,15 @@ namespace {
 
 class PipelineSource final : public FrameSource {
  public:
-  PipelineSource(const std::string& description, const std::atomic<bool>* stop)
-      : stream_("GStreamer pipeline '" + description + "'"), pipeline_(description, stop) {}
+  PipelineSource(const std::string& description, const std::atomic<bool>* stop, bool latest_wins)
+      : stream_("GStreamer pipeline '" + description + "'"),
+        pipeline_(description, stop, latest_wins) {}
 
   bool next(CapturedFrame& frame) override {
     if (stream_.ended()) return false;
     std::string why;
-    switch (pipeline_.pull(decoded_, why)) {
+    GstreamerPipeline::Arrival arrival;
+    switch (pipeline_.pull(decoded_, why, arrival)) {
       case GstreamerPipeline::Pulled::end_of_stream:
         // A pipeline may end on purpose (num-buffers, a file played out);
         // one that ends before its first frame delivered nothing at all.
@@ -28,7 +30,9 @@ class PipelineSource final : public FrameSource {
         break;
     }
     if (!planes_.assign(decoded_, frame, why)) return stream_.fail(why);
-    stream_.stamp(frame);
+    // Numbered among all the buffers that reached appsink: a dropped
+    // buffer's number is missing from the stream.
+    stream_.stamp(frame, arrival.at, arrival.sequence);
     return true;
   }
 
@@ -36,11 +40,13 @@ class PipelineSource final : public FrameSource {
 
   [[nodiscard]] std::string describe() const override {
     const std::string size = decoded_.empty() ? "size not known yet" : size_text(decoded_);
-    return stream_.label() + " (" + size + ", " + fps_text(nominal_fps()) + ", GStreamer)";
+    return stream_.label() + " (" + size + ", " + fps_text(nominal_fps()) + ", GStreamer" +
+           (pipeline_.drops() ? ", latest frame wins" : "") + ")";
   }
 
   [[nodiscard]] double nominal_fps() const noexcept override { return pipeline_.fps(); }
   [[nodiscard]] std::optional<std::string> failure() const override { return stream_.failure(); }
+  [[nodiscard]] uint64_t dropped_frames() const override { return pipeline_.dropped(); }
   void detach_buffers() override {
     decoded_.release();
     planes_.detach();
@@ -56,8 +62,8 @@ class PipelineSource final : public FrameSource {
 }  // namespace
 
 std::unique_ptr<FrameSource> open_pipeline_source(const std::string& description,
-                                                  const std::atomic<bool>* stop) {
-  return std::make_unique<PipelineSource>(description, stop);
+                                                  const std::atomic<bool>* stop, bool latest_wins) {
+  return std::make_unique<PipelineSource>(description, stop, latest_wins);
 }
 
 }  // namespace monocle::detail

@@ -79,6 +79,26 @@ class VideoFileSource final : public FrameSource {
     return true;
   }
 
+  // A stale frame of a --realtime file is grabbed (demuxed and decoded) but
+  // not retrieved: no conversion to BGR, no gray plane.
+  std::optional<double> skip_next() override {
+    if (ended_) return std::nullopt;
+    try {
+      if (!primed_ && !capture_.grab()) {
+        finish();
+        return std::nullopt;
+      }
+    } catch (const cv::Exception& error) {
+      fail_stream(std::string("decoder error: ") + error.what());
+      return std::nullopt;
+    }
+    primed_ = false;
+    note_position();
+    const double timestamp_s = timestamp_of(delivered_);
+    ++delivered_;
+    return timestamp_s;
+  }
+
   [[nodiscard]] SourceKind kind() const noexcept override { return SourceKind::video_file; }
 
   [[nodiscard]] std::string describe() const override {

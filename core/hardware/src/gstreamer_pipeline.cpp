@@ -6,6 +6,7 @@
 #include <gst/gst.h>
 #include <gst/video/video.h>
 
+#include <array>
 #include <mutex>
 #include <optional>
 
@@ -37,6 +38,7 @@ struct TextFree {
 
 using ElementPtr = std::unique_ptr<GstElement, ObjectUnref>;
 using BusPtr = std::unique_ptr<GstBus, ObjectUnref>;
+using PadPtr = std::unique_ptr<GstPad, ObjectUnref>;
 using SamplePtr = std::unique_ptr<GstSample, SampleUnref>;
 using MessagePtr = std::unique_ptr<GstMessage, MessageUnref>;
 using ErrorPtr = std::unique_ptr<GError, ErrorFree>;
@@ -101,15 +103,76 @@ ElementPtr find_appsink(GstElement* pipeline) {
   return found;
 }
 
+// The buffers that reached appsink, counted and timed on its sink pad by
+// GStreamer's streaming thread, so a pulled buffer's arrival time and number
+// are known and the ones appsink dropped in between can be counted.
+class Arrivals {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  void note(const GstBuffer* buffer) {
+    const Clock::time_point now = Clock::now();
+    const std::lock_guard lock(mutex_);
+    recent_[count_ % recent_.size()] = Entry{buffer, now, count_};
+    ++count_;
+  }
+
+  // The latest arrival of `buffer` (buffers are recycled by pools, so the
+  // same address may have come before), if it is among the recent ones.
+  std::optional<GstreamerPipeline::Arrival> find(const GstBuffer* buffer) const {
+    const std::lock_guard lock(mutex_);
+    const uint64_t kept = std::min<uint64_t>(count_, recent_.size());
+    for (uint64_t back = 1; back <= kept; ++back) {
+      const Entry& entry = recent_[(count_ - back) % recent_.size()];
+      if (entry.buffer == buffer) return GstreamerPipeline::Arrival{entry.at, entry.sequence};
+    }
+    return std::nullopt;
+  }
+
+ private:
+  struct Entry {
+    const GstBuffer* buffer = nullptr;
+    Clock::time_point at;
+    uint64_t sequence = 0;
+  };
+  mutable std::mutex mutex_;
+  // appsink holds at most one buffer and syncs one more: a few suffice.
+  std::array<Entry, 8> recent_{};
+  uint64_t count_ = 0;
+};
+
+GstPadProbeReturn note_arrival(GstPad* /*pad*/, GstPadProbeInfo* info, gpointer arrivals) {
+  static_cast<Arrivals*>(arrivals)->note(GST_PAD_PROBE_INFO_BUFFER(info));
+  return GST_PAD_PROBE_OK;
+}
+
+// Whether what feeds appsink is live, by the latency query upstream of it
+// (appsink itself answers live whenever it syncs to the clock).
+bool is_live_upstream(GstElement* sink) {
+  const PadPtr pad(gst_element_get_static_pad(sink, "sink"));
+  if (!pad) return false;
+  GstQuery* query = gst_query_new_latency();
+  gboolean live = FALSE;
+  if (gst_pad_peer_query(pad.get(), query) != FALSE) {
+    gst_query_parse_latency(query, &live, nullptr, nullptr);
+  }
+  gst_query_unref(query);
+  return live != FALSE;
+}
+
 }  // namespace
 
 struct GstreamerPipeline::Handles {
+  // Before the elements: the probe that writes it is gone once the pipeline
+  // is stopped (the destructor) and released.
+  Arrivals arrivals;
   ElementPtr pipeline;
   ElementPtr sink;
   BusPtr bus;
 };
 
-GstreamerPipeline::GstreamerPipeline(const std::string& description, const std::atomic<bool>* stop)
+GstreamerPipeline::GstreamerPipeline(const std::string& description, const std::atomic<bool>* stop,
+                                     bool latest_wins)
     : handles_(std::make_unique<Handles>()), stop_(stop) {
   initialise_once(description);
   GError* raw = nullptr;
@@ -131,8 +194,14 @@ GstreamerPipeline::GstreamerPipeline(const std::string& description, const std::
   gst_app_sink_set_caps(sink, caps);
   gst_caps_unref(caps);
   // One buffer in hand, as OpenCV's backend keeps: a slow run holds the
-  // pipeline back (files) or lets it drop upstream (live), never piles up.
+  // pipeline back (files), or the next buffer replaces it (latest wins).
   gst_app_sink_set_max_buffers(sink, 1);
+  gst_app_sink_set_drop(sink, latest_wins ? TRUE : FALSE);
+  drops_ = latest_wins;
+  if (const PadPtr pad(gst_element_get_static_pad(handles_->sink.get(), "sink")); pad) {
+    gst_pad_add_probe(pad.get(), GST_PAD_PROBE_TYPE_BUFFER, note_arrival, &handles_->arrivals,
+                      nullptr);
+  }
   handles_->bus.reset(gst_element_get_bus(handles_->pipeline.get()));
 
   const auto started = gst_element_set_state(handles_->pipeline.get(), GST_STATE_PLAYING);
@@ -150,6 +219,18 @@ GstreamerPipeline::GstreamerPipeline(const std::string& description, const std::
              "; check it with `gst-launch-1.0` (ending in fakesink instead of "
              "appsink)");
   }
+  // A live pipeline cannot be held back without its frames going stale (a
+  // camera's driver queues them; videotestsrc is-live=true falls behind the
+  // clock): the latest buffer wins.
+  if (!drops_ && is_live_upstream(handles_->sink.get())) {
+    gst_app_sink_set_drop(sink, TRUE);
+    drops_ = true;
+  }
+}
+
+uint64_t GstreamerPipeline::dropped() const noexcept {
+  if (!last_sequence_) return 0;
+  return *last_sequence_ + 1 > pulled_ ? *last_sequence_ + 1 - pulled_ : 0;
 }
 
 GstreamerPipeline::~GstreamerPipeline() {
@@ -158,7 +239,8 @@ GstreamerPipeline::~GstreamerPipeline() {
   }
 }
 
-GstreamerPipeline::Pulled GstreamerPipeline::pull(cv::Mat& image, std::string& why) {
+GstreamerPipeline::Pulled GstreamerPipeline::pull(cv::Mat& image, std::string& why,
+                                                  Arrival& arrival) {
   auto* sink = GST_APP_SINK(handles_->sink.get());
   if (error_) {
     why = *error_;
@@ -193,6 +275,11 @@ GstreamerPipeline::Pulled GstreamerPipeline::pull(cv::Mat& image, std::string& w
     fps_ = static_cast<double>(GST_VIDEO_INFO_FPS_N(&info)) / GST_VIDEO_INFO_FPS_D(&info);
   }
   GstBuffer* buffer = gst_sample_get_buffer(sample.get());
+  // Not found (a buffer list): taken as arrived now, right after the last.
+  arrival = handles_->arrivals.find(buffer).value_or(
+      Arrival{std::chrono::steady_clock::now(), last_sequence_ ? *last_sequence_ + 1 : 0});
+  last_sequence_ = arrival.sequence;
+  ++pulled_;
   GstMapInfo map;
   if (buffer == nullptr || gst_buffer_map(buffer, &map, GST_MAP_READ) == FALSE) {
     why = "appsink delivered a buffer that cannot be read";

@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,7 +24,12 @@ class GstreamerPipeline {
   // not start.
   // `stop`, when set, ends a wait for the next buffer (pull() answers
   // end_of_stream); nullptr: pull() waits for a buffer, an error or the end.
-  GstreamerPipeline(const std::string& description, const std::atomic<bool>* stop);
+  // `latest_wins`: appsink drops a buffer the run has not taken when the
+  // next one comes (drop=true) instead of holding the pipeline back; a live
+  // pipeline (a camera, videotestsrc is-live=true) always does, since it
+  // cannot be held back without its frames going stale.
+  GstreamerPipeline(const std::string& description, const std::atomic<bool>* stop,
+                    bool latest_wins);
   GstreamerPipeline(const GstreamerPipeline&) = delete;
   GstreamerPipeline& operator=(const GstreamerPipeline&) = delete;
   GstreamerPipeline(GstreamerPipeline&&) = delete;
@@ -30,10 +37,22 @@ class GstreamerPipeline {
   ~GstreamerPipeline();
 
   enum class Pulled { frame, end_of_stream, error };
+  // When a pulled buffer reached appsink, and its number among all the
+  // buffers that did (dropped ones included), from 0.
+  struct Arrival {
+    std::chrono::steady_clock::time_point at;
+    uint64_t sequence = 0;
+  };
   // The next buffer, copied into `image` (BGR8 or GRAY8; the same pixel
-  // buffer while the size stays). On `error`, `why` is the failing
-  // element's name, message and debug detail.
-  Pulled pull(cv::Mat& image, std::string& why);
+  // buffer while the size stays), and when it arrived. On `error`, `why` is
+  // the failing element's name, message and debug detail.
+  Pulled pull(cv::Mat& image, std::string& why, Arrival& arrival);
+
+  // Buffers that reached appsink before the last one pulled and were never
+  // pulled: dropped because the run was slower than the pipeline.
+  [[nodiscard]] uint64_t dropped() const noexcept;
+  // Whether appsink drops (latest_wins, or a live pipeline).
+  [[nodiscard]] bool drops() const noexcept { return drops_; }
 
   // The frame rate the caps announce; 0 before the first buffer or when the
   // caps give none (live sources often say 0/1).
@@ -45,6 +64,9 @@ class GstreamerPipeline {
   std::optional<std::string> error_;  // seen on the bus, reported at the next pull
   const std::atomic<bool>* stop_;
   double fps_ = 0.0;
+  bool drops_ = false;
+  uint64_t pulled_ = 0;
+  std::optional<uint64_t> last_sequence_;  // of the last buffer pulled
 };
 
 }  // namespace monocle::detail

@@ -54,6 +54,7 @@ std::string progress_text(const ProgressState& state, size_t width) {
     text = fmt::format("monocle {} frames  {:.1f} fps  {}  obstacles {}", state.frames, fps,
                        clock_text(state.elapsed_s), state.obstacle_frames);
   }
+  if (state.dropped_frames > 0) text += fmt::format("  dropped {}", state.dropped_frames);
   // A line wider than the terminal wraps, and "\r" then only goes back to the
   // start of its last part.
   if (width > 1 && text.size() >= width) text.resize(width - 1);
@@ -76,6 +77,7 @@ ProgressState ProgressLine::state_at(std::chrono::steady_clock::time_point now) 
   state.frames = frames_;
   state.total = total_;
   state.obstacle_frames = obstacle_frames_;
+  state.dropped_frames = dropped_frames_;
   state.elapsed_s = std::chrono::duration<double>(now - start_).count();
   state.live = live_;
   return state;
@@ -87,9 +89,10 @@ void ProgressLine::draw(std::chrono::steady_clock::time_point now) {
   drawn_ = true;
 }
 
-void ProgressLine::update(uint64_t frames, uint64_t obstacle_frames) {
+void ProgressLine::update(uint64_t frames, uint64_t obstacle_frames, uint64_t dropped_frames) {
   frames_ = frames;
   obstacle_frames_ = obstacle_frames;
+  dropped_frames_ = dropped_frames;
   const auto now = std::chrono::steady_clock::now();
   if (!drawn_ ? now - start_ >= interval_ : now - last_drawn_ >= interval_) draw(now);
 }

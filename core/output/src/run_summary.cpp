@@ -3,6 +3,17 @@
 #include <fmt/format.h>
 
 namespace monocle {
+namespace {
+
+nlohmann::json latency_json(const std::optional<LatencySummary>& latency) {
+  if (!latency.has_value()) return nullptr;
+  return {{"decisions", latency->decisions}, {"p50", latency->p50_ms},
+          {"p95", latency->p95_ms},          {"p99", latency->p99_ms},
+          {"max", latency->max_ms},          {"early_p50", latency->early_p50_ms},
+          {"late_p50", latency->late_p50_ms}};
+}
+
+}  // namespace
 
 nlohmann::json to_json(const RunSummary& summary) {
   nlohmann::json agents = nlohmann::json::array();
@@ -31,6 +42,8 @@ nlohmann::json to_json(const RunSummary& summary) {
           {"obstacle_frames", summary.obstacle_frames},
           {"unknown_frames", summary.unknown_frames},
           {"frames_skipped", summary.frames_skipped},
+          {"frames_dropped", summary.frames_dropped},
+          {"latency_ms", latency_json(summary.latency)},
           {"messages", summary.messages},
           {"wall_s", summary.wall_s},
           {"cpu_s", summary.cpu_s},
@@ -56,6 +69,19 @@ std::string to_text(const RunSummary& summary) {
   if (summary.frames_skipped > 0) {
     text += fmt::format("  {} input frame(s) skipped as undecodable (--skip-bad-frames)\n",
                         summary.frames_skipped);
+  }
+  if (summary.frames_dropped > 0) {
+    text += fmt::format(
+        "  {} input frame(s) dropped: the run fell behind the source (latest "
+        "frame wins)\n",
+        summary.frames_dropped);
+  }
+  if (summary.latency.has_value()) {
+    const LatencySummary& latency = *summary.latency;
+    text += fmt::format(
+        "  latency capture to decision: p50 {:.1f} ms  p95 {:.1f} ms  p99 {:.1f} ms  max {:.1f} "
+        "ms\n",
+        latency.p50_ms, latency.p95_ms, latency.p99_ms, latency.max_ms);
   }
   for (const AgentRunStats& agent : summary.agents) {
     text += fmt::format(

@@ -3,6 +3,7 @@
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
 #include "monocle/output/decision_json.hpp"
+#include "monocle/output/latency_record.hpp"
 #include "monocle/output/progress.hpp"
 #include "monocle/view/overlay.hpp"
 
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 
@@ -68,6 +70,7 @@ RunSummary run_session(const RunOptions& options) {
   if (options.progress) progress.emplace(plan.total, plan.live);
   uint64_t frames = 0;
   uint64_t obstacle_frames = 0;
+  LatencyRecord latency;
   while (const FrameRecord* record = session.step()) {
     try {
       decisions.write(to_json(*record));
@@ -75,9 +78,10 @@ RunSummary run_session(const RunOptions& options) {
       session.end_with_output_failure(error.what());
       continue;  // step() returns nullptr now
     }
+    latency.add(std::chrono::steady_clock::now() - session.frame().captured_at);
     ++frames;
     if (record->decision.obstacle) ++obstacle_frames;
-    if (progress.has_value()) progress->update(frames, obstacle_frames);
+    if (progress.has_value()) progress->update(frames, obstacle_frames, session.frames_dropped());
     if (!overlay.has_value()) continue;
     try {
       overlay->write(session.frame().image, *record);
@@ -93,6 +97,7 @@ RunSummary run_session(const RunOptions& options) {
     }
   }
   RunSummary summary = session.finish();
+  summary.latency = latency.summary();
   if (progress.has_value()) progress->finish();
   summary.output = options.out == "-" ? "stdout" : options.out;
 

@@ -282,6 +282,10 @@ const CapturedFrame& Session::frame() const noexcept {
   return state_->inputs->captured;
 }
 
+uint64_t Session::frames_dropped() const {
+  return state_->source->dropped_frames();
+}
+
 const FrameRecord* Session::step() {
   State& state = *state_;
   RunSummary& summary = state.summary;
@@ -383,6 +387,7 @@ RunSummary Session::finish() {
   summary.peak_rss_kib = peak_rss_kib();
   summary.messages = state.space.posted_count();
   summary.frames_skipped = state.source->skipped_frames();
+  summary.frames_dropped = state.source->dropped_frames();
   for (size_t i = 0; i < state.agents.size(); ++i) {
     summary.agents[i].failures = state.agents[i]->failures();
     summary.agents[i].restarts = state.agents[i]->restarts();

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -30,6 +31,10 @@ struct CapturedFrame {
   cv::Mat gray;            // GRAY8, same size
   std::optional<Orientation> orientation;
   std::optional<double> speed_mps;  // forward speed, from --odometry or --speed
+  // When the frame was captured, for capture-to-decision latency: when a live
+  // source got it (a pipeline: when it reached appsink), when a --realtime
+  // file's frame was due, when a file's frame was decoded otherwise.
+  std::chrono::steady_clock::time_point captured_at;
 };
 
 enum class SourceKind { video_file, image_folder, camera, pipeline_or_url };
@@ -80,6 +85,24 @@ class FrameSource {
   // Frames of the input left out because they did not decode (only with
   // skip_bad_frames); their sequence numbers are missing from the stream.
   [[nodiscard]] virtual uint64_t skipped_frames() const { return 0; }
+
+  // Frames the source let go of because the run fell behind (latest frame
+  // wins): a live pipeline's buffers overwritten before they were taken, a
+  // --realtime file's frames whose time had passed. Their sequence numbers
+  // are missing from the stream.
+  [[nodiscard]] virtual uint64_t dropped_frames() const { return 0; }
+
+  // Passes over the next frame without handing it out (a --realtime file
+  // that fell behind), cheaper than next() where the decoder allows (a
+  // video file grabs without converting). Returns the frame's timestamp, or
+  // none at the end of the input (as next() would return false). The
+  // default decodes it into a scratch frame: the buffers of the frame handed
+  // out last are overwritten, as by next().
+  virtual std::optional<double> skip_next() {
+    CapturedFrame scratch;
+    if (!next(scratch)) return std::nullopt;
+    return scratch.timestamp_s;
+  }
 
   // The frames handed out so far keep their pixels: the next frame is
   // decoded into new buffers instead of over the last one. The session asks

@@ -17,6 +17,7 @@ struct ProgressState {
   uint64_t frames = 0;
   std::optional<uint64_t> total;  // frames the source will deliver, when known (files)
   uint64_t obstacle_frames = 0;
+  uint64_t dropped_frames = 0;  // shown when not 0 (latest frame wins)
   double elapsed_s = 0.0;
   bool live = false;  // a camera or stream: no end to count down to
 };
@@ -26,6 +27,7 @@ struct ProgressState {
 //   "monocle  87/150 [###########.........]  58%  41.3 fps  ETA 0:02  obstacles 12"
 // files without one, and live sources (frames and rate only, no ETA):
 //   "monocle  87 frames  41.3 fps  0:02  obstacles 12"
+// followed by "  dropped 40" once the source has dropped frames.
 std::string progress_text(const ProgressState& state, size_t width = 0);
 
 class ProgressLine {
@@ -40,7 +42,7 @@ class ProgressLine {
   ~ProgressLine();  // finish() if not done yet
 
   // After each frame; redraws only when `interval` has passed since the last time.
-  void update(uint64_t frames, uint64_t obstacle_frames);
+  void update(uint64_t frames, uint64_t obstacle_frames, uint64_t dropped_frames = 0);
   // Draws the final counts once more and ends the line, so what follows
   // (the summary) starts below it.
   void finish();
@@ -56,6 +58,7 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_drawn_{};
   uint64_t frames_ = 0;
   uint64_t obstacle_frames_ = 0;
+  uint64_t dropped_frames_ = 0;
   bool drawn_ = false;
   bool finished_ = false;
 };

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,17 @@ struct AgentRunStats {
   std::string quarantine_reason;
 };
 
+// Capture-to-decision latency in milliseconds (output/latency_record.hpp).
+struct LatencySummary {
+  uint64_t decisions = 0;  // how many latencies were measured
+  double p50_ms = 0.0;
+  double p95_ms = 0.0;
+  double p99_ms = 0.0;
+  double max_ms = 0.0;
+  double early_p50_ms = 0.0;  // median over the first tenth of the decisions
+  double late_p50_ms = 0.0;   // median over the last tenth
+};
+
 struct RunSummary {
   std::string source;
   std::string schedule;
@@ -32,6 +44,7 @@ struct RunSummary {
   uint64_t obstacle_frames = 0;
   uint64_t unknown_frames = 0;  // decisions taken while no agent had an estimate
   uint64_t frames_skipped = 0;  // input frames left out as undecodable (--skip-bad-frames)
+  uint64_t frames_dropped = 0;  // left out because the run fell behind (latest frame wins)
   uint64_t messages = 0;
   double wall_s = 0.0;
   double cpu_s = 0.0;  // whole process, user + system
@@ -41,6 +54,7 @@ struct RunSummary {
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
+  std::optional<LatencySummary> latency;  // none when no decision was written
 };
 
 // The version the summary JSON carries as "schema" (docs/output.md); raised

@@ -102,6 +102,10 @@ class Session {
 
   [[nodiscard]] const std::vector<std::string>& agent_ids() const noexcept;
 
+  // [host-main] Frames the source has dropped so far because the run fell
+  // behind it (FrameSource::dropped_frames), for the progress line.
+  [[nodiscard]] uint64_t frames_dropped() const;
+
  private:
   struct State;
   std::unique_ptr<State> state_;
