@@ -3,6 +3,7 @@
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
 #include "monocle/output/decision_json.hpp"
+#include "monocle/output/latency_record.hpp"
 #include "monocle/output/progress.hpp"
 #include "monocle/publish/config_digest.hpp"
 #include "monocle/publish/decision_publisher.hpp"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 
@@ -84,6 +86,7 @@ RunSummary run_session(const RunOptions& options) {
   if (options.progress) progress.emplace(plan.total, plan.live);
   uint64_t frames = 0;
   uint64_t obstacle_frames = 0;
+  LatencyRecord latency;
   while (const FrameRecord* record = session.step()) {
     const nlohmann::json line = to_json(*record);
     try {
@@ -92,10 +95,11 @@ RunSummary run_session(const RunOptions& options) {
       session.end_with_output_failure(error.what());
       continue;  // step() returns nullptr now
     }
+    latency.add(std::chrono::steady_clock::now() - session.frame().captured_at);
     if (publisher) publisher->publish_decision(line);  // queues: never waits on the broker
     ++frames;
     if (record->decision.obstacle) ++obstacle_frames;
-    if (progress.has_value()) progress->update(frames, obstacle_frames);
+    if (progress.has_value()) progress->update(frames, obstacle_frames, session.frames_dropped());
     if (!overlay.has_value()) continue;
     try {
       overlay->write(session.frame().image, *record);
@@ -111,6 +115,7 @@ RunSummary run_session(const RunOptions& options) {
     }
   }
   RunSummary summary = session.finish();
+  summary.latency = latency.summary();
   if (publisher) summary.publish = publisher->finish();  // after the last frame's messages
   if (progress.has_value()) progress->finish();
   summary.output = options.out == "-" ? "stdout" : options.out;
