@@ -80,7 +80,21 @@ monocle_add_role(output DEPENDS decide)
 monocle_add_role(view DEPENDS decide
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_videoio)
-monocle_add_role(run DEPENDS hardware schedule decide output view
+# The live view (--serve): Boost.Beast's HTTP and WebSocket server, header-only,
+# on threads of its own; the page is embedded in the library at build time.
+monocle_add_role(live DEPENDS decide messages view
+  PUBLIC_LIBS opencv_core
+  PRIVATE_LIBS Boost::headers Threads::Threads opencv_imgcodecs)
+set(_live_page ${CMAKE_CURRENT_BINARY_DIR}/live_page.cpp)
+add_custom_command(OUTPUT ${_live_page}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/live/assets/index.html
+    -DOUT=${_live_page} -DNAMESPACE=monocle::live_detail -DFUNCTION=live_page_html
+    -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live/assets/index.html ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
+  COMMENT "Embedding the live view's page")
+target_sources(monocle_live PRIVATE ${_live_page})
+set_source_files_properties(${_live_page} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+monocle_add_role(run DEPENDS hardware schedule decide output view live
   PRIVATE_LIBS opencv_core)
 
 file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

@@ -179,6 +179,30 @@ add_test(NAME RunProgress.OnATerminalOnly
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_terminal.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
 
+# The live view (monocle run --serve) from outside, through the real binary,
+# plugins and sample clip: Foxglove's own client library subscribes and gets
+# decisions and a picture; headless Chromium (Debian's, driven by
+# playwright-core) loads the page, sees a picture and the decision change, and
+# leaves a screenshot in the build tree. Node.js and the npm packages of
+# tests/web are installed by tools/install-deps.sh; each test says so when
+# they are missing, and kills its monocle process however it ends.
+find_program(MONOCLE_NODE node)
+if(MONOCLE_NODE)
+  add_test(NAME LiveView.FoxgloveClientGetsDecisionsAndAPicture
+    COMMAND ${MONOCLE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/foxglove_client.test.mjs
+            $<TARGET_FILE:monocle> ${CMAKE_SOURCE_DIR} ${MONOCLE_PLUGIN_OUTPUT_DIR})
+  add_test(NAME LiveView.BrowserShowsAPictureAndTheDecisionChanging
+    COMMAND ${MONOCLE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser.test.mjs
+            $<TARGET_FILE:monocle> ${CMAKE_SOURCE_DIR} ${MONOCLE_PLUGIN_OUTPUT_DIR}
+            ${CMAKE_BINARY_DIR}/test-artefacts/live-view.png)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-artefacts)
+  set_tests_properties(LiveView.FoxgloveClientGetsDecisionsAndAPicture
+    LiveView.BrowserShowsAPictureAndTheDecisionChanging PROPERTIES LABELS web TIMEOUT 180)
+else()
+  message(STATUS "node not found: the live view's web tests (label web) are left out; "
+                 "run tools/install-deps.sh")
+endif()
+
 # Every fenced command and YAML block of README.md and docs/ runs against the
 # built tree, or carries a visible no-run line with its reason
 # (tests/docs_examples.py, docs/architecture.md "Examples that run"); and

@@ -23,9 +23,10 @@ declare -A allowed=(
   [decide]="base plugin isolation ontology messages agent"
   [output]="base plugin isolation ontology messages agent decide"
   [view]="base plugin isolation ontology messages agent decide"
-  [run]="base plugin isolation ontology messages hardware agent schedule decide output view"
-  [host]="base plugin isolation ontology messages hardware agent schedule decide output view run"
-  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view run"
+  [live]="base plugin isolation ontology messages agent decide view"
+  [run]="base plugin isolation ontology messages hardware agent schedule decide output view live"
+  [host]="base plugin isolation ontology messages hardware agent schedule decide output view live run"
+  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view live run"
   [scenegen]=""
 )
 host_roles="${!allowed[*]}"

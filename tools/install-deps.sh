@@ -16,6 +16,9 @@ packages=(
   # jsonschema module; `script` gives the progress-line test a terminal;
   # the docs' YAML examples are read with python3-yaml (tests/docs_examples.py).
   python3-jsonschema python3-yaml bsdutils
+  # The live view's browser test (tests/web/browser.test.mjs): headless
+  # Chromium driven by playwright-core, which never downloads a browser.
+  chromium
   # The Debian packages: cpack needs dpkg-shlibdeps for their dependencies.
   dpkg-dev
   # The sanitizer and fuzzing stages (tools/run-tests.sh --sanitize): clang's
@@ -30,16 +33,32 @@ for package in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
-fi
+install_packages() {
+  if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: all ${#packages[@]} packages present"
+    return 0
+  fi
+  echo "install-deps: installing ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps: need root to install packages (try: sudo $0)" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+install_packages
 
-echo "install-deps: installing ${missing[*]}"
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install-deps: need root to install packages (try: sudo $0)" >&2
-  exit 1
+# The live view's tests (tests/web) run Foxglove's client library and
+# playwright-core on Node.js: installed here, at the versions of
+# tests/web/package-lock.json, never at test time. No browser is downloaded
+# (the test uses Debian's chromium above).
+web_tests="$(cd "$(dirname "$0")/.." && pwd)/tests/web"
+if ! command -v npm >/dev/null; then
+  echo "install-deps: node/npm not found: skipping tests/web (its tests are left out of the build)"
+elif [ "$web_tests/node_modules/.package-lock.json" -nt "$web_tests/package-lock.json" ]; then
+  echo "install-deps: tests/web npm packages present"
+else
+  echo "install-deps: npm ci in tests/web"
+  (cd "$web_tests" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
 fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -2,6 +2,7 @@
 #include "default_config.hpp"
 #include "options.hpp"
 
+#include <monocle/live/serve_address.hpp>
 #include <monocle/ontology/ontology_parse.hpp>
 #include <monocle/run/run_session.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <stdexcept>
 
 namespace monocle::app {
 
@@ -54,6 +56,9 @@ int run_command(const std::vector<std::string>& args) {
     ("summary", po::value<std::string>(), "write the run summary as JSON here")
     ("overlay", po::value<std::string>(),
      "write every frame with its decision drawn on it as a video here (.mp4 or .avi)")
+    ("serve", po::value<std::string>(),
+     "serve the live view and the Foxglove WebSocket protocol here: PORT (on 127.0.0.1) or "
+     "HOST:PORT (docs/live-view.md)")
     ("messages", po::value<std::string>(), "record the message space as JSON lines here")
     ("show-messages", po::value<std::string>()->default_value("off"),
      "show the message space on stderr: off | decisions | all")
@@ -117,6 +122,13 @@ int run_command(const std::vector<std::string>& args) {
   options.out = values["out"].as<std::string>();
   if (values.count("summary") > 0) options.summary = values["summary"].as<std::string>();
   if (values.count("overlay") > 0) options.overlay = values["overlay"].as<std::string>();
+  if (values.count("serve") > 0) {
+    try {
+      options.serve = parse_serve_address(values["serve"].as<std::string>());
+    } catch (const std::invalid_argument& error) {
+      throw po::error(std::string("--serve ") + error.what());
+    }
+  }
   if (values.count("messages") > 0) options.session.messages = values["messages"].as<std::string>();
   options.session.show_messages = values["show-messages"].as<std::string>();
   if (options.session.show_messages != "off" && options.session.show_messages != "decisions" &&

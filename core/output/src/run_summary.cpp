@@ -23,25 +23,34 @@ nlohmann::json to_json(const RunSummary& summary) {
                       {"quarantined", agent.quarantined},
                       {"quarantine_reason", agent.quarantine_reason}});
   }
-  return {{"schema", kSummarySchemaVersion},
-          {"source", summary.source},
-          {"schedule", summary.schedule},
-          {"output", summary.output},
-          {"frames", summary.frames},
-          {"obstacle_frames", summary.obstacle_frames},
-          {"unknown_frames", summary.unknown_frames},
-          {"frames_skipped", summary.frames_skipped},
-          {"messages", summary.messages},
-          {"wall_s", summary.wall_s},
-          {"cpu_s", summary.cpu_s},
-          {"fps", summary.fps},
-          {"cpu_ms_per_frame",
-           summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0},
-          {"peak_rss_kib", summary.peak_rss_kib},
-          {"end_reason", summary.end_reason},
-          {"input_failed", summary.input_failed},
-          {"output_failed", summary.output_failed},
-          {"agents", agents}};
+  nlohmann::json json = {
+      {"schema", kSummarySchemaVersion},
+      {"source", summary.source},
+      {"schedule", summary.schedule},
+      {"output", summary.output},
+      {"frames", summary.frames},
+      {"obstacle_frames", summary.obstacle_frames},
+      {"unknown_frames", summary.unknown_frames},
+      {"frames_skipped", summary.frames_skipped},
+      {"messages", summary.messages},
+      {"wall_s", summary.wall_s},
+      {"cpu_s", summary.cpu_s},
+      {"fps", summary.fps},
+      {"cpu_ms_per_frame",
+       summary.frames > 0 ? summary.cpu_s * 1e3 / static_cast<double>(summary.frames) : 0.0},
+      {"peak_rss_kib", summary.peak_rss_kib},
+      {"end_reason", summary.end_reason},
+      {"input_failed", summary.input_failed},
+      {"output_failed", summary.output_failed},
+      {"agents", agents}};
+  // A new optional field: the schema version stays (docs/output.md).
+  if (const std::optional<LiveViewSummary>& live = summary.live_view; live.has_value()) {
+    json["live_view"] = {{"url", live->url},
+                         {"clients", live->clients},
+                         {"pictures", live->pictures},
+                         {"dropped", live->dropped}};
+  }
+  return json;
 }
 
 std::string to_text(const RunSummary& summary) {
@@ -66,6 +75,12 @@ std::string to_text(const RunSummary& summary) {
                                      : std::string(),
         agent.confidence_cpu_ms + agent.process_cpu_ms, agent.confidence_cpu_ms,
         agent.process_cpu_ms, agent.quarantined ? "  QUARANTINED: " + agent.quarantine_reason : "");
+  }
+  if (const std::optional<LiveViewSummary>& live = summary.live_view; live.has_value()) {
+    text += fmt::format(
+        "  live view {}: {} client(s), {} picture(s) sent, {} update(s) dropped for slow "
+        "clients\n",
+        live->url, live->clients, live->pictures, live->dropped);
   }
   return text;
 }

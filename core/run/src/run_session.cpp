@@ -2,6 +2,7 @@
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
+#include "monocle/live/live_server.hpp"
 #include "monocle/output/decision_json.hpp"
 #include "monocle/output/progress.hpp"
 #include "monocle/view/overlay.hpp"
@@ -12,6 +13,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 
 namespace monocle {
 namespace {
@@ -58,11 +60,27 @@ RunSummary run_session(const RunOptions& options) {
   std::optional<OverlayVideo> overlay;
   if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
   warn_if_orientation_unknown(host, options.source, options.session);
+  // Listening before the agents start, so a port in use is a bad input like
+  // an unwritable file; declared before the session, so it outlives it.
+  std::optional<LiveServer> live;
+  if (options.serve.has_value()) {
+    live.emplace(*options.serve, options.source.source,
+                 options.session.only.has_value() ? std::vector<std::string>{*options.session.only}
+                                                  : host.active_ids,
+                 source->nominal_fps());
+    // Said even with --quiet: with port 0 it is the only way to find the page.
+    const std::string url = live->url();
+    std::cerr << "monocle: live view at " << url << " (Foxglove: ws://"
+              << url.substr(7, url.size() - 8) << ")\n";
+  }
 
   const ProgressPlan plan = progress_plan(options, *source);
 
   SessionOptions session_options = options.session;
   session_options.realtime = options.source.realtime;
+  if (live.has_value() && session_options.message_sink == nullptr) {
+    session_options.message_sink = live->message_sink();
+  }
   Session session(host, std::move(source), session_options);
   std::optional<ProgressLine> progress;
   if (options.progress) progress.emplace(plan.total, plan.live);
@@ -78,6 +96,7 @@ RunSummary run_session(const RunOptions& options) {
     ++frames;
     if (record->decision.obstacle) ++obstacle_frames;
     if (progress.has_value()) progress->update(frames, obstacle_frames);
+    if (live.has_value()) live->offer(session.frame().image, *record);
     if (!overlay.has_value()) continue;
     try {
       overlay->write(session.frame().image, *record);
@@ -94,6 +113,10 @@ RunSummary run_session(const RunOptions& options) {
   }
   RunSummary summary = session.finish();
   if (progress.has_value()) progress->finish();
+  if (live.has_value()) {
+    const LiveServerStats stats = live->stats();
+    summary.live_view = LiveViewSummary{live->url(), stats.clients, stats.pictures, stats.dropped};
+  }
   summary.output = options.out == "-" ? "stdout" : options.out;
 
   if (summary_file.is_open()) {

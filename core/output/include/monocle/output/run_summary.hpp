@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,14 @@ struct AgentRunStats {
   std::string quarantine_reason;
 };
 
+// What the live view (--serve) did over the run.
+struct LiveViewSummary {
+  std::string url;
+  uint64_t clients = 0;   // connections over the run: pages and Foxglove
+  uint64_t pictures = 0;  // overlay pictures encoded for them
+  uint64_t dropped = 0;   // updates a slow or vanished client did not get
+};
+
 struct RunSummary {
   std::string source;
   std::string schedule;
@@ -41,6 +50,7 @@ struct RunSummary {
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
+  std::optional<LiveViewSummary> live_view;  // with --serve only
 };
 
 // The version the summary JSON carries as "schema" (docs/output.md); raised

@@ -4,6 +4,7 @@
 #define MONOCLE_RUN_RUN_SESSION_HPP
 
 #include "monocle/hardware/frame_source.hpp"
+#include "monocle/live/serve_address.hpp"
 #include "monocle/output/run_summary.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
@@ -24,6 +25,8 @@ struct RunOptions {
   // The progress line on stderr (output/progress.hpp); the caller turns it on
   // only when stderr is a terminal.
   bool progress = false;
+  // The live view and the Foxglove WebSocket server (live/live_server.hpp).
+  std::optional<ServeAddress> serve;
 };
 
 // Runs to the end of the input (or a stop request). Throws InputError for
