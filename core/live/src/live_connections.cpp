@@ -126,6 +126,7 @@ void WebSocketClient::on_accept(beast::error_code error) {
   ++context_.clients_now;
   ++context_.clients_total;
   context_.clients.push_back(weak_from_this());
+  if (foxglove_) ++context_.foxglove_clients;
   if (foxglove_) {
     outbox_.push({text(foxglove_server_info(context_.session_id)), false});
     outbox_.push({text(foxglove_advertise()), false});
@@ -195,7 +196,7 @@ void WebSocketClient::deliver(const LiveUpdate& update) {
                                        ? FoxgloveChannel::decision
                                        : FoxgloveChannel::messages;
     for (const auto& [subscription, channel] : subscriptions_) {
-      if (channel != wanted) continue;
+      if (channel != wanted || (picture && update.foxglove_image == nullptr)) continue;
       const std::string& payload = picture ? *update.foxglove_image : *update.json;
       OutboxItem item{std::make_shared<const std::string>(
                           foxglove_message_data(subscription, update.timestamp_ns, payload)),
@@ -234,6 +235,7 @@ void WebSocketClient::close() {
   if (!open_) return;
   open_ = false;
   --context_.clients_now;
+  if (foxglove_) --context_.foxglove_clients;
   // What it still had waiting is lost with it.
   context_.dropped += outbox_.pending();
 }

@@ -46,6 +46,9 @@ struct ServerContext {
   std::atomic<uint64_t> clients_total{0};
   std::atomic<uint64_t> clients_now{0};
   std::atomic<uint64_t> dropped{0};
+  // Foxglove clients connected now: the picture's base64 JSON is made only
+  // for them.
+  std::atomic<uint64_t> foxglove_clients{0};
   std::vector<std::weak_ptr<WebSocketClient>> clients;  // I/O thread only
 };
 

@@ -151,7 +151,10 @@ std::vector<LiveUpdate> LiveServer::State::updates_of(
     std::vector<uchar> encoded;
     if (cv::imencode(".jpg", drawn, encoded, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality})) {
       auto jpeg = std::make_shared<const std::string>(encoded.begin(), encoded.end());
-      auto foxglove = std::make_shared<const std::string>(foxglove_compressed_image(*jpeg, now_ns));
+      std::shared_ptr<const std::string> foxglove;
+      if (context.foxglove_clients > 0) {
+        foxglove = std::make_shared<const std::string>(foxglove_compressed_image(*jpeg, now_ns));
+      }
       updates.push_back(
           {LiveUpdate::Kind::picture, {}, std::move(jpeg), std::move(foxglove), now_ns});
       ++pictures;
