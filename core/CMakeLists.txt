@@ -16,6 +16,7 @@
 #   output | view              decisions and the run summary as JSON | pictures
 #                              of decisions: the overlay video, drawing shared
 #                              with the evaluation's plots
+#   live                       the live view (--serve): page, WebSockets, Foxglove
 #   run                        host setup and the session: frames in, decisions out
 #   host | app                 libmonocle, the session for programs that embed the
 #                              host (one public header) | the monocle executable

@@ -187,10 +187,10 @@ void WebSocketClient::deliver(const LiveUpdate& update) {
   if (!foxglove_) {
     if (picture) {
       outbox_.set_picture({update.jpeg, true});
-    } else {
-      outbox_.push({update.json, false});
+    } else if (update.kind == LiveUpdate::Kind::page_batch) {
+      outbox_.push({update.json, false, update.updates});
     }
-  } else {
+  } else if (update.kind != LiveUpdate::Kind::page_batch) {
     const FoxgloveChannel wanted = picture ? FoxgloveChannel::image
                                    : update.kind == LiveUpdate::Kind::decision
                                        ? FoxgloveChannel::decision

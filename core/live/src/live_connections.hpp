@@ -27,13 +27,17 @@ namespace websocket = beast::websocket;
 using tcp = boost::asio::ip::tcp;
 
 // One thing to show, handed to every client (shared, never copied per page).
+// Foxglove clients get decisions and messages one by one, in Message Data
+// frames; a page gets them batched, one WebSocket message per worker round
+// (a JSON array), which saves a write per update.
 struct LiveUpdate {
-  enum class Kind { decision, message, picture };
+  enum class Kind { decision, message, page_batch, picture };
   Kind kind = Kind::decision;
-  std::shared_ptr<const std::string> json;            // decision, message
+  std::shared_ptr<const std::string> json;            // decision, message, page_batch
   std::shared_ptr<const std::string> jpeg;            // picture
   std::shared_ptr<const std::string> foxglove_image;  // picture: foxglove.CompressedImage JSON
   uint64_t timestamp_ns = 0;
+  uint64_t updates = 1;  // page_batch: how many it holds
 };
 
 class WebSocketClient;

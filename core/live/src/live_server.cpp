@@ -144,6 +144,21 @@ std::vector<LiveUpdate> LiveServer::State::updates_of(
     updates.push_back(
         {LiveUpdate::Kind::decision, dump(decision_update(view, counters)), {}, {}, now_ns});
   }
+  if (!updates.empty()) {
+    std::string batch = "[";
+    for (const LiveUpdate& update : updates) {
+      if (batch.size() > 1) batch += ',';
+      batch += *update.json;
+    }
+    batch += ']';
+    LiveUpdate page{LiveUpdate::Kind::page_batch,
+                    std::make_shared<const std::string>(std::move(batch)),
+                    {},
+                    {},
+                    now_ns};
+    page.updates = updates.size();
+    updates.push_back(std::move(page));
+  }
   if (picture.has_value()) {
     cv::Mat drawn;
     draw_overlay(picture->image, picture->view, picture->history,

@@ -9,14 +9,14 @@ Outbox::Outbox(size_t capacity) : capacity_(std::max<size_t>(capacity, 1)) {}
 
 void Outbox::push(OutboxItem item) {
   if (messages_.size() >= capacity_) {
+    dropped_ += messages_.front().updates;
     messages_.pop_front();
-    ++dropped_;
   }
   messages_.push_back(std::move(item));
 }
 
 void Outbox::set_picture(OutboxItem item) {
-  if (picture_.has_value()) ++dropped_;
+  if (picture_.has_value()) dropped_ += picture_->updates;
   picture_ = std::move(item);
 }
 
@@ -31,8 +31,10 @@ std::optional<OutboxItem> Outbox::next() {
   return picture;
 }
 
-size_t Outbox::pending() const noexcept {
-  return messages_.size() + (picture_.has_value() ? 1 : 0);
+uint64_t Outbox::pending() const noexcept {
+  uint64_t updates = picture_.has_value() ? picture_->updates : 0;
+  for (const OutboxItem& item : messages_) updates += item.updates;
+  return updates;
 }
 
 }  // namespace monocle

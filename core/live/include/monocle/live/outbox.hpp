@@ -18,6 +18,7 @@ namespace monocle {
 struct OutboxItem {
   std::shared_ptr<const std::string> data;  // shared between clients, kept until written
   bool binary = false;
+  uint64_t updates = 1;  // what it carries: a page's batch holds several
 };
 
 class Outbox {
@@ -29,7 +30,8 @@ class Outbox {
   // Messages first, in order, then the picture; nothing when empty.
   [[nodiscard]] std::optional<OutboxItem> next();
   [[nodiscard]] uint64_t dropped() const noexcept { return dropped_; }
-  [[nodiscard]] size_t pending() const noexcept;
+  // Updates waiting, in messages and the picture.
+  [[nodiscard]] uint64_t pending() const noexcept;
 
  private:
   size_t capacity_;
