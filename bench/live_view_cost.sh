@@ -4,8 +4,8 @@
 # client reading every update (tests/web/watch.mjs, in its own process, like
 # a browser), interleaved, REPETITIONS times; prints monocle's own median CPU
 # ms per frame (from its summary) for each and the ratio.
-# With --realtime the clip is paced at its 30 fps, as a camera would be, so
-# the page gets its full 15 pictures a second.
+# With --realtime the clip is paced at its frame rate (15 fps), as a camera
+# would be, and the page gets a picture of nearly every frame.
 #   bench/live_view_cost.sh [REPETITIONS] [--realtime]   # from the repository root
 set -euo pipefail
 repetitions=${1:-5}

@@ -1,7 +1,7 @@
 // `monocle run --overlay`: the real binary and agents on the bundled sample.
 // The overlay is a picture of the decisions and never changes them; it holds
 // one frame per decision; a file that cannot be written is bad input.
-#include "host_process.hpp"
+#include "sample_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,42 +14,12 @@
 namespace {
 
 namespace fs = std::filesystem;
+using monocle::test::decisions_without_timing;
 using monocle::test::HostRun;
-using monocle::test::read_json_lines;
-using monocle::test::run_host;
+using monocle::test::run_sample;
 using monocle::test::TempDir;
 
-const fs::path kSource = MONOCLE_SOURCE_DIR;
 constexpr size_t kSampleFrames = 150;
-
-HostRun run_sample(const fs::path& out, const std::vector<std::string>& extra) {
-  std::vector<std::string> args{"run",
-                                "--config",
-                                (kSource / "config/ontology.yaml").string(),
-                                "--source",
-                                (kSource / "tests/data/sample/video.avi").string(),
-                                "--imu",
-                                (kSource / "tests/data/sample/imu.csv").string(),
-                                "--plugin-path",
-                                MONOCLE_PLUGIN_DIR,
-                                "--out",
-                                out.string(),
-                                "--log-level",
-                                "error"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return run_host(args);
-}
-
-// The decision lines without the CPU times (the one field that depends on
-// the machine's timing), as text.
-std::vector<std::string> decisions_without_timing(const fs::path& file) {
-  std::vector<std::string> lines;
-  for (nlohmann::json line : read_json_lines(file)) {
-    for (auto& [id, agent] : line.at("agents").items()) agent.erase("cpu_ms");
-    lines.push_back(line.dump());
-  }
-  return lines;
-}
 
 struct VideoRead {
   size_t frames = 0;

@@ -2,7 +2,7 @@
 // watched by a page client all along. Serving reads the decisions and never
 // changes them; the summary accounts for the client; a bad address is bad
 // input naming the flag.
-#include "host_process.hpp"
+#include "sample_run.hpp"
 
 #include <gtest/gtest.h>
 #include <boost/asio/ip/tcp.hpp>
@@ -19,42 +19,13 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 namespace net = boost::asio;
 namespace beast = boost::beast;
+using monocle::test::decisions_without_timing;
 using monocle::test::HostRun;
-using monocle::test::read_json_lines;
-using monocle::test::run_host;
+using monocle::test::run_sample;
 using monocle::test::TempDir;
 
-const fs::path kSource = MONOCLE_SOURCE_DIR;
-
-HostRun run_sample(const fs::path& out, const std::vector<std::string>& extra) {
-  std::vector<std::string> args{"run",
-                                "--config",
-                                (kSource / "config/ontology.yaml").string(),
-                                "--source",
-                                (kSource / "tests/data/sample/video.avi").string(),
-                                "--imu",
-                                (kSource / "tests/data/sample/imu.csv").string(),
-                                "--plugin-path",
-                                MONOCLE_PLUGIN_DIR,
-                                "--out",
-                                out.string(),
-                                "--log-level",
-                                "error"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return run_host(args);
-}
-
-std::vector<std::string> decisions_without_timing(const fs::path& file) {
-  std::vector<std::string> lines;
-  for (nlohmann::json line : read_json_lines(file)) {
-    for (auto& [id, agent] : line.at("agents").items()) agent.erase("cpu_ms");
-    lines.push_back(line.dump());
-  }
-  return lines;
-}
 
 // A port nobody listens on now (the kernel's pick, released again).
 uint16_t free_port() {
