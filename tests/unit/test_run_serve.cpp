@@ -26,7 +26,6 @@ using monocle::test::HostRun;
 using monocle::test::run_sample;
 using monocle::test::TempDir;
 
-
 // A port nobody listens on now (the kernel's pick, released again).
 uint16_t free_port() {
   net::io_context io;
