@@ -24,9 +24,10 @@ declare -A allowed=(
   [output]="base plugin isolation ontology messages agent decide"
   [view]="base plugin isolation ontology messages agent decide"
   [publish]="base plugin isolation ontology messages agent decide output"
-  [run]="base plugin isolation ontology messages hardware agent schedule decide output view publish"
-  [host]="base plugin isolation ontology messages hardware agent schedule decide output view publish run"
-  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view publish run"
+  [live]="base plugin isolation ontology messages agent decide view"
+  [run]="base plugin isolation ontology messages hardware agent schedule decide output view publish live"
+  [host]="base plugin isolation ontology messages hardware agent schedule decide output view publish live run"
+  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view publish live run"
   [scenegen]=""
 )
 host_roles="${!allowed[*]}"

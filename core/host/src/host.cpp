@@ -77,7 +77,7 @@ SessionOptions session_for(const Options& options) {
     session.danger = camera.danger;
   }
   if (!options.learned_state.empty()) session.learned_state = options.learned_state;
-  if (options.on_message) session.message_sink = make_forwarding_sink(options.on_message);
+  if (options.on_message) session.message_sinks.push_back(make_forwarding_sink(options.on_message));
   return session;
 }
 

@@ -68,6 +68,13 @@ nlohmann::json to_json(const RunSummary& summary) {
                        {"dropped", publish.dropped},
                        {"connections", publish.connections}};
   }
+  // New optional fields: the schema version stays (docs/output.md).
+  if (const std::optional<LiveViewSummary>& live = summary.live_view; live.has_value()) {
+    json["live_view"] = {{"url", live->url},
+                         {"clients", live->clients},
+                         {"pictures", live->pictures},
+                         {"dropped", live->dropped}};
+  }
   return json;
 }
 
@@ -115,6 +122,12 @@ std::string to_text(const RunSummary& summary) {
                         : publish.connections > 1
                             ? fmt::format(" ({} reconnections)", publish.connections - 1)
                             : std::string());
+  }
+  if (const std::optional<LiveViewSummary>& live = summary.live_view; live.has_value()) {
+    text += fmt::format(
+        "  live view {}: {} client(s), {} picture(s) sent, {} update(s) dropped for slow "
+        "clients\n",
+        live->url, live->clients, live->pictures, live->dropped);
   }
   return text;
 }

@@ -2,6 +2,7 @@
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/json_lines_writer.hpp"
+#include "monocle/live/live_server.hpp"
 #include "monocle/output/decision_json.hpp"
 #include "monocle/output/latency_record.hpp"
 #include "monocle/output/progress.hpp"
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 
 namespace monocle {
 namespace {
@@ -62,6 +64,19 @@ RunSummary run_session(const RunOptions& options) {
   std::optional<OverlayVideo> overlay;
   if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
   warn_if_orientation_unknown(host, options.source, options.session);
+  // Listening before the agents start, so a port in use is a bad input like
+  // an unwritable file; declared before the session, so it outlives it.
+  std::optional<LiveServer> live;
+  if (options.serve.has_value()) {
+    live.emplace(*options.serve, options.source.source,
+                 options.session.only.has_value() ? std::vector<std::string>{*options.session.only}
+                                                  : host.active_ids,
+                 source->nominal_fps());
+    // Said even with --quiet: with port 0 it is the only way to find the page.
+    const std::string url = live->url();
+    std::cerr << "monocle: live view at " << url << " (Foxglove: ws://"
+              << url.substr(7, url.size() - 8) << ")\n";
+  }
 
   const ProgressPlan plan = progress_plan(options, *source);
 
@@ -77,10 +92,9 @@ RunSummary run_session(const RunOptions& options) {
     } catch (const std::invalid_argument& error) {
       throw InputError({Diagnostic{"--publish", {}, error.what()}});
     }
-    // run_session's callers set no sink of their own (an embedding program's
-    // goes through host/, not here).
-    session_options.message_sink = publisher->message_sink();
+    session_options.message_sinks.push_back(publisher->message_sink());
   }
+  if (live.has_value()) session_options.message_sinks.push_back(live->message_sink());
   Session session(host, std::move(source), session_options);
   std::optional<ProgressLine> progress;
   if (options.progress) progress.emplace(plan.total, plan.live);
@@ -100,6 +114,7 @@ RunSummary run_session(const RunOptions& options) {
     ++frames;
     if (record->decision.obstacle) ++obstacle_frames;
     if (progress.has_value()) progress->update(frames, obstacle_frames, session.frames_dropped());
+    if (live.has_value()) live->offer(session.frame().image, *record);
     if (!overlay.has_value()) continue;
     try {
       overlay->write(session.frame().image, *record);
@@ -118,6 +133,10 @@ RunSummary run_session(const RunOptions& options) {
   summary.latency = latency.summary();
   if (publisher) summary.publish = publisher->finish();  // after the last frame's messages
   if (progress.has_value()) progress->finish();
+  if (live.has_value()) {
+    const LiveServerStats stats = live->stats();
+    summary.live_view = LiveViewSummary{live->url(), stats.clients, stats.pictures, stats.dropped};
+  }
   summary.output = options.out == "-" ? "stdout" : options.out;
 
   if (summary_file.is_open()) {

@@ -219,7 +219,9 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   if (options.messages.has_value()) {
     state.space.add_sink(make_recording_sink(options.messages->string()));
   }
-  if (options.message_sink) state.space.add_sink(options.message_sink);
+  for (const std::shared_ptr<MessageSink>& sink : options.message_sinks) {
+    if (sink) state.space.add_sink(sink);
+  }
 
   for (const std::string& id : state.active_ids) {
     const AgentSettings* settings = host.ontology.find_agent(id);

@@ -47,6 +47,14 @@ struct LatencySummary {
   double late_p50_ms = 0.0;   // median over the last tenth
 };
 
+// What the live view (--serve) did over the run.
+struct LiveViewSummary {
+  std::string url;
+  uint64_t clients = 0;   // connections over the run: pages and Foxglove
+  uint64_t pictures = 0;  // overlay pictures encoded for them
+  uint64_t dropped = 0;   // updates a slow or vanished client did not get
+};
+
 struct RunSummary {
   std::string source;
   std::string schedule;
@@ -67,6 +75,7 @@ struct RunSummary {
   std::vector<AgentRunStats> agents;
   std::optional<PublishAccount> publish;  // with --publish
   std::optional<LatencySummary> latency;  // none when no decision was written
+  std::optional<LiveViewSummary> live_view;  // with --serve only
 };
 
 // The version the summary JSON carries as "schema" (docs/output.md); raised

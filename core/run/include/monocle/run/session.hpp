@@ -17,6 +17,7 @@
 #include <atomic>
 #include <filesystem>
 #include <memory>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -52,8 +53,9 @@ struct SessionOptions {
   // Shared, because a session kept in memory after its end (an agent call
   // that could not be stopped, ~Session) still has threads that read it.
   std::shared_ptr<std::atomic<bool>> stop = process_stop_flag();
-  // One more sink of the message space (an embedding program's callback).
-  std::shared_ptr<MessageSink> message_sink;
+  // More sinks of the message space: an embedding program's callback, the
+  // MQTT publisher (--publish), the live view (--serve).
+  std::vector<std::shared_ptr<MessageSink>> message_sinks;
 };
 
 // floor_detection finds the floor from the camera's pitch: warns when it is
