@@ -193,6 +193,24 @@ struct AdaptiveScheduler::State {
   // [pool thread] `step` as a lane's work, timed for the hang guard.
   template <typename Step>
   void timed(Lane& lane, const Step& step) noexcept;
+  // [host-main, mutex held] `lane` takes work: busy, its deadline set, counted in flight.
+  void hand_over_locked(Lane& lane) noexcept {
+    lane.busy = true;
+    lane.started = false;
+    lane.deadline = lane.deadline_rule.deadline(period_s());
+    ++lane.in_flight;
+  }
+  // [host-main] Queues `job` on the lane's strand. If it cannot be queued (out
+  // of memory), runs it here: nothing else runs this agent while the host
+  // waits for it.
+  template <typename Job>
+  static void post_or_run(Lane& lane, const Job& job) noexcept {
+    try {
+      boost::asio::post(lane.strand, job);
+    } catch (...) {
+      job();
+    }
+  }
   void finish(Lane& lane) noexcept;
   // [host-main, mutex held] Quarantines the lane's agent and leaves its call
   // running; a spare thread joins the pool in place of the one it holds.
@@ -235,23 +253,13 @@ void AdaptiveScheduler::State::run_replay_frame(const monocle_frame& frame,
     const std::lock_guard lock(mutex);
     for (const auto& lane : lanes) {
       if (lane->abandoned) continue;
-      lane->busy = true;
-      lane->started = false;
-      lane->deadline = lane->deadline_rule.deadline(period_s());
-      ++lane->in_flight;
+      hand_over_locked(*lane);
       handed.push_back(lane.get());
     }
   }
   for (Lane* target : handed) {
-    try {
-      boost::asio::post(target->strand, [this, target, &frame, messages]() noexcept {
-        work(*target, frame, messages);
-      });
-    } catch (...) {
-      // Could not queue (out of memory): nothing else runs this agent while
-      // the host waits, so run its part here instead.
-      work(*target, frame, messages);
-    }
+    post_or_run(*target,
+                [this, target, &frame, messages]() noexcept { work(*target, frame, messages); });
   }
   // Replays wait for every agent: the same input gives the same decisions.
   wait_for_work(frame.sequence, false);
@@ -291,19 +299,11 @@ bool AdaptiveScheduler::State::refresh_replay(size_t index, const monocle_frame&
   {
     const std::lock_guard lock(mutex);
     if (lane.busy || lane.abandoned || lane.agent.quarantined()) return false;
-    lane.busy = true;
-    lane.started = false;
-    lane.deadline = lane.deadline_rule.deadline(period_s());
-    ++lane.in_flight;
+    hand_over_locked(lane);
   }
-  const auto refresh = [this, &lane, &frame]() noexcept {
+  post_or_run(lane, [this, &lane, &frame]() noexcept {
     timed(lane, [&]() noexcept { refresh_agent_step(lane.agent, frame, lane.rule, lane.work); });
-  };
-  try {
-    boost::asio::post(lane.strand, refresh);
-  } catch (...) {
-    refresh();  // could not queue: nothing else runs this agent now
-  }
+  });
   wait_for_work(frame.sequence, false);
   const std::lock_guard lock(mutex);
   lane.fresh = false;
@@ -410,12 +410,9 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
       carry_forward(lane.agent, reports[i]);
       continue;
     }
-    lane.busy = true;
-    lane.started = false;
-    lane.deadline = lane.deadline_rule.deadline(period_s());
+    hand_over_locked(lane);
     lane.busy_since = std::chrono::steady_clock::now();
     lane.busy_frame = frame.sequence;
-    ++lane.in_flight;
     stats.max_pending_per_agent = std::max(stats.max_pending_per_agent, lane.in_flight);
     dispatched[i] = true;
   }
@@ -430,13 +427,8 @@ void AdaptiveScheduler::State::run_realtime_frame(const monocle_frame& frame,
     lane.waiting.clear();
     lane.held_order.clear();
     for (const Message& message : lane.held) lane.held_order.push_back(&message);
-    try {
-      boost::asio::post(lane.strand, [this, &lane]() noexcept {
-        work(lane, lane.frame.frame(), lane.held_order);
-      });
-    } catch (...) {
-      work(lane, lane.frame.frame(), lane.held_order);
-    }
+    post_or_run(lane,
+                [this, &lane]() noexcept { work(lane, lane.frame.frame(), lane.held_order); });
   }
 
   lock.lock();
