@@ -45,6 +45,11 @@ host:
   # 1..64: worker threads the agents run on.
   threads: 2
 
+  # 0..64: threads each OpenCV call inside an agent may use. 1 keeps it on
+  # the agent's worker (docs/performance.md, "OpenCV's threads"); 0 lets
+  # OpenCV use its own pool over every core.
+  opencv_threads: 1
+
   # 1..1000: consecutive failures after which an agent is quarantined (no
   # longer called) while the others carry on.
   quarantine_after: 5

@@ -145,7 +145,8 @@ void AppearanceVariationAgent::judge_with_camera(const monocle_frame& frame,
     analysis_.scene_confidence = kVariedViewConfidence;
     return;
   }
-  analysis_.contact = find_floor_contact(region_finder_, sdk::gray_of(frame), camera);
+  analysis_.contact =
+      find_floor_contact(region_finder_, sdk::gray_of(frame), camera, contact_scratch_);
   SurfaceObservation observation;
   observation.contact_distance_m = analysis_.contact->distance_m;
   observation.moving_distance_m = analysis_.contact->seen_distance_m;

@@ -81,6 +81,7 @@ class AppearanceVariationAgent final : public sdk::Agent {
   plugins::common::WorkingImage working_;
   plugins::common::GrayEntropy entropy_;
   LowVariationRegionFinder region_finder_;
+  FloorContactScratch contact_scratch_;
   SurfaceTrack track_;
   Analysis analysis_;
   std::optional<uint64_t> analysed_sequence_;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -18,8 +20,11 @@ constexpr double kSpreads = 4.0;
 constexpr double kMeanFloorGray = 2.0;
 constexpr double kTextureFloorGray = 1.5;
 
-// Median and median absolute deviation of `values`.
-std::pair<double, double> median_and_spread(std::vector<double> values) {
+// Median and median absolute deviation of the first `count` of `from`,
+// worked out in `values` (reused).
+std::pair<double, double> median_and_spread(const std::vector<double>& from, size_t count,
+                                            std::vector<double>& values) {
+  values.assign(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(count));
   const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), middle, values.end());
   const double median = *middle;
@@ -67,7 +72,7 @@ double refine_at_step(const std::vector<double>& means, size_t first) {
 // wall and differ only in its grain, or be as smooth and differ in tone.
 // Full resolution, since at 5 m one working pixel is several centimetres.
 double find_foot_row(const LowVariationRegionFinder& finder, const cv::Mat& source, int column,
-                     int row) {
+                     int row, FloorContactScratch& scratch) {
   const cv::Rect lower = finder.cell_rect(source.size(), column, row);
   // Down to the end of the second cell below: a foot lying on the boundary
   // of a cell spoils that cell (it is no longer plain) although the step
@@ -77,22 +82,27 @@ double find_foot_row(const LowVariationRegionFinder& finder, const cv::Mat& sour
   const int top = lower.y;
   const int bottom = last.y + last.height;  // exclusive
   const int reference_rows = std::max(2, lower.height / 2);
-  std::vector<double> means;
-  std::vector<double> textures;
+  std::vector<double>& means = scratch.means;
+  std::vector<double>& textures = scratch.textures;
+  means.clear();
+  textures.clear();
+  const int width = lower.width;
   for (int y = top; y < bottom; ++y) {
-    const cv::Mat line = source(cv::Rect(lower.x, y, lower.width, 1));
-    means.push_back(cv::mean(line)[0]);
-    const cv::Mat left = line.colRange(0, line.cols - 1);
-    const cv::Mat right = line.colRange(1, line.cols);
-    cv::Mat difference;
-    cv::absdiff(left, right, difference);
-    textures.push_back(cv::mean(difference)[0]);
+    // Integer sums, scaled as cv::mean scales them (by the reciprocal).
+    const uint8_t* const line = source.ptr<uint8_t>(y) + lower.x;
+    int64_t sum = line[0];
+    int64_t steps = 0;
+    for (int x = 1; x < width; ++x) {
+      sum += line[x];
+      steps += std::abs(line[x] - line[x - 1]);
+    }
+    means.push_back(static_cast<double>(sum) * (1.0 / width));
+    textures.push_back(width > 1 ? static_cast<double>(steps) * (1.0 / (width - 1)) : 0.0);
   }
   // The surface's own rows: the upper half of its lowest cell.
-  const auto [mean_ref, mean_spread] =
-      median_and_spread(std::vector<double>(means.begin(), means.begin() + reference_rows));
-  const auto [texture_ref, texture_spread] =
-      median_and_spread(std::vector<double>(textures.begin(), textures.begin() + reference_rows));
+  const auto count = static_cast<size_t>(reference_rows);
+  const auto [mean_ref, mean_spread] = median_and_spread(means, count, scratch.work);
+  const auto [texture_ref, texture_spread] = median_and_spread(textures, count, scratch.work);
   const double mean_limit = kSpreads * mean_spread + kMeanFloorGray;
   const double texture_limit = kSpreads * texture_spread + kTextureFloorGray;
   // Plain copies: a lambda capturing structured bindings is C++20 that
@@ -116,14 +126,25 @@ double find_foot_row(const LowVariationRegionFinder& finder, const cv::Mat& sour
 }  // namespace
 
 FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv::Mat& source,
-                                const plugins::common::FloorCamera& camera) {
+                                const plugins::common::FloorCamera& camera,
+                                FloorContactScratch& scratch) {
   FloorContact contact;
   const cv::Size source_size = source.size();
   contact.bottom_bound_m = plugins::common::floor_distance_m(
       camera, {source_size.width / 2.0, static_cast<double>(source_size.height)});
   const cv::Mat& mask = finder.surface_mask();
-  std::vector<std::pair<double, double>> distances;  // (metres, source row)
-  std::vector<double> seen;                          // metres, feet in view only
+  std::vector<std::pair<double, double>>& distances = scratch.distances;
+  std::vector<double>& seen = scratch.seen;
+  distances.clear();
+  seen.clear();
+  // Room for the most any frame can need, so the buffers never grow again.
+  const auto columns = static_cast<size_t>(finder.columns());
+  const auto rows = static_cast<size_t>(source_size.height);
+  distances.reserve(columns);
+  seen.reserve(columns);
+  scratch.means.reserve(rows);
+  scratch.textures.reserve(rows);
+  scratch.work.reserve(rows);
   for (int column = 0; column < finder.columns(); ++column) {
     if (!finder.is_central_column(column)) continue;
     int lowest = -1;
@@ -142,7 +163,7 @@ FloorContact find_floor_contact(const LowVariationRegionFinder& finder, const cv
     ++contact.visible_columns;
     const cv::Rect cell = finder.cell_rect(source_size, column, lowest);
     const double u = cell.x + cell.width / 2.0;
-    const double v = find_foot_row(finder, source, column, lowest);
+    const double v = find_foot_row(finder, source, column, lowest, scratch);
     distances.emplace_back(plugins::common::floor_distance_m(camera, {u, v}), v);
     seen.push_back(distances.back().first);
   }

@@ -20,6 +20,8 @@
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace monocle::agents::appearance_variation {
 
@@ -44,11 +46,22 @@ struct FloorContact {
   double contact_row_px = -1.0;  // source row of the reported contact (diagnostic)
 };
 
+// The buffers find_floor_contact() works in, kept by the agent from frame to
+// frame so that a warm agent allocates nothing.
+struct FloorContactScratch {
+  std::vector<double> means;                         // per source row of the searched window
+  std::vector<double> textures;                      // the same rows' mean |horizontal difference|
+  std::vector<double> work;                          // median_and_spread's copy
+  std::vector<std::pair<double, double>> distances;  // (metres, source row) per column
+  std::vector<double> seen;                          // metres, feet in view only
+};
+
 // `source` is the frame's gray plane; the finder's last find() ran on the
 // working image made from it (the cells cover the same share of both).
 [[nodiscard]] FloorContact find_floor_contact(const LowVariationRegionFinder& finder,
                                               const cv::Mat& source,
-                                              const plugins::common::FloorCamera& camera);
+                                              const plugins::common::FloorCamera& camera,
+                                              FloorContactScratch& scratch);
 
 }  // namespace monocle::agents::appearance_variation
 

@@ -67,7 +67,8 @@ bool LowVariationRegionFinder::is_central_column(int column) const {
 }
 
 void LowVariationRegionFinder::grow(int column, int row, int label, cv::Rect& cells, int& area) {
-  std::vector<cv::Point> queue{{column, row}};
+  std::vector<cv::Point>& queue = grow_queue_;  // kept: no allocation once warm
+  queue.assign(1, cv::Point(column, row));
   labels_.at<int>(row, column) = label;
   int x0 = column;
   int x1 = column;

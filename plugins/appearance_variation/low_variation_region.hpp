@@ -18,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace monocle::agents::appearance_variation {
 
@@ -77,10 +78,11 @@ class LowVariationRegionFinder {
   CellStatistics statistics_;  // every cell's mean, gradient and entropy, in one pass
   cv::Mat dx_;                 // working image gradients, CV_32F (reused)
   cv::Mat dy_;
-  cv::Mat gradient_;       // working image gradient magnitude, CV_32F
-  cv::Mat cell_means_;     // rows_ x columns_, CV_32F
-  cv::Mat cell_gradient_;  // rows_ x columns_, CV_32F, mean |gradient|
-  cv::Mat central_mask_;   // rows_ x columns_, 1 = central cell
+  cv::Mat gradient_;                   // working image gradient magnitude, CV_32F
+  cv::Mat cell_means_;                 // rows_ x columns_, CV_32F
+  std::vector<cv::Point> grow_queue_;  // grow()'s work list
+  cv::Mat cell_gradient_;              // rows_ x columns_, CV_32F, mean |gradient|
+  cv::Mat central_mask_;               // rows_ x columns_, 1 = central cell
   // rows_ x columns_: 0 = not plain, 1 = plain not yet reached, >= 2 = the
   // surface it was grown into.
   cv::Mat labels_;

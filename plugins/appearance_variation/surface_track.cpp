@@ -27,12 +27,13 @@ constexpr double kMinGrowthRate = 0.02;
 // nullopt with too few samples. Robust where a least-squares line is not:
 // the first samples of a surface coming into view during a turn change
 // faster than the approach, and a few of them would tilt the whole line.
-std::optional<double> slope_of(const std::deque<std::pair<double, double>>& samples) {
+// `slopes` is scratch, reused.
+template <typename Samples>
+std::optional<double> slope_of(const Samples& samples, std::vector<double>& slopes) {
   if (samples.size() < kMinSamples || samples.back().first - samples.front().first < kMinSpan) {
     return std::nullopt;
   }
-  std::vector<double> slopes;
-  slopes.reserve(samples.size() * (samples.size() - 1) / 2);
+  slopes.clear();
   for (size_t i = 0; i < samples.size(); ++i) {
     for (size_t j = i + 1; j < samples.size(); ++j) {
       const double dt = samples[j].first - samples[i].first;
@@ -47,10 +48,10 @@ std::optional<double> slope_of(const std::deque<std::pair<double, double>>& samp
 
 // The distance now (at the last sample's time) on the line of slope
 // -speed through the samples: the median of each sample moved to now.
-double fitted_now(const std::deque<std::pair<double, double>>& samples, double speed) {
+template <typename Samples>
+double fitted_now(const Samples& samples, double speed, std::vector<double>& moved) {
   const double now = samples.back().first;
-  std::vector<double> moved;
-  moved.reserve(samples.size());
+  moved.clear();
   for (const auto& [t, distance] : samples) moved.push_back(distance - speed * (now - t));
   const auto middle = moved.begin() + static_cast<std::ptrdiff_t>(moved.size() / 2);
   std::nth_element(moved.begin(), middle, moved.end());
@@ -140,13 +141,13 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
     distances_.emplace_back(t_s, distance);
     const double moving = observation.moving_distance_m.value_or(distance);
     if (std::isfinite(moving)) moving_.emplace_back(t_s, moving);
-    const std::optional<double> slope = slope_of(moving_);
+    const std::optional<double> slope = slope_of(moving_, work_);
     last_speed_mps_ =
         observation.speed_mps >= 0.0 ? observation.speed_mps : (slope.has_value() ? -*slope : 0.0);
     // Carried forward from the line through the recent contacts, not from
     // the last one alone: the last foot seen sits on the image's bottom
     // rows, where it is measured worst.
-    last_contact_ = std::make_pair(t_s, fitted_now(distances_, last_speed_mps_));
+    last_contact_ = std::make_pair(t_s, fitted_now(distances_, last_speed_mps_, work_));
     estimate.closing_speed_mps = last_speed_mps_;
     if (last_speed_mps_ > kMinClosingSpeed) estimate.ttc_s = distance / last_speed_mps_;
     return estimate;
@@ -164,7 +165,7 @@ SurfaceEstimate SurfaceTrack::observe(double t_s, const SurfaceObservation& obse
     return estimate;
   }
 
-  const std::optional<double> growth = slope_of(log_sizes_);
+  const std::optional<double> growth = slope_of(log_sizes_, work_);
   if (growth.has_value() && *growth > kMinGrowthRate) {
     estimate.source = EstimateSource::kGrowth;
     estimate.ttc_s = 1.0 / *growth;

@@ -21,9 +21,11 @@
 #ifndef MONOCLE_APPEARANCE_VARIATION_SURFACE_TRACK_HPP
 #define MONOCLE_APPEARANCE_VARIATION_SURFACE_TRACK_HPP
 
-#include <deque>
+#include <monocle/plugins/common/sliding_window.hpp>
+
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace monocle::agents::appearance_variation {
 
@@ -67,9 +69,11 @@ class SurfaceTrack {
 
   double window_s_;
   double carry_s_;
-  std::deque<std::pair<double, double>> distances_;  // (t, metres)
-  std::deque<std::pair<double, double>> moving_;     // (t, metres), for the speed
-  std::deque<std::pair<double, double>> log_sizes_;  // (t, ln px)
+  using Samples = plugins::common::SlidingWindow<std::pair<double, double>>;
+  Samples distances_;         // (t, metres)
+  Samples moving_;            // (t, metres), for the speed
+  Samples log_sizes_;         // (t, ln px)
+  std::vector<double> work_;  // the median's scratch, kept from frame to frame
   std::optional<std::pair<double, double>> last_contact_;
   double last_speed_mps_ = 0.0;
   bool carrying_ = false;  // the last estimate was carried forward

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace monocle::agents::floor_detection {
@@ -89,12 +90,24 @@ cv::Rect FloorDetectionAgent::blob_box_in_frame(int label) const {
 
 int FloorDetectionAgent::drop_small_blobs(int blobs, int min_cells) {
   int dropped = 0;
+  bool any_small = false;
   for (int label = 1; label < blobs; ++label) {
     const int area = stats_.at<int>(label, cv::CC_STAT_AREA);
     if (area >= min_cells) continue;
-    not_floor_.setTo(0, labels_ == label);
     stats_.at<int>(label, cv::CC_STAT_AREA) = 0;
     dropped += area;
+    any_small = true;
+  }
+  if (!any_small) return 0;
+  // One pass over the grid clears every dropped blob's cells (their area is
+  // now 0), instead of a mask per blob: no allocation per frame.
+  for (int y = 0; y < labels_.rows; ++y) {
+    const int* const label_row = labels_.ptr<int>(y);
+    uint8_t* const cell_row = not_floor_.ptr<uint8_t>(y);
+    for (int x = 0; x < labels_.cols; ++x) {
+      const int label = label_row[x];
+      if (label > 0 && stats_.at<int>(label, cv::CC_STAT_AREA) == 0) cell_row[x] = 0;
+    }
   }
   return dropped;
 }

@@ -34,7 +34,6 @@ FeatureTracker::FeatureTracker(const TrackerSettings& settings)
   }
   status_.reserve(capacity);
   back_status_.reserve(capacity);
-  errors_.reserve(capacity);
 }
 
 void FeatureTracker::reset() noexcept {
@@ -80,29 +79,38 @@ void FeatureTracker::track_pairs(const cv::Size& image_size) {
   attempted_ = static_cast<int>(reference_points_.size());
   if (reference_points_.empty()) return;
 
+  // LK's per-point residual is not used: cv::noArray() spares computing it.
   cv::calcOpticalFlowPyrLK(reference_pyramid_, current_pyramid_, reference_points_, tracked_points_,
-                           status_, errors_, window_, settings_.lk_levels, criteria_);
-  const bool check_back = settings_.fb_max_error_px > 0.0;
-  if (check_back) {
-    // Tracking back from where each point landed must return to its start;
-    // occlusions and aperture slips fail this check where LK's own status
-    // does not.
-    back_points_.assign(reference_points_.begin(), reference_points_.end());
-    cv::calcOpticalFlowPyrLK(current_pyramid_, reference_pyramid_, tracked_points_, back_points_,
-                             back_status_, errors_, window_, settings_.lk_levels, criteria_,
-                             cv::OPTFLOW_USE_INITIAL_FLOW);
-  }
-  const auto max_back_error = static_cast<float>(settings_.fb_max_error_px);
+                           status_, cv::noArray(), window_, settings_.lk_levels, criteria_);
+  // The points LK kept and that stayed in the image. LK tracks each point on
+  // its own, so checking only these gives the same answer as checking all.
   for (std::size_t i = 0; i < reference_points_.size(); ++i) {
     if (status_[i] == 0 || !inside(tracked_points_[i], image_size)) continue;
-    if (check_back && (back_status_[i] == 0 ||
-                       cv::norm(back_points_[i] - reference_points_[i]) > max_back_error)) {
-      continue;
-    }
     from_.push_back(reference_points_[i]);
     to_.push_back(tracked_points_[i]);
     sources_.push_back(static_cast<int>(i));
   }
+  if (settings_.fb_max_error_px <= 0.0 || from_.empty()) return;
+
+  // Tracking back from where each point landed must return to its start;
+  // occlusions and aperture slips fail this check where LK's own status
+  // does not.
+  back_points_.assign(from_.begin(), from_.end());
+  cv::calcOpticalFlowPyrLK(current_pyramid_, reference_pyramid_, to_, back_points_, back_status_,
+                           cv::noArray(), window_, settings_.lk_levels, criteria_,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  const auto max_back_error = static_cast<float>(settings_.fb_max_error_px);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < from_.size(); ++i) {
+    if (back_status_[i] == 0 || cv::norm(back_points_[i] - from_[i]) > max_back_error) continue;
+    from_[kept] = from_[i];
+    to_[kept] = to_[i];
+    sources_[kept] = sources_[i];
+    ++kept;
+  }
+  from_.resize(kept);
+  to_.resize(kept);
+  sources_.resize(kept);
 }
 
 void FeatureTracker::top_up(const cv::Mat& gray) {

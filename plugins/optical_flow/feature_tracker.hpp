@@ -71,7 +71,6 @@ class FeatureTracker {
   std::vector<cv::Point2f> back_points_;
   std::vector<std::uint8_t> status_;
   std::vector<std::uint8_t> back_status_;
-  std::vector<float> errors_;
   std::vector<cv::Point2f> from_;
   std::vector<cv::Point2f> to_;
   std::vector<int> sources_;

@@ -28,6 +28,8 @@ class DefaultParams {
   // Overrides a declared choice parameter; throws for an unknown key.
   DefaultParams& set_text(const std::string& key, const std::string& value);
   [[nodiscard]] sdk::Params params() const;
+  // The values as the host passes them to an agent's create().
+  [[nodiscard]] const std::vector<monocle_param_value>& values() const noexcept { return values_; }
 
  private:
   monocle_param_value& slot(const std::string& key);

@@ -223,6 +223,16 @@ TEST(OntologyParse, TheShippedDefaultOntologyParses) {
   EXPECT_FALSE(learner->enabled);
 }
 
+TEST(OntologyParse, OpenCvThreadsDefaultsToOneAndZeroMeansOpenCvsOwn) {
+  EXPECT_EQ(parse_ontology("version: 1\nagents: {a: {}}\n", "onto.yaml").host.opencv_threads, 1);
+  EXPECT_EQ(parse_ontology("version: 1\nhost: {opencv_threads: 0}\nagents: {a: {}}\n", "onto.yaml")
+                .host.opencv_threads,
+            0);
+  EXPECT_EQ(parse_errors("version: 1\nhost: {opencv_threads: 65}\nagents: {a: {}}\n"),
+            "onto.yaml:2:24: error: 'opencv_threads' in section 'host' must be an integer in "
+            "0..64, got 65");
+}
+
 TEST(OntologyParse, LiteralsAreReadStrictly) {
   const Ontology ontology = parse_ontology(
       "version: 1\nhost: {threads: +3}\nagents:\n  a: {enabled: False, weight: 2.5e-1}\n",
@@ -253,18 +263,19 @@ TEST(OntologyErrors, UnknownTopLevelKey) {
 TEST(OntologyErrors, UnknownHostKey) {
   EXPECT_EQ(parse_errors("version: 1\nhost:\n  thread: 2\nagents: {a: {}}\n"),
             "onto.yaml:3:3: error: unknown key 'thread' in section 'host'; valid keys: "
-            "plugin_path, schedule, arbiter, calibration, hysteresis, threads, quarantine_after, "
-            "isolation, log_level");
+            "plugin_path, schedule, arbiter, calibration, hysteresis, threads, opencv_threads, "
+            "quarantine_after, isolation, log_level");
 }
 
 TEST(OntologyErrors, UnknownAgentKey) {
-  EXPECT_EQ(parse_errors(R"(version: 1
+  EXPECT_EQ(
+      parse_errors(R"(version: 1
 agents:
   optical_flow:
     wieght: 2
 )"),
-            "onto.yaml:4:5: error: unknown key 'wieght' in agent 'optical_flow'; "
-            "valid keys: enabled, weight, period, isolation, restart, memory_limit_mb, params, plugin");
+      "onto.yaml:4:5: error: unknown key 'wieght' in agent 'optical_flow'; "
+      "valid keys: enabled, weight, period, isolation, restart, memory_limit_mb, params, plugin");
 }
 
 TEST(OntologyErrors, UnknownPeriodKey) {
@@ -291,10 +302,11 @@ TEST(OntologyErrors, WrongTypes) {
 }
 
 TEST(OntologyErrors, SectionsThatAreNotMappings) {
-  EXPECT_EQ(parse_errors("version: 1\nhost: fast\nagents: {a: {}}\n"),
-            "onto.yaml:2:7: error: section 'host' must be a mapping with keys plugin_path, "
-            "schedule, arbiter, calibration, hysteresis, threads, quarantine_after, isolation, "
-            "log_level; got 'fast'");
+  EXPECT_EQ(
+      parse_errors("version: 1\nhost: fast\nagents: {a: {}}\n"),
+      "onto.yaml:2:7: error: section 'host' must be a mapping with keys plugin_path, "
+      "schedule, arbiter, calibration, hysteresis, threads, opencv_threads, quarantine_after, "
+      "isolation, log_level; got 'fast'");
   EXPECT_EQ(parse_errors("version: 1\nagents: [optical_flow]\n"),
             "onto.yaml:2:9: error: 'agents' must be a mapping from agent id to its settings; "
             "got a list");
@@ -421,23 +433,24 @@ TEST(OntologyErrors, EveryProblemInAFileIsReportedAtOnce) {
     FAIL() << "the file has five errors";
   } catch (const InputError& error) {
     const std::string prefix = file.string() + ":";
-    EXPECT_EQ(std::string(error.what()),
-              prefix +
-                  "4:12: error: 'threads' in section 'host' must be an integer in 1..64, "
-                  "got 0\n" +
-                  prefix +
-                  "5:3: error: unknown key 'schedul' in section 'host'; valid keys: "
-                  "plugin_path, schedule, arbiter, calibration, hysteresis, threads, "
-                  "quarantine_after, isolation, log_level\n" +
-                  prefix +
-                  "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
-                  "keys: enabled, weight, period, isolation, restart, memory_limit_mb, params, plugin\n" +
-                  prefix +
-                  "11:14: error: 'enabled' in agent 'appearance_variation' must be "
-                  "true or false, got 'maybe'\n" +
-                  prefix +
-                  "12:5: error: duplicate key 'enabled' in agent "
-                  "'appearance_variation'; first set at line 11, column 5");
+    EXPECT_EQ(
+        std::string(error.what()),
+        prefix +
+            "4:12: error: 'threads' in section 'host' must be an integer in 1..64, "
+            "got 0\n" +
+            prefix +
+            "5:3: error: unknown key 'schedul' in section 'host'; valid keys: "
+            "plugin_path, schedule, arbiter, calibration, hysteresis, threads, opencv_threads, "
+            "quarantine_after, isolation, log_level\n" +
+            prefix +
+            "8:5: error: unknown key 'wieght' in agent 'optical_flow'; valid "
+            "keys: enabled, weight, period, isolation, restart, memory_limit_mb, params, plugin\n" +
+            prefix +
+            "11:14: error: 'enabled' in agent 'appearance_variation' must be "
+            "true or false, got 'maybe'\n" +
+            prefix +
+            "12:5: error: duplicate key 'enabled' in agent "
+            "'appearance_variation'; first set at line 11, column 5");
     ASSERT_EQ(error.diagnostics().size(), 5U);
     EXPECT_EQ(error.diagnostics()[2].mark.line, 8);
     EXPECT_EQ(error.diagnostics()[2].mark.column, 5);

@@ -6,6 +6,7 @@
 #include <monocle/run/session.hpp>
 
 #include <gtest/gtest.h>
+#include <opencv2/core/utility.hpp>
 
 #include <filesystem>
 #include <string>
@@ -28,6 +29,19 @@ std::unique_ptr<monocle::FrameSource> sample() {
   source.source = (fs::path(MONOCLE_SOURCE_DIR) / "tests/data/sample/video.avi").string();
   source.imu = fs::path(MONOCLE_SOURCE_DIR) / "tests/data/sample/imu.csv";
   return monocle::open_frame_source(source);
+}
+
+TEST(Session, SetsOpenCvsThreadsFromTheOntology) {
+  monocle::PreparedHost host = prepared_host();
+  host.ontology.host.opencv_threads = 1;  // the shipped value
+  cv::setNumThreads(-1);
+  { const monocle::Session session(host, sample(), {}); }
+  EXPECT_EQ(cv::getNumThreads(), 1) << "each OpenCV call on the agent's own worker";
+  host.ontology.host.opencv_threads = 0;  // OpenCV's own default
+  { const monocle::Session session(host, sample(), {}); }
+  const int after_zero = cv::getNumThreads();
+  cv::setNumThreads(-1);
+  EXPECT_EQ(after_zero, cv::getNumThreads()) << "0 leaves OpenCV's default";
 }
 
 // Every decision line of a session, and its summary.

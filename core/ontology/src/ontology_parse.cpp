@@ -33,9 +33,9 @@ constexpr double kMaxWeight = 100.0;
 
 constexpr std::array<std::string_view, 5> kTopLevelKeys{"version", "host", "camera", "danger",
                                                         "agents"};
-constexpr std::array<std::string_view, 9> kHostKeys{"plugin_path",      "schedule",   "arbiter",
-                                                    "calibration",      "hysteresis", "threads",
-                                                    "quarantine_after", "isolation",  "log_level"};
+constexpr std::array<std::string_view, 10> kHostKeys{
+    "plugin_path", "schedule",       "arbiter",          "calibration", "hysteresis",
+    "threads",     "opencv_threads", "quarantine_after", "isolation",   "log_level"};
 constexpr std::array<std::string_view, 8> kAgentKeys{
     "enabled", "weight", "period", "isolation", "restart", "memory_limit_mb", "params", "plugin"};
 constexpr std::array<std::string_view, 2> kPeriodKeys{"min", "max"};
@@ -74,6 +74,7 @@ void log_host_defaults(const std::vector<Entry>& given) {
   log_unset("calibration", "(none: confidences as the agents state them)");
   log_unset("hysteresis", ontology_text::format_number(defaults.hysteresis));
   log_unset("threads", std::to_string(defaults.threads));
+  log_unset("opencv_threads", std::to_string(defaults.opencv_threads));
   log_unset("quarantine_after", std::to_string(defaults.quarantine_after));
   log_unset("isolation", isolation_name(defaults.isolation));
   log_unset("log_level", defaults.log_level);
@@ -112,6 +113,9 @@ HostSettings read_host(const Entry& section, const std::filesystem::path& file, 
       host.hysteresis = reader.read_number(entry, scope, 0.0, 1.0).value_or(host.hysteresis);
     } else if (entry.key == "threads") {
       host.threads = reader.read_int(entry, scope, 1, kMaxThreads).value_or(host.threads);
+    } else if (entry.key == "opencv_threads") {
+      host.opencv_threads =
+          reader.read_int(entry, scope, 0, kMaxThreads).value_or(host.opencv_threads);
     } else if (entry.key == "quarantine_after") {
       host.quarantine_after =
           reader.read_int(entry, scope, 1, kMaxQuarantineAfter).value_or(host.quarantine_after);

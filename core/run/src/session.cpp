@@ -14,6 +14,8 @@
 
 #include <monocle/sdk/opencv.hpp>
 
+#include <opencv2/core/utility.hpp>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -192,6 +194,12 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
                  const SessionOptions& options)
     : state_(std::make_unique<State>()) {
   State& state = *state_;
+  // Process-wide, before any agent runs. 1 keeps each OpenCV call on the
+  // agent's worker: the workers already run the agents side by side, and
+  // OpenCV's own pool on top of them only spins (docs/performance.md,
+  // "OpenCV's threads"). OpenCV reads a negative count as its default.
+  const int opencv_threads = host.ontology.host.opencv_threads;
+  cv::setNumThreads(opencv_threads == 0 ? -1 : opencv_threads);
   state.source = std::move(source);
   state.max_frames = options.max_frames;
   state.stop = options.stop != nullptr ? options.stop : process_stop_flag();

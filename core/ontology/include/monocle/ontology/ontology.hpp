@@ -60,6 +60,10 @@ struct HostSettings {
   SourceMark calibration_mark;
   double hysteresis = 0.05;  // 0..1: margin a challenger needs to take over
   int threads = 2;           // worker threads for agents, 1..64
+  // Threads each OpenCV call inside an agent may use, 0..64: 1 runs it on
+  // the agent's own worker thread (the workers already run agents side by
+  // side); 0 leaves OpenCV's default (its own pool over every core).
+  int opencv_threads = 1;
   int quarantine_after = 5;  // consecutive failures before an agent is quarantined
   // The agents' isolation unless their own entry says otherwise.
   IsolationKind isolation = IsolationKind::in_process;
