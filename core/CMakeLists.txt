@@ -60,12 +60,10 @@ monocle_add_role(plugin DEPENDS base
 monocle_add_role(ontology DEPENDS base plugin
   PRIVATE_LIBS yaml-cpp)
 monocle_add_role(messages DEPENDS base)
+# The concrete frame sources are in the media module (below); the role keeps
+# the interface, the choice of source and what every source shares.
 monocle_add_role(hardware DEPENDS base
-  PUBLIC_LIBS opencv_core
-  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::GSTREAMER)
-# GLib's macros (MIN, MAX, TRUE, ...) stay out of the role's other sources.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/hardware/src/gstreamer_pipeline.cpp
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  PUBLIC_LIBS opencv_core)
 # Mechanism for agents out of process; the runner executable is built beside
 # bin/monocle, where the host looks for it.
 monocle_add_role(isolation DEPENDS base plugin)
@@ -78,10 +76,10 @@ monocle_add_role(schedule DEPENDS agent
   PRIVATE_LIBS Boost::headers opencv_core)
 monocle_add_role(decide DEPENDS agent)
 monocle_add_role(output DEPENDS decide)
-# videoio here only writes (the overlay video); reading frames is hardware's.
+# The overlay's video writer and the picture codecs are the media module's.
 monocle_add_role(view DEPENDS decide
   PUBLIC_LIBS opencv_core
-  PRIVATE_LIBS opencv_imgproc opencv_videoio)
+  PRIVATE_LIBS opencv_imgproc)
 # The Paho MQTT client stays in this role: the others see only the
 # DecisionPublisher interface and the factory.
 monocle_add_role(publish DEPENDS output
@@ -90,7 +88,7 @@ monocle_add_role(publish DEPENDS output
 # on threads of its own; the page is embedded in the library at build time.
 monocle_add_role(live DEPENDS decide messages view
   PUBLIC_LIBS opencv_core
-  PRIVATE_LIBS Boost::headers Threads::Threads opencv_imgcodecs)
+  PRIVATE_LIBS Boost::headers Threads::Threads)
 set(_live_page ${CMAKE_CURRENT_BINARY_DIR}/live_page.cpp)
 add_custom_command(OUTPUT ${_live_page}
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/live/assets/index.html
@@ -100,6 +98,37 @@ add_custom_command(OUTPUT ${_live_page}
   COMMENT "Embedding the live view's page")
 target_sources(monocle_live PRIVATE ${_live_page})
 set_source_files_properties(${_live_page} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The media module, lib/monocle/libmonocle_media.so: what needs OpenCV's
+# videoio and imgcodecs and GStreamer (some 220 shared objects, a quarter of a
+# second to load), opened by the hardware and view roles the first time a
+# run needs it (base/media_module.hpp), so that check, plugins and --version
+# start without them. It implements interfaces of those roles (their src/
+# headers); only its two tables are exported.
+file(GLOB _media_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/media/src/*.cpp)
+add_library(monocle_media MODULE ${_media_sources}
+  # Pure logic the hardware role keeps (and tests); the video source uses it too.
+  ${CMAKE_CURRENT_SOURCE_DIR}/hardware/src/video_end.cpp)
+target_include_directories(monocle_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/media/src
+  ${CMAKE_CURRENT_SOURCE_DIR}/hardware/include ${CMAKE_CURRENT_SOURCE_DIR}/hardware/src
+  ${CMAKE_CURRENT_SOURCE_DIR}/view/src)
+target_compile_options(monocle_media PRIVATE ${MONOCLE_WARNINGS})
+target_link_libraries(monocle_media PRIVATE monocle_base opencv_core opencv_imgproc
+  opencv_imgcodecs opencv_videoio PkgConfig::GSTREAMER)
+set_target_properties(monocle_media PROPERTIES
+  OUTPUT_NAME monocle_media PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/monocle
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  UNITY_BUILD ${MONOCLE_UNITY_BUILD})
+target_link_options(monocle_media PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+# GLib's macros (MIN, MAX, TRUE, ...) stay out of the module's other sources.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/media/src/gstreamer_pipeline.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Whatever opens a source or writes a picture (bin/monocle, libmonocle, the
+# tests) needs the module beside it; building the roles builds it first.
+add_dependencies(monocle_hardware monocle_media)
+add_dependencies(monocle_view monocle_media)
+install(TARGETS monocle_media LIBRARY DESTINATION lib/monocle COMPONENT runtime)
+
 monocle_add_role(run DEPENDS hardware schedule decide output view publish live
   PRIVATE_LIBS opencv_core)
 

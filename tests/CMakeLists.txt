@@ -134,6 +134,12 @@ add_test(NAME OutOfTreePlugin.BuildsFromSdkAloneAndRuns
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR}
           ${CMAKE_SOURCE_DIR}/tests/data/sample/video.avi)
 
+# --version, plugins and check load no videoio, imgcodecs or GStreamer (the
+# media module, core/media, is opened only by what needs it); a run does.
+add_test(NAME StartUp.CommandsWithoutASourceLoadNoMediaLibraries
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_libraries.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle>)
+
 # The commit `monocle --version` names is read at every build.
 add_test(NAME Version.BuildCommitFollowsTheCheckout
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_commit.sh ${CMAKE_SOURCE_DIR})

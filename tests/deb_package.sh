@@ -33,6 +33,7 @@ DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$runtime" "$dev" \
 
 /usr/bin/monocle --version | grep -c "^monocle 0\." >/dev/null
 [ -f /usr/lib/monocle/plugins/monocle_agent_optical_flow.so ]
+[ -f /usr/lib/monocle/libmonocle_media.so ]  # the media module, opened on demand
 sample=/usr/share/monocle/sample
 (cd "$work" && /usr/bin/monocle run --source "$sample/video.avi" --imu "$sample/imu.csv" \
    --camera "$sample/camera.yaml" --out "$work/out.jsonl" 2> "$work/run.err")

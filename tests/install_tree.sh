@@ -14,6 +14,7 @@ trap 'rm -rf "$work"' EXIT
 
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 for path in bin/monocle bin/monocle-agent-runner bin/scenegen lib/monocle/plugins/monocle_agent_optical_flow.so \
+            lib/monocle/libmonocle_media.so \
             share/monocle/config/ontology.yaml share/monocle/config/calibration.yaml \
             share/monocle/config/examples share/monocle/sample/video.avi \
             include/monocle/agent_abi.h include/monocle/sdk/agent_plugin.hpp \

@@ -18,6 +18,7 @@ declare -A allowed=(
   [ontology]="base plugin"
   [messages]="base"
   [hardware]="base"
+  [media]="base hardware view"
   [agent]="base plugin isolation ontology messages"
   [schedule]="base plugin isolation ontology messages agent"
   [decide]="base plugin isolation ontology messages agent"
@@ -80,6 +81,13 @@ done < <(grep -rnE '^#include [<"][^>"]*/' plugins sdk/examples || true)
 while IFS=: read -r file line text; do
   report "$file:$line: only core/publish/src may include the MQTT client library ($text)"
 done < <(grep -rnE '^#include [<"]mqtt/' core tools plugins sdk | grep -v '^core/publish/src/' || true)
+
+# OpenCV's videoio and GStreamer are the media module's own (core/media,
+# loaded on demand: base/media_module.hpp); the roles see its interfaces.
+# imgcodecs' header may be included elsewhere for its IMWRITE_ constants.
+while IFS=: read -r file line text; do
+  report "$file:$line: only core/media/src may include OpenCV's videoio or GStreamer ($text)"
+done < <(grep -rnE '^#include [<"](opencv2/videoio|gst/)' core tools/eval | grep -v '^core/media/src/' || true)
 
 if [ "$violations" -gt 0 ]; then
   echo "check-layers: $violations violation(s); see core/CMakeLists.txt for the layering" >&2

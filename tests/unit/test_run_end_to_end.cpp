@@ -99,6 +99,9 @@ TEST(RunEndToEnd, WritesOneValidDecisionPerFrame) {
   EXPECT_EQ(summary.at("schema"), 1);
   EXPECT_EQ(summary.at("frames"), kFrames);
   EXPECT_EQ(summary.at("obstacle_frames"), kFrames / 2);
+  // From the source's opening (the media module loaded) to its first frame.
+  ASSERT_TRUE(summary.contains("first_frame_ms")) << summary.dump(2);
+  EXPECT_GT(summary.at("first_frame_ms").get<double>(), 0.0);
   // Agents are listed in ontology order.
   EXPECT_EQ(summary.at("agents").at(0).at("id"), "test_good");
   EXPECT_EQ(summary.at("agents").at(0).at("runs"), kFrames);

@@ -5,6 +5,7 @@
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/view/decision_view.hpp"
 #include "monocle/view/overlay.hpp"
+#include "monocle/view/picture_files.hpp"
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
@@ -164,7 +165,7 @@ std::vector<LiveUpdate> LiveServer::State::updates_of(
     draw_overlay(picture->image, picture->view, picture->history,
                  static_cast<double>(picture->history.capacity()) / fps, drawn);
     std::vector<uchar> encoded;
-    if (cv::imencode(".jpg", drawn, encoded, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality})) {
+    if (encode_picture(".jpg", drawn, encoded, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality})) {
       auto jpeg = std::make_shared<const std::string>(encoded.begin(), encoded.end());
       std::shared_ptr<const std::string> foxglove;
       if (context.foxglove_clients > 0) {

@@ -69,6 +69,7 @@ nlohmann::json to_json(const RunSummary& summary) {
                        {"connections", publish.connections}};
   }
   // New optional fields: the schema version stays (docs/output.md).
+  if (summary.first_frame_ms.has_value()) json["first_frame_ms"] = *summary.first_frame_ms;
   if (const std::optional<LiveViewSummary>& live = summary.live_view; live.has_value()) {
     json["live_view"] = {{"url", live->url},
                          {"clients", live->clients},

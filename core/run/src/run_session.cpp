@@ -49,6 +49,7 @@ RunSummary run_session(const RunOptions& options) {
   // the source, the decisions file and the summary file.
   SourceOptions source_options = options.source;
   source_options.stop = options.session.stop.get();  // a live source's wait ends on a signal
+  const auto source_opened_at = std::chrono::steady_clock::now();
   std::unique_ptr<FrameSource> source = open_frame_source(source_options);
   JsonLinesWriter decisions(options.out);
   std::ofstream summary_file;
@@ -82,6 +83,7 @@ RunSummary run_session(const RunOptions& options) {
 
   SessionOptions session_options = options.session;
   session_options.realtime = options.source.realtime;
+  session_options.source_opened_at = source_opened_at;
   // Before the session, which it outlives: the message space's sink queues into it.
   std::unique_ptr<DecisionPublisher> publisher;
   if (options.publish.has_value()) {

@@ -184,6 +184,7 @@ struct Session::State {
   FrameRecord record;
   RunSummary summary;
   std::chrono::steady_clock::time_point wall_start;
+  std::chrono::steady_clock::time_point source_opened_at;  // for first_frame_ms
   double cpu_start = 0.0;
   bool over = false;
 };
@@ -261,6 +262,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
                arbiter_name(deciding.arbiter), state.summary.source);
   state.summary.end_reason = "end of input";
   state.wall_start = std::chrono::steady_clock::now();
+  state.source_opened_at = options.source_opened_at.value_or(state.wall_start);
   state.cpu_start = process_cpu_s();
 }
 
@@ -327,6 +329,11 @@ const FrameRecord* Session::step() {
     }
     state.over = true;
     return nullptr;
+  }
+  if (!summary.first_frame_ms.has_value()) {
+    summary.first_frame_ms = std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - state.source_opened_at)
+                                 .count();
   }
   const CapturedFrame& captured = inputs.captured;
   FrameRecord& record = state.record;

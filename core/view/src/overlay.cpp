@@ -1,13 +1,13 @@
 #include "monocle/view/overlay.hpp"
 
+#include "media_pictures.hpp"
+
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/view/drawing.hpp"
 #include "monocle/view/palette.hpp"
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -143,7 +143,7 @@ struct OverlayVideo::State {
   std::filesystem::path file;
   int fourcc = 0;
   double fps = kAssumedFps;
-  cv::VideoWriter writer;
+  std::unique_ptr<view_detail::VideoFileWriter> writer;
   cv::Size size;
   ConfidenceHistory history{overlay_history_frames(kAssumedFps)};
   cv::Mat drawn;
@@ -153,23 +153,20 @@ struct OverlayVideo::State {
 
 namespace {
 
+// cv::VideoWriter::fourcc, without linking videoio for it.
+constexpr int fourcc(char a, char b, char c, char d) {
+  return static_cast<int>(static_cast<unsigned char>(a) | (static_cast<unsigned char>(b) << 8U) |
+                          (static_cast<unsigned char>(c) << 16U) |
+                          (static_cast<unsigned>(static_cast<unsigned char>(d)) << 24U));
+}
+
 int fourcc_for(const std::filesystem::path& file) {
   std::string extension = file.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension == ".mp4") return cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-  if (extension == ".avi") return cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  if (extension == ".mp4") return fourcc('m', 'p', '4', 'v');
+  if (extension == ".avi") return fourcc('M', 'J', 'P', 'G');
   throw InputError({Diagnostic{file, {}, "--overlay: the file must end in .mp4 or .avi"}});
-}
-
-bool open_writer(cv::VideoWriter& writer, const std::filesystem::path& file, int fourcc, double fps,
-                 cv::Size size) {
-  try {
-    return writer.open(file.string(), cv::CAP_FFMPEG, fourcc, fps, size, true) && writer.isOpened();
-  } catch (const cv::Exception& error) {
-    spdlog::debug("overlay: {}: {}", file.string(), error.what());
-    return false;
-  }
 }
 
 }  // namespace
@@ -183,20 +180,22 @@ OverlayVideo::OverlayVideo(std::filesystem::path file, double fps)
   state.history = ConfidenceHistory(overlay_history_frames(state.fps));
   // A trial open now, so a folder that does not exist or cannot be written
   // stops the run before the first frame rather than after it.
-  cv::VideoWriter trial;
-  if (!open_writer(trial, state.file, state.fourcc, state.fps, cv::Size(64, 64))) {
+  state.writer = view_detail::media_pictures().video_writer();
+  const std::unique_ptr<view_detail::VideoFileWriter> trial =
+      view_detail::media_pictures().video_writer();
+  if (!trial->open(state.file, state.fourcc, state.fps, cv::Size(64, 64))) {
     throw InputError({Diagnostic{state.file,
                                  {},
                                  "--overlay: cannot write a video here (FFmpeg); check that "
                                  "the folder exists and is writable"}});
   }
-  trial.release();
+  trial->release();
   std::error_code ignored;
   std::filesystem::remove(state.file, ignored);
 }
 
 OverlayVideo::~OverlayVideo() {
-  if (state_ && state_->writer.isOpened()) state_->writer.release();
+  if (state_ && state_->writer && state_->writer->is_open()) state_->writer->release();
 }
 
 void OverlayVideo::write(const cv::Mat& image, const FrameRecord& record) {
@@ -205,40 +204,35 @@ void OverlayVideo::write(const cv::Mat& image, const FrameRecord& record) {
   state.history.add(view);
   draw_overlay(image, view, state.history,
                static_cast<double>(state.history.capacity()) / state.fps, state.drawn);
-  if (!state.writer.isOpened()) {
+  if (!state.writer->is_open()) {
     state.size = state.drawn.size();
-    if (!open_writer(state.writer, state.file, state.fourcc, state.fps, state.size)) {
+    if (!state.writer->open(state.file, state.fourcc, state.fps, state.size)) {
       throw std::runtime_error(state.file.string() + ": cannot open the overlay video for " +
                                std::to_string(state.size.width) + "x" +
                                std::to_string(state.size.height) + " frames");
     }
   }
   if (state.drawn.size() == state.size) {
-    state.writer.write(state.drawn);
+    state.writer->write(state.drawn);
   } else {  // a live source that changed its size: keep the file's
     cv::resize(state.drawn, state.resized, state.size, 0, 0, cv::INTER_AREA);
-    state.writer.write(state.resized);
+    state.writer->write(state.resized);
   }
   ++state.frames;
 }
 
 std::optional<std::string> OverlayVideo::close() {
   State& state = *state_;
-  if (!state.writer.isOpened()) return std::nullopt;
-  state.writer.release();
-  cv::VideoCapture written;
-  try {
-    written.open(state.file.string(), cv::CAP_FFMPEG);
-  } catch (const cv::Exception& error) {
-    spdlog::debug("overlay: reading {} back: {}", state.file.string(), error.what());
-  }
-  const double count = written.isOpened() ? written.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
-  if (!written.isOpened() || count + 0.5 < static_cast<double>(state.frames)) {
+  if (!state.writer->is_open()) return std::nullopt;
+  state.writer->release();
+  const std::optional<double> written = view_detail::media_pictures().video_frames(state.file);
+  const double count = written.value_or(0.0);
+  if (!written || count + 0.5 < static_cast<double>(state.frames)) {
     return fmt::format(
         "{}: the overlay video holds {} of the {} frames written ({}); check the "
         "disk's free space and that nothing removed the file",
-        state.file.string(), written.isOpened() ? static_cast<int64_t>(count) : 0, state.frames,
-        written.isOpened() ? "cut short" : "it cannot be read back");
+        state.file.string(), static_cast<int64_t>(count), state.frames,
+        written ? "cut short" : "it cannot be read back");
   }
   return std::nullopt;
 }

@@ -13,6 +13,7 @@
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
 #include "monocle/view/palette.hpp"
+#include "monocle/view/picture_files.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -87,8 +88,8 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
   const std::vector<FrameTrace>& trace = traces[shown_index];
   const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, 9};
   const std::filesystem::path plot = clip.clip.name + ".confidence.png";
-  cv::imwrite(
-      (options.out_dir / plot).string(),
+  write_picture(
+      options.out_dir / plot,
       draw_confidence_plot(clip.clip.name + " (" + shown.mode.name + ")", trace, labels, agent_ids),
       png);
   clip.pictures.push_back(plot);
@@ -97,8 +98,8 @@ void draw_pictures(const EvalOptions& options, const std::vector<std::string>& a
   source.fps = clip.clip.fps;
   const std::filesystem::path sheet = clip.clip.name + ".contact.jpg";
   // JPEG: a grid of camera frames is photographic and ten times smaller so.
-  cv::imwrite((options.out_dir / sheet).string(),
-              draw_contact_sheet(source, trace, labels, agent_ids), {cv::IMWRITE_JPEG_QUALITY, 85});
+  write_picture(options.out_dir / sheet, draw_contact_sheet(source, trace, labels, agent_ids),
+                {cv::IMWRITE_JPEG_QUALITY, 85});
   clip.pictures.push_back(sheet);
 }
 
@@ -113,9 +114,10 @@ void draw_reliability_diagrams(const EvalOptions& options, const EvalReport& rep
     const std::string& agent = report.agent_ids[i];
     const CalibrationMetrics pooled = pooled_calibration(report, shown.name, agent);
     if (pooled.samples() == 0) continue;
-    cv::imwrite((options.out_dir / ("reliability." + agent + ".png")).string(),
-                draw_reliability_diagram(agent + " (" + shown.name + ")", pooled, agent_colour(i)),
-                {cv::IMWRITE_PNG_COMPRESSION, 9});
+    write_picture(
+        options.out_dir / ("reliability." + agent + ".png"),
+        draw_reliability_diagram(agent + " (" + shown.name + ")", pooled, agent_colour(i)),
+        {cv::IMWRITE_PNG_COMPRESSION, 9});
   }
   // And of the calibrated probabilities, from the first mode that has them.
   for (size_t i = 0; i < report.agent_ids.size(); ++i) {
@@ -123,9 +125,9 @@ void draw_reliability_diagrams(const EvalOptions& options, const EvalReport& rep
     for (const EvalMode& mode : report.modes) {
       const CalibrationMetrics calibrated = pooled_calibration(report, mode.name, agent, true);
       if (calibrated.samples() == 0) continue;
-      cv::imwrite((options.out_dir / ("reliability." + agent + ".calibrated.png")).string(),
-                  draw_reliability_diagram(agent + ", calibrated", calibrated, agent_colour(i)),
-                  {cv::IMWRITE_PNG_COMPRESSION, 9});
+      write_picture(options.out_dir / ("reliability." + agent + ".calibrated.png"),
+                    draw_reliability_diagram(agent + ", calibrated", calibrated, agent_colour(i)),
+                    {cv::IMWRITE_PNG_COMPRESSION, 9});
       break;
     }
   }

@@ -69,12 +69,16 @@ struct RunSummary {
   double cpu_s = 0.0;  // whole process, user + system
   double fps = 0.0;
   long peak_rss_kib = 0;
+  // Milliseconds from when the source began to open (the media module
+  // loaded, a decoder or pipeline started) to its first frame; none without
+  // a frame.
+  std::optional<double> first_frame_ms;
   std::string end_reason;      // "end of input", "interrupted", "--max-frames", "input failed: ..."
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
-  std::optional<PublishAccount> publish;  // with --publish
-  std::optional<LatencySummary> latency;  // none when no decision was written
+  std::optional<PublishAccount> publish;     // with --publish
+  std::optional<LatencySummary> latency;     // none when no decision was written
   std::optional<LiveViewSummary> live_view;  // with --serve only
 };
 

@@ -15,11 +15,12 @@
 #include "monocle/run/host_setup.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <memory>
-#include <vector>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace monocle {
 
@@ -56,6 +57,9 @@ struct SessionOptions {
   // More sinks of the message space: an embedding program's callback, the
   // MQTT publisher (--publish), the live view (--serve).
   std::vector<std::shared_ptr<MessageSink>> message_sinks;
+  // When the source began to open (run_session: before open_frame_source),
+  // for the summary's first_frame_ms; none: from the session's start.
+  std::optional<std::chrono::steady_clock::time_point> source_opened_at;
 };
 
 // floor_detection finds the floor from the camera's pitch: warns when it is

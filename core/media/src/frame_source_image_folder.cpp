@@ -4,7 +4,7 @@
 // the stream with an error naming it. With --skip-bad-frames it is left out
 // instead, counted and warned about, and every frame keeps the number of its
 // image in the folder, so labels.csv and the IMU track stay aligned.
-#include "frame_source_detail.hpp"
+#include "source_detail.hpp"
 
 #include "monocle/base/diagnostics.hpp"
 

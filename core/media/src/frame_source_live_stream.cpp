@@ -1,5 +1,5 @@
 // Clock timing and the end of a live stream, shared by the live sources.
-#include "frame_source_detail.hpp"
+#include "source_detail.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,5 +1,5 @@
 // Which files of a folder are frames, and in what order.
-#include "frame_source_detail.hpp"
+#include "source_detail.hpp"
 
 #include <algorithm>
 #include <array>

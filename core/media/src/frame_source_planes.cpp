@@ -1,5 +1,5 @@
 // Conversion of decoded images to the BGR8/GRAY8 planes every agent expects.
-#include "frame_source_detail.hpp"
+#include "source_detail.hpp"
 
 #include <opencv2/imgproc.hpp>
 

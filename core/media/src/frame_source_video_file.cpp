@@ -1,5 +1,5 @@
 // Frames from a video file, timed by the container (or by --fps).
-#include "frame_source_detail.hpp"
+#include "source_detail.hpp"
 
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/hardware/video_end.hpp"

@@ -1,7 +1,7 @@
 // Frames from a camera or a network stream, timed by the steady clock: live
 // sources have no container time worth trusting, and the agents care about
 // when a frame arrived. (GStreamer pipelines: frame_source_pipeline.cpp.)
-#include "frame_source_detail.hpp"
+#include "source_detail.hpp"
 
 #include "monocle/base/diagnostics.hpp"
 

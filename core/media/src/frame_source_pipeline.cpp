@@ -2,8 +2,8 @@
 // clock like every live source. Run through GstreamerPipeline, which reads
 // the pipeline's bus, so an element that fails mid-stream is an input
 // failure naming it, not a clean end.
-#include "frame_source_detail.hpp"
 #include "gstreamer_pipeline.hpp"
+#include "source_detail.hpp"
 
 namespace monocle::detail {
 namespace {
