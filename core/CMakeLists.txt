@@ -11,6 +11,9 @@
 #   ontology                   the YAML file, parsed and bound to the plugins
 #   messages                   the message space and its sinks
 #   hardware                   the hardware agent: frame sources, orientation
+#   inputs                     live orientation and speed (--imu, --odometry on an
+#                              MQTT topic over Paho or a UDP port over Asio),
+#                              behind hardware's LiveFeed interface
 #   agent                      a live agent instance and its per-frame report
 #   schedule | decide          when and where agents run | the arbiter
 #   output | view              decisions and the run summary as JSON | pictures
@@ -66,6 +69,10 @@ monocle_add_role(hardware DEPENDS base
 # GLib's macros (MIN, MAX, TRUE, ...) stay out of the role's other sources.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/hardware/src/gstreamer_pipeline.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Live --imu / --odometry: Paho's MQTT client and Boost.Asio stay in this
+# role; the frame source sees only hardware/live_value.hpp's LiveFeed.
+monocle_add_role(inputs DEPENDS hardware
+  PRIVATE_LIBS PahoMqttCpp::paho-mqttpp3 Boost::headers Threads::Threads)
 # Mechanism for agents out of process; the runner executable is built beside
 # bin/monocle, where the host looks for it.
 monocle_add_role(isolation DEPENDS base plugin)
@@ -100,7 +107,7 @@ add_custom_command(OUTPUT ${_live_page}
   COMMENT "Embedding the live view's page")
 target_sources(monocle_live PRIVATE ${_live_page})
 set_source_files_properties(${_live_page} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-monocle_add_role(run DEPENDS hardware schedule decide output view publish live
+monocle_add_role(run DEPENDS hardware inputs schedule decide output view publish live
   PRIVATE_LIBS opencv_core)
 
 file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

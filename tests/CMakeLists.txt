@@ -190,6 +190,14 @@ add_test(NAME MqttPublish.RealBrokerInOrderReconnectsAndSurvivesItsLoss
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mqtt_publish.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
 
+# Live --imu over MQTT (a real mosquitto on a loopback port) and --odometry
+# over UDP through the real binary: fresh samples used with their ages,
+# unknown after the timeout, counted in the summary; a broker away at the
+# start and lost mid-run survived; bad addresses exit 2.
+add_test(NAME LiveInputs.MqttImuAndUdpOdometryAgesTimeoutsAndCounts
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_inputs.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:monocle> ${MONOCLE_PLUGIN_OUTPUT_DIR})
+
 # The live view (monocle run --serve) from outside, through the real binary,
 # plugins and sample clip: Foxglove's own client library subscribes and gets
 # decisions and a picture; headless Chromium (Debian's, driven by

@@ -2,7 +2,9 @@
 # The decision lines of a real run on the bundled sample against
 # docs/schema/decision.schema.json; then lines broken on purpose (a required
 # field missing, a wrong type, a key the format does not have, a wrong schema
-# number) must each fail, so the first check cannot pass vacuously.
+# number) must each fail, so the first check cannot pass vacuously. The valid
+# case also checks lines with the optional "inputs" (a live --odometry on a
+# UDP port a python3 sender feeds).
 #   decision_schema.sh <source dir> <monocle binary> <plugin folder> valid|broken
 set -euo pipefail
 source_dir=$1 host=$2 plugins=$3 mode=$4
@@ -38,6 +40,25 @@ case "$mode" in
       exit 1
     }
     "$python" "$validate" "$schema" "$work/decisions.jsonl"
+    port=$("$python" -c 'import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+    "$python" -c '
+import json, socket, sys, time
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+for i in range(1500):  # 30 s at most; stopped when the run is over
+    s.sendto(json.dumps({"t": i * 0.02, "speed_mps": 0.5}).encode(), ("127.0.0.1", int(sys.argv[1])))
+    time.sleep(0.02)
+' "$port" &
+    sender=$!
+    "$host" run --config "$source_dir/config/ontology.yaml" \
+      --source "$source_dir/tests/data/sample/video.avi" --plugin-path "$plugins" \
+      --odometry "udp://127.0.0.1:$port" --realtime --max-frames 20 \
+      --out "$work/live.jsonl" --log-level error 2>"$work/stderr"
+    kill "$sender"
+    grep -q '"inputs":{"odometry_age_ms":[0-9]' "$work/live.jsonl" || {
+      echo "FAIL: no line with a live input's age: $(head -c 400 "$work/live.jsonl")"
+      exit 1
+    }
+    "$python" "$validate" "$schema" "$work/live.jsonl"
     ;;
   broken)
     "$python" "$validate" "$schema" "$work/decisions.jsonl" >/dev/null  # the real lines pass
@@ -70,6 +91,9 @@ for text in open(sys.argv[1]):
     expect_invalid "an agent with an unknown key" "line['agents']['optical_flow']['colour'] = 'red'"
     expect_invalid "a region of three numbers" "line['agents']['appearance_variation']['region'] = [0, 0, 5]"
     expect_invalid "a confidence above 1" "line['confidence'] = 1.5"
+    expect_invalid "an input age that is a string" "line['inputs'] = {'imu_age_ms': 'soon'}"
+    expect_invalid "a negative input age" "line['inputs'] = {'odometry_age_ms': -1}"
+    expect_invalid "an unknown input" "line['inputs'] = {'gps_age_ms': 3.0}"
     ;;
   *)
     echo "usage: $0 <source dir> <monocle binary> <plugin folder> valid|broken" >&2

@@ -18,6 +18,7 @@ declare -A allowed=(
   [ontology]="base plugin"
   [messages]="base"
   [hardware]="base"
+  [inputs]="base hardware"
   [agent]="base plugin isolation ontology messages"
   [schedule]="base plugin isolation ontology messages agent"
   [decide]="base plugin isolation ontology messages agent"
@@ -25,9 +26,9 @@ declare -A allowed=(
   [view]="base plugin isolation ontology messages agent decide"
   [publish]="base plugin isolation ontology messages agent decide output"
   [live]="base plugin isolation ontology messages agent decide view"
-  [run]="base plugin isolation ontology messages hardware agent schedule decide output view publish live"
-  [host]="base plugin isolation ontology messages hardware agent schedule decide output view publish live run"
-  [eval]="base plugin isolation ontology messages hardware agent schedule decide output view publish live run"
+  [run]="base plugin isolation ontology messages hardware inputs agent schedule decide output view publish live"
+  [host]="base plugin isolation ontology messages hardware inputs agent schedule decide output view publish live run"
+  [eval]="base plugin isolation ontology messages hardware inputs agent schedule decide output view publish live run"
   [scenegen]=""
 )
 host_roles="${!allowed[*]}"
@@ -75,11 +76,12 @@ while IFS=: read -r file line text; do
   esac
 done < <(grep -rnE '^#include [<"][^>"]*/' plugins sdk/examples || true)
 
-# The MQTT client library (Paho) is the publish role's own: the others see
-# its interface (publish/decision_publisher.hpp), not the library.
+# The MQTT client library (Paho) is the publish and inputs roles' own: the
+# others see their interfaces (publish/decision_publisher.hpp,
+# hardware/live_value.hpp), not the library.
 while IFS=: read -r file line text; do
-  report "$file:$line: only core/publish/src may include the MQTT client library ($text)"
-done < <(grep -rnE '^#include [<"]mqtt/' core tools plugins sdk | grep -v '^core/publish/src/' || true)
+  report "$file:$line: only core/publish/src and core/inputs/src may include the MQTT client library ($text)"
+done < <(grep -rnE '^#include [<"]mqtt/' core tools plugins sdk | grep -vE '^core/(publish|inputs)/src/' || true)
 
 if [ "$violations" -gt 0 ]; then
   echo "check-layers: $violations violation(s); see core/CMakeLists.txt for the layering" >&2

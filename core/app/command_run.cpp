@@ -2,9 +2,10 @@
 #include "default_config.hpp"
 #include "options.hpp"
 
+#include <monocle/base/mqtt_url.hpp>
+#include <monocle/inputs/live_input_address.hpp>
 #include <monocle/live/serve_address.hpp>
 #include <monocle/ontology/ontology_parse.hpp>
-#include <monocle/publish/mqtt_url.hpp>
 #include <monocle/run/run_session.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
 
@@ -57,6 +58,39 @@ std::optional<MqttPublishOptions> publish_options(const po::variables_map& value
   return publish;
 }
 
+// --imu or --odometry: a live address (an MQTT topic, a UDP port) or, as
+// before, a CSV file. A malformed address is a usage error naming the flag.
+void read_input(const po::variables_map& values, const char* flag, const char* payload,
+                std::optional<std::filesystem::path>& file, std::optional<LiveInputAddress>& live) {
+  if (values.count(flag) == 0) return;
+  const std::string text = values[flag].as<std::string>();
+  try {
+    live = parse_live_input_address(text);
+  } catch (const std::invalid_argument& error) {
+    throw po::error(std::string("--") + flag + " '" + text + "': " + error.what() +
+                    "; expected mqtt://HOST[:PORT]/TOPIC or udp://[HOST:]PORT (JSON " + payload +
+                    "), or a CSV file");
+  }
+  if (!live.has_value()) file = text;
+}
+
+void read_inputs(const po::variables_map& values, RunOptions& options) {
+  read_input(values, "imu", R"({"t":..,"pitch_deg":..,"roll_deg":..})", options.source.imu,
+             options.inputs.imu);
+  read_input(values, "odometry", R"({"t":..,"speed_mps":..})", options.source.odometry,
+             options.inputs.odometry);
+  if (values.count("input-timeout") == 0) return;
+  if (!options.inputs.imu.has_value() && !options.inputs.odometry.has_value()) {
+    throw po::error("--input-timeout needs a live --imu or --odometry (mqtt:// or udp://)");
+  }
+  const double timeout = values["input-timeout"].as<double>();
+  // NaN fails both comparisons, so it is refused too.
+  if (!(timeout > 0.0 && timeout <= 3600.0)) {
+    throw po::error("--input-timeout must be within (0, 3600] seconds");
+  }
+  options.source.input_timeout_s = timeout;
+}
+
 }  // namespace
 
 int run_command(const std::vector<std::string>& args) {
@@ -68,12 +102,18 @@ int run_command(const std::vector<std::string>& args) {
     ("source,s", po::value<std::string>()->required(),
      "video file, folder of images, camera index or /dev/videoN, GStreamer pipeline or stream URL")
     ("out,o", po::value<std::string>()->default_value("-"), "decisions as JSON lines; - = stdout")
-    ("imu", po::value<std::string>(), "camera orientation CSV (t,pitch_deg,roll_deg)")
+    ("imu", po::value<std::string>(),
+     "camera orientation: a CSV file (t,pitch_deg,roll_deg), or live from mqtt://HOST[:PORT]/TOPIC "
+     "or udp://[HOST:]PORT (docs/sources.md)")
     ("pitch", po::value<float>(), "fixed camera pitch in degrees (0 level, -90 down)")
     ("camera", po::value<std::string>(),
      "camera YAML (sections camera and danger, as a clip's camera.yaml): replaces the "
      "ontology's")
-    ("odometry", po::value<std::string>(), "forward speed CSV (t,speed_mps)")
+    ("odometry", po::value<std::string>(),
+     "forward speed: a CSV file (t,speed_mps), or live from mqtt://HOST[:PORT]/TOPIC or "
+     "udp://[HOST:]PORT")
+    ("input-timeout", po::value<double>(),
+     "seconds after which a live --imu / --odometry value is unknown (default 0.5)")
     ("speed", po::value<double>(), "fixed forward speed in m/s")
     ("fps", po::value<double>(), "frame rate of an image folder (overrides a file's)")
     ("only", po::value<std::string>(), "run this agent alone")
@@ -119,7 +159,7 @@ int run_command(const std::vector<std::string>& args) {
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
   options.setup.log_level_from_command_line = values.count("log-level") > 0;
   options.source.source = values["source"].as<std::string>();
-  if (values.count("imu") > 0) options.source.imu = values["imu"].as<std::string>();
+  read_inputs(values, options);
   if (values.count("pitch") > 0) {
     const float pitch = values["pitch"].as<float>();
     // NaN fails both comparisons, so it is refused too.
@@ -135,7 +175,6 @@ int run_command(const std::vector<std::string>& args) {
     options.session.camera = camera.camera;
     options.session.danger = camera.danger;
   }
-  if (values.count("odometry") > 0) options.source.odometry = values["odometry"].as<std::string>();
   if (values.count("speed") > 0) {
     const double speed = values["speed"].as<double>();
     // NaN fails both comparisons, so it is refused too.

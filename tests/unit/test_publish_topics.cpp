@@ -2,9 +2,9 @@
 // the topics and payloads of one frame, the status, the config digest, and
 // the bounded queue that keeps a vanished broker from stalling the run.
 // tests/mqtt_publish.sh runs all of it against a real mosquitto.
+#include <monocle/base/mqtt_url.hpp>
 #include <monocle/messages/message_sinks.hpp>
 #include <monocle/publish/config_digest.hpp>
-#include <monocle/publish/mqtt_url.hpp>
 #include <monocle/publish/outgoing_queue.hpp>
 #include <monocle/publish/topics.hpp>
 

@@ -26,11 +26,19 @@ bool is_url(std::string_view source) {
   });
 }
 
-// Orientation for each frame: the IMU track, else the fixed pitch, else none.
+SteadyClock::duration input_timeout(const SourceOptions& options) {
+  return std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(options.input_timeout_s));
+}
+
+// Orientation for each frame: the live IMU, else the IMU track, else the
+// fixed pitch, else none.
 class OrientationSource {
  public:
   explicit OrientationSource(const SourceOptions& options) {
-    if (options.imu) {
+    if (options.imu_feed) {
+      live_.emplace(options.imu_feed, "the camera orientation", input_timeout(options));
+    } else if (options.imu) {
       track_.emplace(OrientationTrack::load(*options.imu));
       if (options.fixed_pitch_deg) {
         spdlog::warn("both an IMU file and a fixed pitch were given; using the IMU file {}",
@@ -41,21 +49,26 @@ class OrientationSource {
     }
   }
 
-  [[nodiscard]] std::optional<Orientation> at(double t) const {
+  [[nodiscard]] std::optional<Orientation> at(double t, InputAge& age) {
+    if (live_) return live_->read(SteadyClock::now(), age);
     if (track_) return track_->at(t);
     return fixed_;
   }
 
  private:
+  std::optional<LiveInput<Orientation>> live_;
   std::optional<OrientationTrack> track_;
   std::optional<Orientation> fixed_;
 };
 
-// Forward speed for each frame: the odometry track, else the fixed speed, else none.
+// Forward speed for each frame: the live odometry, else the odometry track,
+// else the fixed speed, else none.
 class SpeedSource {
  public:
   explicit SpeedSource(const SourceOptions& options) {
-    if (options.odometry) {
+    if (options.odometry_feed) {
+      live_.emplace(options.odometry_feed, "the speed", input_timeout(options));
+    } else if (options.odometry) {
       if (options.fixed_speed_mps) {
         throw InputError({Diagnostic{
             *options.odometry, {}, "--odometry and --speed both give the speed; pass only one"}});
@@ -66,12 +79,14 @@ class SpeedSource {
     }
   }
 
-  [[nodiscard]] std::optional<double> at(double t) const {
+  [[nodiscard]] std::optional<double> at(double t, InputAge& age) {
+    if (live_) return live_->read(SteadyClock::now(), age);
     if (track_) return track_->at(t);
     return fixed_;
   }
 
  private:
+  std::optional<LiveInput<double>> live_;
   std::optional<SpeedTrack> track_;
   std::optional<double> fixed_;
 };
@@ -144,14 +159,15 @@ class ConfiguredSource final : public FrameSource {
   bool next(CapturedFrame& frame) override {
     if (pace_ && !pacer_.skip_stale(*inner_, inner_->nominal_fps())) return false;
     if (!inner_->next(frame)) return false;
-    frame.orientation = orientation_.at(frame.timestamp_s);
-    frame.speed_mps = speed_.at(frame.timestamp_s);
     // Live sources stamp the time they got the frame themselves.
     if (pace_) {
       frame.captured_at = pacer_.wait_for(frame.timestamp_s);
     } else if (!live_) {
       frame.captured_at = std::chrono::steady_clock::now();
     }
+    // After the pacing wait: a live input's value is read as the frame goes out.
+    frame.orientation = orientation_.at(frame.timestamp_s, frame.imu_input);
+    frame.speed_mps = speed_.at(frame.timestamp_s, frame.odometry_input);
     return true;
   }
 

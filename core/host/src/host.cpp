@@ -5,6 +5,7 @@
 #include "monocle/base/status_line.hpp"
 #include "monocle/ontology/ontology_parse.hpp"
 #include "monocle/run/host_setup.hpp"
+#include "monocle/run/live_inputs.hpp"
 #include "monocle/run/session.hpp"
 
 #include "message_forwarding.hpp"
@@ -14,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <stdexcept>
 
 namespace monocle::host {
 namespace {
@@ -99,10 +101,31 @@ monocle::SourceOptions source_for(const SourceOptions& given) {
   if (!given.imu.empty()) source.imu = given.imu;
   if (given.pitch_deg.has_value()) source.fixed_pitch_deg = static_cast<float>(*given.pitch_deg);
   if (!given.odometry.empty()) source.odometry = given.odometry;
+  if (!(given.input_timeout_s > 0.0 && given.input_timeout_s <= 3600.0)) {
+    throw Error("input_timeout_s must be within (0, 3600] seconds");
+  }
+  source.input_timeout_s = given.input_timeout_s;
   source.fixed_speed_mps = given.speed_mps;
   source.realtime = given.realtime;
   source.skip_bad_frames = given.skip_bad_frames;
   return source;
+}
+
+// imu and odometry as live addresses (an MQTT topic, a UDP port); a file
+// name stays in `source`, which the hardware agent opens.
+LiveInputOptions live_inputs_for(const SourceOptions& given) {
+  LiveInputOptions inputs;
+  const auto read = [](const std::string& text, const char* field) {
+    try {
+      return parse_live_input_address(text);
+    } catch (const std::invalid_argument& error) {
+      throw Error(std::string(field) + " '" + text + "': " + error.what() +
+                  "; expected mqtt://HOST[:PORT]/TOPIC, udp://[HOST:]PORT or a CSV file");
+    }
+  };
+  if (!given.imu.empty()) inputs.imu = read(given.imu, "imu");
+  if (!given.odometry.empty()) inputs.odometry = read(given.odometry, "odometry");
+  return inputs;
 }
 
 }  // namespace
@@ -123,6 +146,9 @@ struct Host::State {
   // The runs' own stop flag (a signal of the program's must not end them);
   // shared with each session, which may outlive the host (Session::~Session).
   std::shared_ptr<std::atomic<bool>> stop = std::make_shared<std::atomic<bool>>(false);
+  // The receivers of the open run's live imu / odometry, if any; before the
+  // session, so that they outlive it.
+  std::optional<LiveInputs> inputs;
   // The open run, if any; `pushed` is its source in push mode (owned by it).
   std::unique_ptr<Session> session;
   PushedFrames* pushed = nullptr;
@@ -161,6 +187,8 @@ void Host::open(const SourceOptions& source) {
     state.stop->store(false);
     monocle::SourceOptions opening = source_for(source);
     opening.stop = state.stop.get();  // a live source's wait ends on stop()
+    state.inputs.reset();             // the last run's
+    state.inputs.emplace(live_inputs_for(source), opening);
     std::unique_ptr<FrameSource> frames = open_frame_source(opening);
     SessionOptions options = state.session_options;
     options.realtime = source.realtime;

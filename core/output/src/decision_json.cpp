@@ -58,6 +58,18 @@ nlohmann::json agent_json(const AgentFrameReport& report, uint64_t frame) {
   return agent;
 }
 
+// Only the live inputs are named; null: nothing received within the timeout.
+void add_input_ages(nlohmann::json& line, const FrameRecord& record) {
+  if (!record.imu_input.live && !record.odometry_input.live) return;
+  nlohmann::json inputs = nlohmann::json::object();
+  const auto milliseconds = [](const InputAge& age) {
+    return age.age_s.has_value() ? nlohmann::json(*age.age_s * 1e3) : nlohmann::json(nullptr);
+  };
+  if (record.imu_input.live) inputs["imu_age_ms"] = milliseconds(record.imu_input);
+  if (record.odometry_input.live) inputs["odometry_age_ms"] = milliseconds(record.odometry_input);
+  line["inputs"] = std::move(inputs);
+}
+
 }  // namespace
 
 nlohmann::json to_json(const FrameRecord& record) {
@@ -101,6 +113,7 @@ nlohmann::json to_json(const FrameRecord& record) {
     agents[report.agent_id] = std::move(agent);
   }
   line["agents"] = std::move(agents);
+  add_input_ages(line, record);  // a new optional field: the schema version stays
   return line;
 }
 

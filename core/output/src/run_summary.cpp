@@ -56,6 +56,19 @@ nlohmann::json required_fields(const RunSummary& summary) {
           {"agents", agents}};
 }
 
+nlohmann::json input_json(const LiveInputAccount& input) {
+  return {{"address", input.address},
+          {"received", input.received},
+          {"malformed", input.malformed},
+          {"unknown_frames", input.unknown_frames}};
+}
+
+std::string input_text(const char* flag, const LiveInputAccount& input) {
+  return fmt::format(
+      "  {} {}: {} sample(s) received, {} malformed dropped, unknown on {} frame(s)\n", flag,
+      input.address, input.received, input.malformed, input.unknown_frames);
+}
+
 }  // namespace
 
 nlohmann::json to_json(const RunSummary& summary) {
@@ -74,6 +87,13 @@ nlohmann::json to_json(const RunSummary& summary) {
                          {"clients", live->clients},
                          {"pictures", live->pictures},
                          {"dropped", live->dropped}};
+  }
+  if (summary.imu_input.has_value() || summary.odometry_input.has_value()) {
+    nlohmann::json inputs = nlohmann::json::object();
+    if (summary.imu_input.has_value()) inputs["imu"] = input_json(*summary.imu_input);
+    if (summary.odometry_input.has_value())
+      inputs["odometry"] = input_json(*summary.odometry_input);
+    json["inputs"] = std::move(inputs);
   }
   return json;
 }
@@ -129,6 +149,8 @@ std::string to_text(const RunSummary& summary) {
         "clients\n",
         live->url, live->clients, live->pictures, live->dropped);
   }
+  if (summary.imu_input.has_value()) text += input_text("--imu", *summary.imu_input);
+  if (summary.odometry_input.has_value()) text += input_text("--odometry", *summary.odometry_input);
   return text;
 }
 

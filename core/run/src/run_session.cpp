@@ -48,7 +48,8 @@ RunSummary run_session(const RunOptions& options) {
   // Open everything that can fail on user input before creating any agent:
   // the source, the decisions file and the summary file.
   SourceOptions source_options = options.source;
-  source_options.stop = options.session.stop.get();  // a live source's wait ends on a signal
+  source_options.stop = options.session.stop.get();   // a live source's wait ends on a signal
+  LiveInputs inputs(options.inputs, source_options);  // before the source, which reads them
   std::unique_ptr<FrameSource> source = open_frame_source(source_options);
   JsonLinesWriter decisions(options.out);
   std::ofstream summary_file;
@@ -63,7 +64,7 @@ RunSummary run_session(const RunOptions& options) {
   }
   std::optional<OverlayVideo> overlay;
   if (options.overlay.has_value()) overlay.emplace(*options.overlay, source->nominal_fps());
-  warn_if_orientation_unknown(host, options.source, options.session);
+  warn_if_orientation_unknown(host, source_options, options.session);
   // Listening before the agents start, so a port in use is a bad input like
   // an unwritable file; declared before the session, so it outlives it.
   std::optional<LiveServer> live;
@@ -110,6 +111,7 @@ RunSummary run_session(const RunOptions& options) {
       continue;  // step() returns nullptr now
     }
     latency.add(std::chrono::steady_clock::now() - session.frame().captured_at);
+    inputs.count(*record);
     if (publisher) publisher->publish_decision(line);  // queues: never waits on the broker
     ++frames;
     if (record->decision.obstacle) ++obstacle_frames;
@@ -131,6 +133,7 @@ RunSummary run_session(const RunOptions& options) {
   }
   RunSummary summary = session.finish();
   summary.latency = latency.summary();
+  inputs.fill(summary);
   if (publisher) summary.publish = publisher->finish();  // after the last frame's messages
   if (progress.has_value()) progress->finish();
   if (live.has_value()) {

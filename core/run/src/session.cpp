@@ -133,7 +133,7 @@ struct FrameInputs {
 // would otherwise only discover from the decisions.
 void warn_if_orientation_unknown(const PreparedHost& host, const SourceOptions& source,
                                  const SessionOptions& session) {
-  if (source.imu.has_value() || source.fixed_pitch_deg.has_value()) return;
+  if (source.imu.has_value() || source.imu_feed || source.fixed_pitch_deg.has_value()) return;
   // A camera section's mounting pitch is the orientation when nothing
   // measures one (session.cpp), so the agent can run.
   if (host.ontology.camera.has_value() && host.ontology.camera->pitch_deg.has_value()) return;
@@ -357,6 +357,8 @@ const FrameRecord* Session::step() {
   }
   record.frame = captured.sequence;
   record.t = captured.timestamp_s;
+  record.imu_input = captured.imu_input;
+  record.odometry_input = captured.odometry_input;
   record.decision = decide_fresh_enough(*state.arbiter, *state.scheduler, state.agents, frame,
                                         record.agents, state.live);
   post_frame_messages(state.space, record);

@@ -4,6 +4,7 @@
 #define MONOCLE_DECIDE_DECISION_HPP
 
 #include "monocle/agent/agent_report.hpp"
+#include "monocle/base/input_age.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -53,6 +54,9 @@ struct FrameRecord {
   double t = 0.0;
   Decision decision;
   std::vector<AgentFrameReport> agents;  // one per active agent, in ontology order
+  // The ages of the live --imu / --odometry values this frame took.
+  InputAge imu_input;
+  InputAge odometry_input;
 };
 
 }  // namespace monocle

@@ -4,6 +4,9 @@
 #ifndef MONOCLE_HARDWARE_FRAME_SOURCE_HPP
 #define MONOCLE_HARDWARE_FRAME_SOURCE_HPP
 
+#include "monocle/base/input_age.hpp"
+#include "monocle/hardware/live_value.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <atomic>
@@ -22,6 +25,10 @@ struct Orientation {
   float roll_deg = 0.0F;
 };
 
+// Live inputs (the run room starts them from --imu / --odometry addresses).
+using OrientationFeed = LiveFeed<Orientation>;
+using SpeedFeed = LiveFeed<double>;  // forward speed, m/s
+
 // One captured frame. The images are owned by the source and overwritten by
 // the next call to FrameSource::next(); copy what must outlive it.
 struct CapturedFrame {
@@ -31,6 +38,10 @@ struct CapturedFrame {
   cv::Mat gray;            // GRAY8, same size
   std::optional<Orientation> orientation;
   std::optional<double> speed_mps;  // forward speed, from --odometry or --speed
+  // With a live --imu / --odometry: how old the value taken was; with none
+  // fresh enough, orientation / speed_mps are absent as without the input.
+  InputAge imu_input;
+  InputAge odometry_input;
   // When the frame was captured, for capture-to-decision latency: when a live
   // source got it (a pipeline: when it reached appsink), when a --realtime
   // file's frame was due, when a file's frame was decoded otherwise.
@@ -46,7 +57,13 @@ struct SourceOptions {
   std::optional<float> fixed_pitch_deg;           // --pitch
   std::optional<std::filesystem::path> odometry;  // sidecar CSV t,speed_mps
   std::optional<double> fixed_speed_mps;          // --speed
-  bool realtime = false;                          // pace files at their frame rate
+  // Live inputs instead of the CSV files (an MQTT topic, a UDP port; the run
+  // room starts them): each frame takes the latest value, unknown when it
+  // is older than input_timeout_s (--input-timeout).
+  std::shared_ptr<const OrientationFeed> imu_feed;
+  std::shared_ptr<const SpeedFeed> odometry_feed;
+  double input_timeout_s = 0.5;
+  bool realtime = false;  // pace files at their frame rate
   // An image of a folder that does not decode is skipped (counted, warned
   // about) instead of ending the run (--skip-bad-frames).
   bool skip_bad_frames = false;

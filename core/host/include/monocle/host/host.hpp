@@ -76,13 +76,16 @@ struct Options {
 // A source to open, as `monocle run` takes it (docs/sources.md).
 struct SourceOptions {
   std::string source;  // video file, image folder, camera index or /dev/videoN, pipeline, URL
-  std::optional<double> fps;                // --fps (needed for an image folder)
-  std::string imu;                          // --imu FILE (t,pitch_deg,roll_deg)
-  std::optional<double> pitch_deg;          // --pitch
-  std::string odometry;                     // --odometry FILE (t,speed_mps)
-  std::optional<double> speed_mps;          // --speed
-  bool realtime = false;                    // --realtime: pace a file like a camera
-  bool skip_bad_frames = false;             // --skip-bad-frames
+  std::optional<double> fps;  // --fps (needed for an image folder)
+  // --imu: a CSV file (t,pitch_deg,roll_deg), or live from mqtt://HOST[:PORT]/TOPIC or
+  // udp://[HOST:]PORT (docs/sources.md); a live input's age is in Decision::json's "inputs".
+  std::string imu;
+  std::optional<double> pitch_deg;  // --pitch
+  std::string odometry;             // --odometry: a CSV file (t,speed_mps), or live as imu
+  double input_timeout_s = 0.5;     // --input-timeout: a live value older than this is unknown
+  std::optional<double> speed_mps;  // --speed
+  bool realtime = false;            // --realtime: pace a file like a camera
+  bool skip_bad_frames = false;     // --skip-bad-frames
   std::optional<std::uint64_t> max_frames;  // --max-frames
 };
 

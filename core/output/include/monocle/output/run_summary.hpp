@@ -55,6 +55,14 @@ struct LiveViewSummary {
   uint64_t dropped = 0;   // updates a slow or vanished client did not get
 };
 
+// What a live --imu or --odometry (an MQTT topic, a UDP port) received.
+struct LiveInputAccount {
+  std::string address;          // mqtt://HOST:PORT/TOPIC or udp://HOST:PORT
+  uint64_t received = 0;        // samples taken
+  uint64_t malformed = 0;       // payloads dropped as malformed
+  uint64_t unknown_frames = 0;  // frames that found no sample within the timeout
+};
+
 struct RunSummary {
   std::string source;
   std::string schedule;
@@ -73,9 +81,11 @@ struct RunSummary {
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
-  std::optional<PublishAccount> publish;  // with --publish
-  std::optional<LatencySummary> latency;  // none when no decision was written
-  std::optional<LiveViewSummary> live_view;  // with --serve only
+  std::optional<PublishAccount> publish;           // with --publish
+  std::optional<LatencySummary> latency;           // none when no decision was written
+  std::optional<LiveViewSummary> live_view;        // with --serve only
+  std::optional<LiveInputAccount> imu_input;       // with a live --imu only
+  std::optional<LiveInputAccount> odometry_input;  // with a live --odometry only
 };
 
 // The version the summary JSON carries as "schema" (docs/output.md); raised

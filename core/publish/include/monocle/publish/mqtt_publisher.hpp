@@ -10,8 +10,8 @@
 #ifndef MONOCLE_PUBLISH_MQTT_PUBLISHER_HPP
 #define MONOCLE_PUBLISH_MQTT_PUBLISHER_HPP
 
+#include "monocle/base/mqtt_url.hpp"
 #include "monocle/publish/decision_publisher.hpp"
-#include "monocle/publish/mqtt_url.hpp"
 
 #include <chrono>
 #include <memory>

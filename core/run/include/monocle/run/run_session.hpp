@@ -8,6 +8,7 @@
 #include "monocle/output/run_summary.hpp"
 #include "monocle/publish/mqtt_publisher.hpp"
 #include "monocle/run/host_setup.hpp"
+#include "monocle/run/live_inputs.hpp"
 #include "monocle/run/session.hpp"
 
 #include <filesystem>
@@ -19,6 +20,9 @@ namespace monocle {
 struct RunOptions {
   HostSetupOptions setup;
   SourceOptions source;
+  // --imu / --odometry given as an MQTT topic or a UDP port (then
+  // source.imu / source.odometry are unset).
+  LiveInputOptions inputs;
   SessionOptions session;                        // `realtime` follows source.realtime
   std::string out = "-";                         // JSONL decisions, "-" = stdout
   std::optional<std::filesystem::path> summary;  // JSON summary file

@@ -1,8 +1,9 @@
-#include "monocle/publish/mqtt_url.hpp"
+#include "monocle/base/mqtt_url.hpp"
+
+#include "monocle/base/port_number.hpp"
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <stdexcept>
 
 namespace monocle {
@@ -47,15 +48,12 @@ MqttUrl parse_mqtt_url(std::string_view text) {
   }
   if (url.host.empty() || url.host == "[]") throw std::invalid_argument("it names no host");
   if (!port_text.empty()) {
-    unsigned port = 0;
-    const auto [end, error] =
-        std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
-    if (error != std::errc() || end != port_text.data() + port_text.size() || port < 1 ||
-        port > 65535) {
+    const std::optional<uint16_t> port = parse_port_number(port_text);
+    if (!port.has_value()) {
       throw std::invalid_argument(
           fmt::format("port '{}' is not a number within 1..65535", port_text));
     }
-    url.port = static_cast<uint16_t>(port);
+    url.port = *port;
   }
   if (topic.empty()) throw std::invalid_argument("it has no topic after the host");
   if (topic.find_first_of("+#") != std::string_view::npos) {

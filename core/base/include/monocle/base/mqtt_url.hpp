@@ -1,7 +1,8 @@
 // An MQTT address as the command line gives it: mqtt://HOST[:PORT]/TOPIC.
-// For --publish the topic is the prefix every published topic starts with.
-#ifndef MONOCLE_PUBLISH_MQTT_URL_HPP
-#define MONOCLE_PUBLISH_MQTT_URL_HPP
+// For --publish the topic is the prefix every published topic starts with; for
+// --imu and --odometry it is the topic subscribed to (inputs/live_input_address.hpp).
+#ifndef MONOCLE_BASE_MQTT_URL_HPP
+#define MONOCLE_BASE_MQTT_URL_HPP
 
 #include <cstdint>
 #include <string>
