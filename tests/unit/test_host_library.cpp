@@ -2,7 +2,8 @@
 // header and the shared library only. Pulled from the bundled sample it
 // decides as `monocle run` does; frames pushed by the program are decided as
 // the same frames read from the file; bad input is a monocle::host::Error
-// with the CLI's text; stop() from another thread ends a run.
+// with the CLI's text; stop() from another thread ends a run; a live imu on
+// a UDP port reaches the decision lines with its age.
 #include <monocle/host/host.hpp>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -204,6 +211,80 @@ TEST(HostLibrary, StopFromAnotherThreadEndsTheRun) {
   while (embedded.next().has_value()) {
   }
   EXPECT_EQ(embedded.finish().frames, 3U);
+}
+
+// A UDP port on the loopback that was free a moment ago, and a sender of
+// pitch samples to it every 20 ms until stopped.
+class UdpPitchSender {
+ public:
+  UdpPitchSender() {
+    socket_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t size = sizeof(address);
+    const int probe = ::socket(AF_INET, SOCK_DGRAM, 0);
+    (void)::bind(probe, reinterpret_cast<sockaddr*>(&address), size);
+    (void)::getsockname(probe, reinterpret_cast<sockaddr*>(&address), &size);
+    ::close(probe);
+    port_ = ntohs(address.sin_port);
+    thread_ = std::thread([this, address] {
+      for (int i = 0; !stop_.load(); ++i) {
+        const std::string sample =
+            R"({"t": )" + std::to_string(i * 0.02) + R"(, "pitch_deg": -20})";
+        (void)::sendto(socket_, sample.data(), sample.size(), 0,
+                       reinterpret_cast<const sockaddr*>(&address), sizeof(address));
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    });
+  }
+  UdpPitchSender(const UdpPitchSender&) = delete;
+  UdpPitchSender& operator=(const UdpPitchSender&) = delete;
+  UdpPitchSender(UdpPitchSender&&) = delete;
+  UdpPitchSender& operator=(UdpPitchSender&&) = delete;
+  ~UdpPitchSender() {
+    stop_.store(true);
+    thread_.join();
+    ::close(socket_);
+  }
+  [[nodiscard]] int port() const { return port_; }
+
+ private:
+  int socket_ = -1;
+  int port_ = 0;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+TEST(HostLibrary, ALiveImuOnAUdpPortReachesTheDecisionsWithItsAge) {
+  host::Host embedded(sample_options());
+  const UdpPitchSender sender;
+  host::SourceOptions source = sample_source();
+  source.imu = "udp://127.0.0.1:" + std::to_string(sender.port());
+  source.realtime = true;
+  source.max_frames = 15;
+  embedded.open(source);
+  int fresh = 0;
+  while (const std::optional<host::Decision> decision = embedded.next()) {
+    const nlohmann::json line = nlohmann::json::parse(decision->json);
+    ASSERT_TRUE(line.contains("inputs")) << decision->json;
+    const nlohmann::json& age = line["inputs"]["imu_age_ms"];
+    if (age.is_number()) {
+      EXPECT_LE(age.get<double>(), 500.0);
+      ++fresh;
+    }
+  }
+  EXPECT_EQ(embedded.finish().frames, 15U);
+  EXPECT_GE(fresh, 5);
+
+  source.imu = "udp://127.0.0.1:99999";
+  try {
+    embedded.open(source);
+    ADD_FAILURE() << "a bad address was accepted";
+  } catch (const host::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("imu 'udp://127.0.0.1:99999'"), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
