@@ -11,6 +11,9 @@
 #   ontology                   the YAML file, parsed and bound to the plugins
 #   messages                   the message space and its sinks
 #   hardware                   the hardware agent: frame sources, orientation
+#   inputs                     live orientation and speed (--imu, --odometry on an
+#                              MQTT topic over Paho or a UDP port over Asio),
+#                              behind hardware's LiveFeed interface
 #   agent                      a live agent instance and its per-frame report
 #   schedule | decide          when and where agents run | the arbiter
 #   output | view              decisions and the run summary as JSON | pictures
@@ -64,6 +67,10 @@ monocle_add_role(messages DEPENDS base)
 # the interface, the choice of source and what every source shares.
 monocle_add_role(hardware DEPENDS base
   PUBLIC_LIBS opencv_core)
+# Live --imu / --odometry: Paho's MQTT client and Boost.Asio stay in this
+# role; the frame source sees only hardware/live_value.hpp's LiveFeed.
+monocle_add_role(inputs DEPENDS hardware
+  PRIVATE_LIBS PahoMqttCpp::paho-mqttpp3 Boost::headers Threads::Threads)
 # Mechanism for agents out of process; the runner executable is built beside
 # bin/monocle, where the host looks for it.
 monocle_add_role(isolation DEPENDS base plugin)
@@ -129,7 +136,7 @@ add_dependencies(monocle_hardware monocle_media)
 add_dependencies(monocle_view monocle_media)
 install(TARGETS monocle_media LIBRARY DESTINATION lib/monocle COMPONENT runtime)
 
-monocle_add_role(run DEPENDS hardware schedule decide output view publish live
+monocle_add_role(run DEPENDS hardware inputs schedule decide output view publish live
   PRIVATE_LIBS opencv_core)
 
 file(GLOB MONOCLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
