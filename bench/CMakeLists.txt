@@ -12,3 +12,15 @@ target_link_libraries(bench_cell_statistics PRIVATE monocle_agent_appearance_var
   opencv_imgproc opencv_videoio)
 target_include_directories(bench_cell_statistics PRIVATE ${CMAKE_SOURCE_DIR}/plugins/appearance_variation)
 target_compile_definitions(bench_cell_statistics PRIVATE MONOCLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# bench_measure runs clips as `monocle eval` does and re-encodes them itself.
+target_link_libraries(bench_measure PRIVATE monocle_eval opencv_imgproc opencv_videoio)
+if(MONOCLE_BUILD_TESTS)
+  # A smoke run of the issue-14 benchmark (the bundled clip, 320x240, 30
+  # frames, once; a few seconds): it runs every schedule end to end and prints
+  # a table row for the clip and the size's totals. It times nothing.
+  add_test(NAME Bench.MeasureQuickPrintsTheTable
+    COMMAND bench_measure --quick --plugin-path ${MONOCLE_PLUGIN_OUTPUT_DIR}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Bench.MeasureQuickPrintsTheTable PROPERTIES LABELS bench TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "\\| 320x240 \\| sample \\| 30 \\|.*\\| 320x240 \\| \\*\\*total, 1 clip\\*\\* \\| 30 \\|.*load average at end")
+endif()

@@ -19,7 +19,9 @@ host:
 
   # adaptive: each agent runs its full estimation every min..max frames,
   #   more often when it is confident in the scene (the paper's behaviour).
-  # all-threads: every enabled agent runs on every frame.
+  # all-threads: every enabled agent runs on every frame, each in its own thread.
+  # sequential: every enabled agent runs on every frame, one after another on
+  #   one thread (the reference the others are checked against).
   schedule: adaptive
 
   # How one answer is chosen (docs/calibration.md):

@@ -30,7 +30,8 @@ int eval_command(const std::vector<std::string>& args) {
     ("plugin-path", po::value<std::vector<std::string>>()->composing(),
      "a plugin folder searched first (repeatable; then MONOCLE_PLUGIN_PATH, the user's and the shipped folder)")
     ("modes", po::value<std::string>()->default_value("adaptive,single,all-threads"),
-     "comma list: adaptive, all-threads, single (each agent alone), only:<agent id>, "
+     "comma list: adaptive, all-threads, sequential, single (each agent alone), "
+     "only:<agent id>, "
      "arbiter:<most_confident|calibrated|fused>")
     ("set", po::value<std::string>(), "only the manifest's clips of this set (e.g. report)")
     ("no-pictures", "skip the confidence plots and contact sheets")

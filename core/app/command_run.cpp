@@ -24,7 +24,8 @@ namespace {
 ScheduleKind parse_schedule(const std::string& name) {
   if (name == "adaptive") return ScheduleKind::adaptive;
   if (name == "all-threads") return ScheduleKind::all_threads;
-  throw po::error("--schedule '" + name + "': use adaptive or all-threads");
+  if (name == "sequential") return ScheduleKind::sequential;
+  throw po::error("--schedule '" + name + "': use adaptive, all-threads or sequential");
 }
 
 // --publish and its companions (docs/mqtt.md); nullopt without --publish.
@@ -77,7 +78,7 @@ int run_command(const std::vector<std::string>& args) {
     ("speed", po::value<double>(), "fixed forward speed in m/s")
     ("fps", po::value<double>(), "frame rate of an image folder (overrides a file's)")
     ("only", po::value<std::string>(), "run this agent alone")
-    ("schedule", po::value<std::string>(), "adaptive | all-threads (overrides the ontology)")
+    ("schedule", po::value<std::string>(), "adaptive | all-threads | sequential (overrides the ontology)")
     ("realtime", "pace a file at its frame rate, dropping frames like a camera")
     ("skip-bad-frames",
      "leave out an image of a folder that does not decode (warned about, counted in the "

@@ -1,14 +1,23 @@
 // An agent for the scheduler tests: its confidence follows a step pattern
-// set by parameters, it can be made slow, and it notices being entered from
+// set by parameters, it can be made slow, it notices being entered from
 // two threads at once (which the host's strands must never allow): the
-// second caller fails fatally, so the host quarantines it and says why.
+// second caller fails fatally, so the host quarantines it and says why, and
+// it reports which thread ran its estimation (thread_tag()).
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
+#include <functional>
 #include <thread>
 
 namespace {
+
+// The calling thread's id as a number below 2^52, so a double holds it
+// exactly; a test computes the same of its own thread to compare.
+uint64_t thread_tag() {
+  return std::hash<std::thread::id>{}(std::this_thread::get_id()) % (uint64_t{1} << 52U);
+}
 
 const monocle_param_decl kParams[] = {
     monocle::sdk::double_param("confidence", 0.9, 0.0, 1.0, nullptr,
@@ -55,6 +64,8 @@ class SchedulingProbe final : public monocle::sdk::Agent {
     result.set_confidence(confidence);
     result.add_value("process_calls", static_cast<double>(process_calls_));
     result.add_value("frame", static_cast<double>(frame.sequence));
+    // Which thread called: a hash small enough to survive a double exactly.
+    result.add_value("thread", static_cast<double>(thread_tag()));
   }
 
  private:

@@ -347,7 +347,7 @@ TEST(OntologyErrors, PeriodMinAboveMax) {
 TEST(OntologyErrors, BadChoice) {
   EXPECT_EQ(parse_errors("version: 1\nhost: {schedule: fast}\nagents: {a: {}}\n"),
             "onto.yaml:2:18: error: 'schedule' in section 'host' must be one of: adaptive, "
-            "all-threads; got 'fast'");
+            "all-threads, sequential; got 'fast'");
   EXPECT_EQ(parse_errors("version: 1\nhost: {log_level: verbose}\nagents: {a: {}}\n"),
             "onto.yaml:2:19: error: 'log_level' in section 'host' must be one of: trace, "
             "debug, info, warn, error, off; got 'verbose'");

@@ -67,8 +67,10 @@ SessionOptions session_for(const Options& options) {
     session.schedule = ScheduleKind::adaptive;
   } else if (options.schedule == "all-threads") {
     session.schedule = ScheduleKind::all_threads;
+  } else if (options.schedule == "sequential") {
+    session.schedule = ScheduleKind::sequential;
   } else if (!options.schedule.empty()) {
-    throw Error("schedule '" + options.schedule + "': use adaptive or all-threads");
+    throw Error("schedule '" + options.schedule + "': use adaptive, all-threads or sequential");
   }
   if (!options.camera_file.empty()) {
     // Checked like the ontology's own sections, as --camera is.

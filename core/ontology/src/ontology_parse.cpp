@@ -45,7 +45,7 @@ constexpr int kMaxRestarts = 100;
 constexpr double kMaxBackoffS = 60.0;
 constexpr int kMinMemoryLimitMb = 16;
 constexpr int kMaxMemoryLimitMb = 1 << 20;  // 1 TiB
-constexpr std::array<std::string_view, 2> kScheduleNames{"adaptive", "all-threads"};
+constexpr std::array<std::string_view, 3> kScheduleNames{"adaptive", "all-threads", "sequential"};
 constexpr std::array<std::string_view, 3> kArbiterNames{"most_confident", "calibrated", "fused"};
 constexpr std::array<std::string_view, 6> kLogLevels{"trace", "debug", "info",
                                                      "warn",  "error", "off"};
@@ -94,7 +94,9 @@ HostSettings read_host(const Entry& section, const std::filesystem::path& file, 
       }
     } else if (entry.key == "schedule") {
       if (const auto name = reader.read_choice(entry, scope, kScheduleNames)) {
-        host.schedule = *name == "adaptive" ? ScheduleKind::adaptive : ScheduleKind::all_threads;
+        host.schedule = *name == "all-threads"  ? ScheduleKind::all_threads
+                        : *name == "sequential" ? ScheduleKind::sequential
+                                                : ScheduleKind::adaptive;
       }
     } else if (entry.key == "arbiter") {
       if (const auto name = reader.read_choice(entry, scope, kArbiterNames)) {

@@ -2,6 +2,7 @@
 
 #include "monocle/schedule/adaptive_scheduler.hpp"
 #include "monocle/schedule/all_threads_scheduler.hpp"
+#include "monocle/schedule/sequential_scheduler.hpp"
 
 namespace monocle {
 
@@ -11,6 +12,8 @@ const char* to_string(ScheduleKind kind) noexcept {
       return "adaptive";
     case ScheduleKind::all_threads:
       return "all-threads";
+    case ScheduleKind::sequential:
+      return "sequential";
   }
   return "unknown";
 }
@@ -22,6 +25,8 @@ std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,
   switch (kind) {
     case ScheduleKind::all_threads:
       return make_all_threads_scheduler(agents, options);
+    case ScheduleKind::sequential:
+      return make_sequential_scheduler(agents);
     case ScheduleKind::adaptive:
       break;
   }

@@ -166,6 +166,8 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
       add(EvalMode{"adaptive", ScheduleKind::adaptive, std::nullopt, std::nullopt});
     } else if (word == "all-threads") {
       add(EvalMode{"all-threads", ScheduleKind::all_threads, std::nullopt, std::nullopt});
+    } else if (word == "sequential") {
+      add(EvalMode{"sequential", ScheduleKind::sequential, std::nullopt, std::nullopt});
     } else if (word == "single") {
       for (const std::string& id : agent_ids)
         add(EvalMode{"only:" + id, ScheduleKind::adaptive, id, ArbiterKind::most_confident});
@@ -195,11 +197,12 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
       }
       add(EvalMode{word, ScheduleKind::adaptive, std::nullopt, *kind});
     } else {
-      throw InputError({Diagnostic{
-          "--modes",
-          {},
-          "unknown mode '" + word +
-              "'; use adaptive, all-threads, single, only:<agent id> or arbiter:<name>"}});
+      throw InputError(
+          {Diagnostic{"--modes",
+                      {},
+                      "unknown mode '" + word +
+                          "'; use adaptive, all-threads, sequential, single, only:<agent id> or "
+                          "arbiter:<name>"}});
     }
   }
   if (modes.empty()) throw InputError({Diagnostic{"--modes", {}, "no mode to run"}});

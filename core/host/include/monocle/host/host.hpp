@@ -67,7 +67,7 @@ struct Options {
   std::vector<std::string> plugin_paths;  // searched first, in order (--plugin-path)
   std::string camera_file;                // camera and danger sections (--camera)
   std::string only;                       // run this agent alone (--only)
-  std::string schedule;                   // "adaptive" or "all-threads" (--schedule)
+  std::string schedule;                   // "adaptive", "all-threads" or "sequential"
   std::string learned_state;              // agents keep what they learn here (--learned-state)
   std::string log_level;                  // trace .. off (--log-level); else the ontology's
   MessageHandler on_message;              // every message of the space; empty: none

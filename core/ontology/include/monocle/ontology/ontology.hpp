@@ -19,7 +19,11 @@
 
 namespace monocle {
 
-enum class ScheduleKind { adaptive, all_threads };
+// How the agents are run on each frame (docs/scheduling.md): adaptive, each at
+// its own execution rate on a worker pool; all_threads, every agent every
+// frame in a thread of its own (the paper's baseline); sequential, every
+// agent every frame one after another on the calling thread (the reference).
+enum class ScheduleKind { adaptive, all_threads, sequential };
 // How one answer is chosen from the agents' (docs/ontology.md, 'arbiter'):
 // most_confident, the paper's highest confidence x weight; calibrated, the
 // answer most likely right by the calibration; fused, the agents' calibrated

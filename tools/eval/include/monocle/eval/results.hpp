@@ -20,7 +20,7 @@ namespace monocle {
 
 // One way of running the host on a clip.
 struct EvalMode {
-  std::string name;  // adaptive | all-threads | only:<agent id> | arbiter:<name>
+  std::string name;  // adaptive | all-threads | sequential | only:<agent id> | arbiter:<name>
   ScheduleKind schedule = ScheduleKind::adaptive;
   // The single agent, for only:<id>. It runs under most_confident, so its
   // answers are its own.
@@ -53,7 +53,7 @@ struct ClipResult {
   // calibration fitted on it.
   std::vector<std::string> withheld_modes;
   std::optional<std::string> withheld;
-  bool labelled = false;               // some frame has an obstacle label
+  bool labelled = false;  // some frame has an obstacle label
   uint64_t labelled_frames = 0;
   std::vector<ModeResult> modes;
   std::vector<std::filesystem::path> pictures;  // relative to the output folder

@@ -19,7 +19,7 @@ struct EvalOptions {
   std::filesystem::path out_dir;
   std::filesystem::path config;
   std::vector<std::filesystem::path> plugin_paths;  // searched first (--plugin-path)
-  // adaptive, all-threads, single (= only:<id> for every agent), only:<id>,
+  // adaptive, all-threads, sequential, single (= only:<id> for every agent), only:<id>,
   // arbiter:<name> (adaptive with that arbiter).
   std::vector<std::string> modes{"adaptive", "single", "all-threads"};
   bool pictures = true;
