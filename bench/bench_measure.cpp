@@ -271,6 +271,11 @@ struct Measured {
     for (const Run& run : one_thread) values.push_back(run.wall_s);
     return monocle::bench::median(values);
   }
+  [[nodiscard]] double median_one_thread_cpu_s() const {
+    std::vector<double> values;
+    for (const Run& run : one_thread) values.push_back(run.cpu_s);
+    return monocle::bench::median(values);
+  }
   [[nodiscard]] uint64_t identical(ScheduleKind kind) const {
     const std::vector<bool>& base = runs.at(ScheduleKind::all_threads).front().obstacle;
     const std::vector<bool>& other = runs.at(kind).front().obstacle;
@@ -341,6 +346,7 @@ struct SizeTotals {
   uint64_t frames = 0;
   std::map<ScheduleKind, double> cpu_s;
   double one_thread_wall_s = 0.0;
+  double one_thread_cpu_s = 0.0;
   uint64_t identical = 0;
   uint64_t sequential_identical = 0;
   std::vector<double> ratios;  // per clip
@@ -390,11 +396,12 @@ void print_row(const FrameSize& size, const Measured& m) {
   const double all = m.median_cpu_s(ScheduleKind::all_threads);
   const double wall = m.median_one_thread_wall_s();
   fmt::print(
-      "| {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.0f} | {} ({}) |{}\n", size.name(),
-      m.clip, m.frames, ms_per_frame(adaptive, m.frames), ms_per_frame(all, m.frames),
+      "| {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.0f} | {:.2f} | {} ({}) |{}\n",
+      size.name(), m.clip, m.frames, ms_per_frame(adaptive, m.frames), ms_per_frame(all, m.frames),
       ms_per_frame(m.median_cpu_s(ScheduleKind::sequential), m.frames),
       all > 0.0 ? adaptive / all : 0.0, wall > 0.0 ? static_cast<double>(m.frames) / wall : 0.0,
-      m.identical(ScheduleKind::adaptive), share(m.identical(ScheduleKind::adaptive), m.frames),
+      ms_per_frame(m.median_one_thread_cpu_s(), m.frames), m.identical(ScheduleKind::adaptive),
+      share(m.identical(ScheduleKind::adaptive), m.frames),
       m.repeatable() ? "" : " decisions varied between repetitions!");
 }
 
@@ -407,6 +414,7 @@ void add(SizeTotals& totals, const Measured& m) {
   }
   totals.labelled_clips += m.labelled ? 1 : 0;
   totals.one_thread_wall_s += m.median_one_thread_wall_s();
+  totals.one_thread_cpu_s += m.median_one_thread_cpu_s();
   totals.identical += m.identical(ScheduleKind::adaptive);
   totals.sequential_identical += m.identical(ScheduleKind::sequential);
   const double all = m.median_cpu_s(ScheduleKind::all_threads);
@@ -418,12 +426,13 @@ void print_totals(const SizeTotals& t) {
   fmt::print(
       "| {} | **total, {} clip{}** | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} (per-clip median "
       "{:.2f}) | "
-      "{:.0f} | {} ({}) |\n",
+      "{:.0f} | {:.2f} | {} ({}) |\n",
       t.size, t.clips, t.clips == 1 ? "" : "s", t.frames,
       ms_per_frame(t.cpu_s.at(ScheduleKind::adaptive), t.frames),
       ms_per_frame(t.cpu_s.at(ScheduleKind::all_threads), t.frames),
       ms_per_frame(t.cpu_s.at(ScheduleKind::sequential), t.frames), t.ratio(),
-      monocle::bench::median(t.ratios), t.fps(), t.identical, share(t.identical, t.frames));
+      monocle::bench::median(t.ratios), t.fps(), ms_per_frame(t.one_thread_cpu_s, t.frames),
+      t.identical, share(t.identical, t.frames));
 }
 
 void print_targets(const std::vector<SizeTotals>& sizes) {
@@ -457,10 +466,14 @@ void print_targets(const std::vector<SizeTotals>& sizes) {
   }
   fmt::print("\n| 640x480 adaptive >= {:.0f} fps on one core |", kFpsTarget);
   for (const SizeTotals& t : sizes) {
+    // Wall time on a core other programs share too; 1000 / CPU ms per frame
+    // is what the core would allow were it ours alone (inferred, not timed).
+    const double cpu_bound = 1e3 / std::max(ms_per_frame(t.one_thread_cpu_s, t.frames), 1e-9);
     if (t.size == "640x480") {
-      fmt::print(" {:.0f} fps: {} |", t.fps(), verdict(t.fps() >= kFpsTarget));
+      fmt::print(" {:.0f} fps wall: {}; CPU-bound {:.0f} fps |", t.fps(),
+                 verdict(t.fps() >= kFpsTarget), cpu_bound);
     } else {
-      fmt::print(" ({:.0f} fps) |", t.fps());
+      fmt::print(" ({:.0f} fps wall; CPU-bound {:.0f}) |", t.fps(), cpu_bound);
     }
   }
   fmt::print(
@@ -513,9 +526,9 @@ int main(int argc, char** argv) {
                                : std::string());
     fmt::print(
         "| size | clip | frames | adaptive CPU ms/frame | all-threads CPU ms/frame | sequential "
-        "CPU ms/frame | adaptive / all-threads | adaptive fps, 1 thread, 1 core | decisions "
-        "identical to all-threads |\n");
-    fmt::print("|---|---|---|---|---|---|---|---|---|\n");
+        "CPU ms/frame | adaptive / all-threads | adaptive fps, 1 thread, 1 core | that run's "
+        "CPU ms/frame | decisions identical to all-threads |\n");
+    fmt::print("|---|---|---|---|---|---|---|---|---|---|\n");
     std::vector<SizeTotals> totals;
     for (const FrameSize& size : args.sizes) {
       SizeTotals size_totals;
