@@ -6,6 +6,12 @@
 namespace monocle::agents::floor_detection {
 
 int refine_contact_row(const cv::Mat& image, const ContactSearch& search) {
+  std::vector<cv::Vec3f> means;
+  return refine_contact_row(image, search, means);
+}
+
+int refine_contact_row(const cv::Mat& image, const ContactSearch& search,
+                       std::vector<cv::Vec3f>& means) {
   const int left = std::clamp(search.left, 0, image.cols);
   const int right = std::clamp(search.right, left, image.cols);
   if (right <= left || search.half_window < 1) return search.coarse_row;
@@ -14,7 +20,7 @@ int refine_contact_row(const cv::Mat& image, const ContactSearch& search) {
   const int last = std::min(image.rows, search.coarse_row + search.below + search.half_window);
   if (last - first < 2 * search.half_window) return search.coarse_row;
   // Mean colour of each row over the columns.
-  std::vector<cv::Vec3f> means(static_cast<size_t>(last - first));
+  means.assign(static_cast<size_t>(last - first), cv::Vec3f(0.0F, 0.0F, 0.0F));
   for (int y = first; y < last; ++y) {
     cv::Vec3f sum(0.0F, 0.0F, 0.0F);
     const auto* row = image.ptr<uint8_t>(y);

@@ -8,6 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <vector>
+
 namespace monocle::agents::floor_detection {
 
 struct ContactSearch {
@@ -23,6 +25,9 @@ struct ContactSearch {
 // step between the mean colours of `half_window` rows above and below it;
 // the coarse row when the image offers no step. `image` CV_8UC1 or CV_8UC3.
 [[nodiscard]] int refine_contact_row(const cv::Mat& image, const ContactSearch& search);
+// The same with the rows' mean colours kept in `means` (reused).
+[[nodiscard]] int refine_contact_row(const cv::Mat& image, const ContactSearch& search,
+                                     std::vector<cv::Vec3f>& means);
 
 }  // namespace monocle::agents::floor_detection
 

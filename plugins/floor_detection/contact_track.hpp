@@ -5,7 +5,8 @@
 #ifndef MONOCLE_FLOOR_DETECTION_CONTACT_TRACK_HPP
 #define MONOCLE_FLOOR_DETECTION_CONTACT_TRACK_HPP
 
-#include <deque>
+#include <monocle/plugins/common/sliding_window.hpp>
+
 #include <optional>
 
 namespace monocle::agents::floor_detection {
@@ -40,7 +41,7 @@ class ContactTrack {
 
   double window_s_;
   double max_jump_;
-  std::deque<Sample> samples_;
+  plugins::common::SlidingWindow<Sample> samples_;  // no allocation once warm
 };
 
 }  // namespace monocle::agents::floor_detection

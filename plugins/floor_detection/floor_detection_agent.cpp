@@ -214,8 +214,9 @@ void FloorDetectionAgent::report_with_camera(const monocle_frame& frame,
   const int min_cells =
       std::max(1, static_cast<int>(std::ceil(settings_.min_obstacle_share * grid.area())));
   const int stray_cells = drop_small_blobs(blobs, min_cells);
-  const FreeSpace free = scan_free_space(not_floor_, geometry_, settings_.free_space,
-                                         frame.gray.width, cell * scale.x);
+  scan_free_space(not_floor_, geometry_, settings_.free_space, frame.gray.width, cell * scale.x,
+                  free_space_);
+  const FreeSpace& free = free_space_;
 
   // The distance ahead, and its track over time. When the nearest blocked
   // cell is in the bottom row the contact point is below the image: the
@@ -234,7 +235,7 @@ void FloorDetectionAgent::report_with_camera(const monocle_frame& frame,
                                  .below = cell / 2,
                                  .half_window = std::max(1, cell / 4)};
       const cv::Mat& image = colour_.empty() ? working_.gray() : colour_;
-      row = refine_contact_row(image, search);
+      row = refine_contact_row(image, search, row_means_);
     }
     distance = contact_depth_m(camera, {(free.ahead_cell.x + 0.5) * cell * scale.x, row * scale.y});
   }

@@ -14,12 +14,14 @@
 #include "contact_track.hpp"
 #include "floor_confidence.hpp"
 #include "floor_exemplar_model.hpp"
+#include "free_space_scan.hpp"
 #include "settings.hpp"
 
 #include <monocle/plugins/common/working_image.hpp>
 #include <monocle/sdk/agent_plugin.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace monocle::agents::floor_detection {
 
@@ -75,6 +77,8 @@ class FloorDetectionAgent final : public sdk::Agent {
   cv::Mat near_not_floor_;  // unsure_ grown by one cell: not learnt as floor
   cv::Mat below_horizon_;   // per cell, 255 = its bottom edge sees the floor
   cv::Mat labels_, stats_, centroids_;
+  FreeSpace free_space_;              // scan_free_space's output, reused
+  std::vector<cv::Vec3f> row_means_;  // refine_contact_row's scratch
 };
 
 }  // namespace monocle::agents::floor_detection

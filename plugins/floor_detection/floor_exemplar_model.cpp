@@ -39,7 +39,9 @@ float nearest_distance(const float* descriptor, const cv::Mat& exemplars, int sk
 }  // namespace
 
 FloorExemplarModel::FloorExemplarModel(const ExemplarModelSettings& settings)
-    : settings_(settings) {}
+    : settings_(settings) {
+  history_.reserve(static_cast<std::size_t>(std::max(settings.memory_frames, 0)));
+}
 
 void FloorExemplarModel::scale_from_reference() {
   reference_novelty_.clear();
@@ -63,7 +65,7 @@ void FloorExemplarModel::check_reference_against_memory() {
   memory_novelty_.assign(static_cast<size_t>(current_.rows), 0.0F);
   reference_outliers_ = 0;
   reference_checked_ = std::any_of(history_.begin(), history_.end(),
-                                   [](const cv::Mat& kept) { return kept.rows > 0; });
+                                   [](const KeptFrame& kept) { return kept.rows.rows > 0; });
   if (!reference_checked_) {
     floor_median_ = median_;
     floor_spread_ = spread_;
@@ -71,8 +73,8 @@ void FloorExemplarModel::check_reference_against_memory() {
   }
   for (int row = 0; row < current_.rows; ++row) {
     float best = kNone;
-    for (const cv::Mat& kept : history_) {
-      best = std::min(best, nearest_distance(current_.ptr<float>(row), kept, -1));
+    for (const KeptFrame& kept : history_) {
+      best = std::min(best, nearest_distance(current_.ptr<float>(row), kept.rows, -1));
     }
     memory_novelty_[static_cast<size_t>(row)] = best;
     const double memory_z = (best - floor_median_) / floor_spread_;
@@ -105,7 +107,8 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
   const int reference_count = cv::countNonZero(reference);
   current_.create(reference_count, descriptors.cols, CV_32F);
   current_index_.create(reference_count, 1, CV_32S);
-  std::vector<int> own_row(static_cast<size_t>(descriptors.rows), -1);
+  std::vector<int>& own_row = own_row_;
+  own_row.assign(static_cast<size_t>(descriptors.rows), -1);
   int next = 0;
   for (int index = 0; index < descriptors.rows; ++index) {
     if (reference.at<uint8_t>(index / reference.cols, index % reference.cols) == 0) continue;
@@ -133,8 +136,8 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
       // floor strip is the floor's look now; older exemplars, from another
       // viewpoint or light, would only let more of an obstacle match.
       if (own >= 0 || reference_outliers_ > 0) {
-        for (const cv::Mat& kept : history_) {
-          best = std::min(best, nearest_distance(descriptors.ptr<float>(index), kept, -1));
+        for (const KeptFrame& kept : history_) {
+          best = std::min(best, nearest_distance(descriptors.ptr<float>(index), kept.rows, -1));
         }
       }
     }
@@ -157,7 +160,17 @@ void FloorExemplarModel::remember(const cv::Mat& exclude, bool view_explained) {
   // memory is held as it is.
   if (settings_.memory_frames <= 0) return;
   if (strip_mostly_unlike() && view_explained) return;
-  cv::Mat kept(0, current_.cols, CV_32F);
+  KeptFrame* slot = nullptr;
+  if (static_cast<int>(history_.size()) < settings_.memory_frames) {
+    slot = &history_.emplace_back();
+  } else {
+    slot = &history_[oldest_];
+    oldest_ = (oldest_ + 1) % history_.size();
+  }
+  if (slot->buffer.rows < current_.rows || slot->buffer.cols != current_.cols) {
+    slot->buffer.create(current_.rows, current_.cols, CV_32F);
+  }
+  int kept = 0;
   for (int row = 0; row < current_.rows; ++row) {
     const auto r = static_cast<size_t>(row);
     const int index = current_index_.at<int>(row);
@@ -167,11 +180,11 @@ void FloorExemplarModel::remember(const cv::Mat& exclude, bool view_explained) {
     const double own_z = (reference_novelty_[r] - median_) / spread_;
     const double memory_z = reference_checked_ ? (memory_novelty_[r] - median_) / spread_ : 0.0;
     if (own_z <= settings_.outlier_z && memory_z <= kVouchShare * settings_.outlier_z) {
-      kept.push_back(current_.row(row));
+      current_.row(row).copyTo(slot->buffer.row(kept));
+      ++kept;
     }
   }
-  history_.push_back(std::move(kept));
-  while (static_cast<int>(history_.size()) > settings_.memory_frames) history_.pop_front();
+  slot->rows = slot->buffer.rowRange(0, kept);
 }
 
 }  // namespace monocle::agents::floor_detection

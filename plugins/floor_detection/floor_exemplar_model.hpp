@@ -23,7 +23,7 @@
 
 #include <opencv2/core.hpp>
 
-#include <deque>
+#include <cstddef>
 #include <vector>
 
 namespace monocle::agents::floor_detection {
@@ -76,7 +76,17 @@ class FloorExemplarModel {
   void check_reference_against_memory();
 
   ExemplarModelSettings settings_;
-  std::deque<cv::Mat> history_;        // kept exemplars, one matrix per earlier frame
+  // One earlier frame's kept exemplars: the first rows of a buffer that is
+  // reused when the frame's slot comes round again (no allocation once warm).
+  struct KeptFrame {
+    cv::Mat buffer;
+    cv::Mat rows;  // buffer.rowRange(0, kept)
+  };
+  // At most memory_frames, the oldest overwritten first; the order does not
+  // matter, only the nearest exemplar over all of them is used.
+  std::vector<KeptFrame> history_;
+  std::size_t oldest_ = 0;
+  std::vector<int> own_row_;           // update()'s cell -> its row of current_, or -1
   cv::Mat current_;                    // this frame's reference descriptors
   cv::Mat current_index_;              // their cell indices (CV_32S)
   std::vector<uint8_t> clean_;         // per reference row, 1 = floor-like

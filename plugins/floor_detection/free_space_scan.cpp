@@ -38,9 +38,19 @@ FreeSpace scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
                           const FreeSpaceSettings& settings, double frame_width,
                           double cell_width) {
   FreeSpace result;
+  scan_free_space(blocked, geometry, settings, frame_width, cell_width, result);
+  return result;
+}
+
+void scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
+                     const FreeSpaceSettings& settings, double frame_width, double cell_width,
+                     FreeSpace& result) {
   result.ahead_m = kInfinity;
+  result.ahead_cell = {-1, -1};
+  result.floor_cells = 0;
   const double half_path = 0.5 * settings.path_width_m;
-  std::vector<double> column_free(static_cast<size_t>(blocked.cols), kInfinity);
+  std::vector<double>& column_free = result.columns_m;
+  column_free.assign(static_cast<size_t>(blocked.cols), kInfinity);
   for (int column = 0; column < blocked.cols; ++column) {
     const ColumnScan scan = scan_column(blocked, geometry, column, settings.max_range_m);
     column_free[static_cast<size_t>(column)] = scan.free_m;
@@ -71,7 +81,6 @@ FreeSpace scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
     }
     result.bins_m[static_cast<size_t>(bin)] = static_cast<float>(free_m);
   }
-  return result;
 }
 
 }  // namespace monocle::agents::floor_detection

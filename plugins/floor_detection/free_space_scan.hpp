@@ -23,10 +23,11 @@ struct FreeSpaceSettings {
 };
 
 struct FreeSpace {
-  std::vector<float> bins_m;     // per column bin, left to right; inf = free
-  double ahead_m = 0.0;          // nearest blocked distance on the path; inf = free
-  cv::Point ahead_cell{-1, -1};  // its cell (x = column, y = row); -1 when free
-  int floor_cells = 0;           // cells below the horizon seen free before the first block
+  std::vector<float> bins_m;      // per column bin, left to right; inf = free
+  std::vector<double> columns_m;  // per cell column, left to right; inf = free
+  double ahead_m = 0.0;           // nearest blocked distance on the path; inf = free
+  cv::Point ahead_cell{-1, -1};   // its cell (x = column, y = row); -1 when free
+  int floor_cells = 0;            // cells below the horizon seen free before the first block
 };
 
 // `blocked`: CV_8UC1 over the cell grid, non-zero = not floor. `frame_width`
@@ -34,6 +35,11 @@ struct FreeSpace {
 [[nodiscard]] FreeSpace scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
                                         const FreeSpaceSettings& settings, double frame_width,
                                         double cell_width);
+// The same into `out`, whose vectors are reused (an agent keeps one from
+// frame to frame: no allocation once warm).
+void scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
+                     const FreeSpaceSettings& settings, double frame_width, double cell_width,
+                     FreeSpace& out);
 
 }  // namespace monocle::agents::floor_detection
 

@@ -143,7 +143,13 @@ void ExpandingRegionFinder::connected_members(const Grid& grid, const std::vecto
   const int count =
       cv::connectedComponentsWithStats(occupied_, labels_, stats_, centroids_, 8, CV_32S);
   // The patch with the most inliers (label 0 is the empty background).
-  std::vector<int> per_label(static_cast<std::size_t>(count), 0);
+  // Room for the most any frame can need (a patch per cell; every tracked
+  // point a member), so neither buffer grows once warm.
+  per_label_.reserve(static_cast<std::size_t>(grid.rows) * static_cast<std::size_t>(grid.columns) +
+                     1);
+  members_.reserve(to_->size());
+  std::vector<int>& per_label = per_label_;
+  per_label.assign(static_cast<std::size_t>(count), 0);
   for (const int i : inliers) {
     const int cell = grid.cell_of((*to_)[static_cast<std::size_t>(i)]);
     ++per_label[static_cast<std::size_t>(

@@ -96,6 +96,7 @@ class ExpandingRegionFinder {
   std::vector<int> remaining_;
   std::vector<int> inliers_;
   std::vector<int> members_;
+  std::vector<int> per_label_;  // connected_members()'s inliers per patch, reused
   std::vector<int> trimmed_;
   std::vector<double> residuals_;
   std::vector<double> sorted_residuals_;

@@ -19,11 +19,12 @@
 #ifndef MONOCLE_PLUGINS_OPTICAL_FLOW_FLOOR_SPEED_HPP
 #define MONOCLE_PLUGINS_OPTICAL_FLOW_FLOOR_SPEED_HPP
 
+#include <monocle/plugins/common/sliding_window.hpp>
+
 #include <monocle/plugins/common/floor_geometry.hpp>
 
 #include <opencv2/core.hpp>
 
-#include <deque>
 #include <vector>
 
 namespace monocle::agents::optical_flow {
@@ -88,7 +89,7 @@ class FloorSpeedEstimator {
   [[nodiscard]] double forward_standard_error_m(const Motion& motion, int agreeing) const;
 
   FloorSpeedSettings settings_;
-  std::deque<Sample> window_;
+  plugins::common::SlidingWindow<Sample> window_;  // no allocation once warm
   // Scratch reused from frame to frame.
   std::vector<FloorPair> pairs_;
   std::vector<char> agreeing_;

@@ -369,9 +369,9 @@ void print_busiest_sites() {
 
 // Allocations a frame the agent's own code still makes, at most: a ratchet,
 // lowered as each agent is fixed, with 0 the goal for every agent. What is
-// left (issue 14): optical_flow's region grouping and speed window,
-// floor_detection's exemplar history and free-space scan,
-// appearance_distance's feature vector and history.
+// left (issue 14): appearance_distance returns its feature vector by value
+// and keeps a copy of it per frame in its history (it is disabled in the
+// shipped ontology).
 struct Expectation {
   std::string agent;
   double own_per_frame;
@@ -417,9 +417,9 @@ TEST_P(AgentAllocations, NoneInTheSteadyState) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedAgents, AgentAllocations,
-                         ::testing::Values(Expectation{"optical_flow", 2.1},
+                         ::testing::Values(Expectation{"optical_flow", 0.0},
                                            Expectation{"appearance_variation", 0.0},
-                                           Expectation{"floor_detection", 3.7},
+                                           Expectation{"floor_detection", 0.0},
                                            Expectation{"appearance_distance", 1.2}),
                          [](const auto& test) { return test.param.agent; });
 
