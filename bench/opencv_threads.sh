@@ -10,11 +10,10 @@ set -euo pipefail
 repetitions=${1:-3}
 host=build/bin/monocle
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+trap 'rm -rf "$work" config/.opencv-threads-0.yaml config/.opencv-threads-1.yaml' EXIT
 for threads in 0 1; do
   sed "s/^  opencv_threads: .*/  opencv_threads: $threads/" config/ontology.yaml >"config/.opencv-threads-$threads.yaml"
 done
-trap 'rm -rf "$work" config/.opencv-threads-0.yaml config/.opencv-threads-1.yaml' EXIT
 data=../shared/data
 clips=("sample|--source tests/data/sample/video.avi --imu tests/data/sample/imu.csv --camera tests/data/sample/camera.yaml")
 [ -f "$data/cup_plain_wall/cup.mp4" ] && clips+=("cup_plain_wall|--source $data/cup_plain_wall/cup.mp4")

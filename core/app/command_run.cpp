@@ -6,6 +6,7 @@
 #include <monocle/inputs/live_input_address.hpp>
 #include <monocle/live/serve_address.hpp>
 #include <monocle/ontology/ontology_parse.hpp>
+#include <monocle/ontology/schedule_names.hpp>
 #include <monocle/run/run_session.hpp>
 #include <monocle/schedule/scheduler_factory.hpp>
 
@@ -23,9 +24,7 @@ namespace po = boost::program_options;
 namespace {
 
 ScheduleKind parse_schedule(const std::string& name) {
-  if (name == "adaptive") return ScheduleKind::adaptive;
-  if (name == "all-threads") return ScheduleKind::all_threads;
-  if (name == "sequential") return ScheduleKind::sequential;
+  if (const std::optional<ScheduleKind> kind = schedule_from_name(name)) return *kind;
   throw po::error("--schedule '" + name + "': use adaptive, all-threads or sequential");
 }
 
@@ -85,8 +84,7 @@ void read_inputs(const po::variables_map& values, RunOptions& options) {
     throw po::error("--input-timeout needs a live --imu or --odometry (mqtt:// or udp://)");
   }
   const double timeout = values["input-timeout"].as<double>();
-  // NaN fails both comparisons, so it is refused too.
-  if (!(timeout > 0.0 && timeout <= 3600.0)) {
+  if (!valid_input_timeout(timeout)) {
     throw po::error("--input-timeout must be within (0, 3600] seconds");
   }
   options.source.input_timeout_s = timeout;

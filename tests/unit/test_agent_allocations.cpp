@@ -236,15 +236,15 @@ struct Counts {
 void find_ranges(const fs::path& agent_file) {
   runtime_range_count = 0;
   agent_range_count = 0;
-  static std::string agent_name;
-  agent_name = agent_file.filename().string();
+  std::string agent_name = agent_file.filename().string();
   dl_iterate_phdr(
-      [](dl_phdr_info* info, size_t /*size*/, void* /*data*/) {
+      [](dl_phdr_info* info, size_t /*size*/, void* data) {
+        const std::string& wanted = *static_cast<const std::string*>(data);
         const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
         const std::string file = fs::path(name).filename().string();
         const bool runtime = name.empty() || file.starts_with("libc.so") ||
                              file.starts_with("libstdc++") || file.starts_with("libgcc_s");
-        const bool agent = file == agent_name;
+        const bool agent = file == wanted;
         if (!runtime && !agent) return 0;
         for (int i = 0; i < info->dlpi_phnum; ++i) {
           const ElfW(Phdr)& header = info->dlpi_phdr[i];
@@ -258,7 +258,7 @@ void find_ranges(const fs::path& agent_file) {
         }
         return 0;
       },
-      nullptr);
+      &agent_name);
 }
 
 // Runs `agent_id`'s evaluate_confidence() and process() on every frame, as

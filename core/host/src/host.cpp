@@ -3,7 +3,9 @@
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/install_layout.hpp"
 #include "monocle/base/status_line.hpp"
+#include "monocle/inputs/live_input_address.hpp"
 #include "monocle/ontology/ontology_parse.hpp"
+#include "monocle/ontology/schedule_names.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/live_inputs.hpp"
 #include "monocle/run/session.hpp"
@@ -65,12 +67,8 @@ HostSetupOptions setup_for(const Options& options) {
 
 SessionOptions session_for(const Options& options) {
   SessionOptions session;
-  if (options.schedule == "adaptive") {
-    session.schedule = ScheduleKind::adaptive;
-  } else if (options.schedule == "all-threads") {
-    session.schedule = ScheduleKind::all_threads;
-  } else if (options.schedule == "sequential") {
-    session.schedule = ScheduleKind::sequential;
+  if (const std::optional<ScheduleKind> kind = schedule_from_name(options.schedule)) {
+    session.schedule = *kind;
   } else if (!options.schedule.empty()) {
     throw Error("schedule '" + options.schedule + "': use adaptive, all-threads or sequential");
   }
@@ -103,7 +101,7 @@ monocle::SourceOptions source_for(const SourceOptions& given) {
   if (!given.imu.empty()) source.imu = given.imu;
   if (given.pitch_deg.has_value()) source.fixed_pitch_deg = static_cast<float>(*given.pitch_deg);
   if (!given.odometry.empty()) source.odometry = given.odometry;
-  if (!(given.input_timeout_s > 0.0 && given.input_timeout_s <= 3600.0)) {
+  if (!valid_input_timeout(given.input_timeout_s)) {
     throw Error("input_timeout_s must be within (0, 3600] seconds");
   }
   source.input_timeout_s = given.input_timeout_s;

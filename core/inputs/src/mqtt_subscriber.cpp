@@ -1,5 +1,7 @@
 #include "mqtt_subscriber.hpp"
 
+#include <monocle/base/reconnect_backoff.hpp>
+
 #include <mqtt/async_client.h>
 
 #include <spdlog/spdlog.h>
@@ -15,8 +17,6 @@ namespace {
 using std::chrono::milliseconds;
 
 // As core/publish: retries from a quarter second, doubling up to two.
-constexpr milliseconds kFirstRetry{250};
-constexpr milliseconds kLongestRetry{2000};
 constexpr std::chrono::seconds kConnectTimeout{2};
 // A broker that goes silent without closing the connection is noticed
 // after about 1.5 times this; the input goes unknown sooner, by its timeout.
@@ -94,7 +94,7 @@ class MqttSubscriber final : public LiveReceiver {
   }
 
   void stay_subscribed() {
-    milliseconds retry = kFirstRetry;
+    ReconnectBackoff retry;
     bool connected = false;
     bool warned = false;  // once per outage
     uint64_t connections = 0;
@@ -110,7 +110,7 @@ class MqttSubscriber final : public LiveReceiver {
       }
       if (connect_and_subscribe()) {
         connected = true;
-        retry = kFirstRetry;
+        retry.reset();
         ++connections;
         if (connections == 1 && !warned) {
           spdlog::info("{}: subscribed", name_);
@@ -127,8 +127,8 @@ class MqttSubscriber final : public LiveReceiver {
             name_, last_error_.empty() ? "no answer" : last_error_);
         warned = true;
       }
-      if (!pause(retry)) return;
-      retry = std::min(retry * 2, kLongestRetry);
+      if (!pause(retry.delay())) return;
+      retry.failed();
     }
   }
 

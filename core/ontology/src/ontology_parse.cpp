@@ -3,6 +3,7 @@
 #include "monocle/ontology/ontology_parse.hpp"
 
 #include "monocle/base/input_file.hpp"
+#include "monocle/ontology/schedule_names.hpp"
 
 #include "ontology_geometry.hpp"
 #include "ontology_text.hpp"
@@ -45,7 +46,6 @@ constexpr int kMaxRestarts = 100;
 constexpr double kMaxBackoffS = 60.0;
 constexpr int kMinMemoryLimitMb = 16;
 constexpr int kMaxMemoryLimitMb = 1 << 20;  // 1 TiB
-constexpr std::array<std::string_view, 3> kScheduleNames{"adaptive", "all-threads", "sequential"};
 constexpr std::array<std::string_view, 3> kArbiterNames{"most_confident", "calibrated", "fused"};
 constexpr std::array<std::string_view, 6> kLogLevels{"trace", "debug", "info",
                                                      "warn",  "error", "off"};
@@ -95,9 +95,7 @@ HostSettings read_host(const Entry& section, const std::filesystem::path& file, 
       }
     } else if (entry.key == "schedule") {
       if (const auto name = reader.read_choice(entry, scope, kScheduleNames)) {
-        host.schedule = *name == "all-threads"  ? ScheduleKind::all_threads
-                        : *name == "sequential" ? ScheduleKind::sequential
-                                                : ScheduleKind::adaptive;
+        host.schedule = schedule_from_name(*name).value_or(ScheduleKind::adaptive);
       }
     } else if (entry.key == "arbiter") {
       if (const auto name = reader.read_choice(entry, scope, kArbiterNames)) {

@@ -3,6 +3,8 @@
 #include "monocle/publish/outgoing_queue.hpp"
 #include "monocle/publish/topics.hpp"
 
+#include <monocle/base/reconnect_backoff.hpp>
+
 #include <mqtt/async_client.h>
 
 #include <fmt/format.h>
@@ -24,8 +26,6 @@ namespace {
 using std::chrono::milliseconds;
 using Clock = std::chrono::steady_clock;
 
-constexpr milliseconds kFirstRetry{250};
-constexpr milliseconds kLongestRetry{2000};
 // Publications sent and not yet acknowledged, at most: enough to keep a
 // link with some latency busy, few enough that a loss forgets little.
 constexpr size_t kInFlightWindow = 64;
@@ -172,7 +172,7 @@ class MqttPublisher final : public DecisionPublisher {
 
   // Connects, with the backoff, until connected or stopping. False when stopping.
   bool reconnect() {
-    milliseconds retry = kFirstRetry;
+    ReconnectBackoff retry;
     while (!stopping()) {
       if (connect()) {
         ++connections_;
@@ -193,8 +193,8 @@ class MqttPublisher final : public DecisionPublisher {
             options_.queue_capacity);
         warned_ = true;
       }
-      pause(retry);
-      retry = std::min(retry * 2, kLongestRetry);
+      pause(retry.delay());
+      retry.failed();
     }
     return false;
   }

@@ -4,18 +4,12 @@
 #include "monocle/schedule/all_threads_scheduler.hpp"
 #include "monocle/schedule/sequential_scheduler.hpp"
 
+#include <monocle/ontology/schedule_names.hpp>
+
 namespace monocle {
 
 const char* to_string(ScheduleKind kind) noexcept {
-  switch (kind) {
-    case ScheduleKind::adaptive:
-      return "adaptive";
-    case ScheduleKind::all_threads:
-      return "all-threads";
-    case ScheduleKind::sequential:
-      return "sequential";
-  }
-  return "unknown";
+  return schedule_name(kind);
 }
 
 std::unique_ptr<Scheduler> make_scheduler(ScheduleKind kind,

@@ -9,6 +9,7 @@
 #include "monocle/eval/report.hpp"
 #include "monocle/eval/trace.hpp"
 #include "monocle/ontology/ontology_parse.hpp"
+#include "monocle/ontology/schedule_names.hpp"
 #include "monocle/output/decision_json.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/session.hpp"
@@ -164,12 +165,8 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
     if (!known) modes.push_back(std::move(mode));
   };
   for (const std::string& word : words) {
-    if (word == "adaptive") {
-      add(EvalMode{"adaptive", ScheduleKind::adaptive, std::nullopt, std::nullopt});
-    } else if (word == "all-threads") {
-      add(EvalMode{"all-threads", ScheduleKind::all_threads, std::nullopt, std::nullopt});
-    } else if (word == "sequential") {
-      add(EvalMode{"sequential", ScheduleKind::sequential, std::nullopt, std::nullopt});
+    if (const std::optional<ScheduleKind> schedule = schedule_from_name(word)) {
+      add(EvalMode{word, *schedule, std::nullopt, std::nullopt});
     } else if (word == "single") {
       for (const std::string& id : agent_ids)
         add(EvalMode{"only:" + id, ScheduleKind::adaptive, id, ArbiterKind::most_confident});

@@ -30,6 +30,14 @@ struct LiveInputAddress {
 // address (the caller adds the flag): no topic, a bad port, no port.
 std::optional<LiveInputAddress> parse_live_input_address(std::string_view text);
 
+// The longest timeout a live input may be given (--input-timeout, libmonocle's
+// input_timeout_s); a timeout must be above 0 and at most this.
+inline constexpr double kMaxInputTimeoutS = 3600.0;
+// NaN fails both comparisons, so it is refused too.
+[[nodiscard]] constexpr bool valid_input_timeout(double seconds) noexcept {
+  return seconds > 0.0 && seconds <= kMaxInputTimeoutS;
+}
+
 }  // namespace monocle
 
 #endif
