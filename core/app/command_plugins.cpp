@@ -5,15 +5,27 @@
 #include <monocle/plugin/plugin_catalog.hpp>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace monocle::app {
 
 namespace po = boost::program_options;
 
 namespace {
+
+// What an agent reads of a frame (ABI revision 4), by name: the gray plane
+// always, then its declared extras.
+std::vector<std::string> reads_names(uint32_t reads) {
+  std::vector<std::string> names{"gray"};
+  if ((reads & MONOCLE_READS_COLOUR) != 0) names.emplace_back("colour");
+  if ((reads & MONOCLE_READS_SMALL_GRAY) != 0) names.emplace_back("small_gray");
+  return names;
+}
 
 std::string describe_range(const ParamSpec& param) {
   switch (param.type) {
@@ -48,6 +60,7 @@ nlohmann::json to_json(const AgentSchema& schema) {
           {"name", schema.name},
           {"version", schema.version},
           {"abi", schema.abi_version},
+          {"reads", reads_names(schema.reads)},
           {"file", schema.library.string()},
           {"description", schema.description},
           {"params", params}};
@@ -109,9 +122,9 @@ int plugins_command(const std::vector<std::string>& args) {
   std::cout << ":\n";
   for (const auto& plugin : shown) {
     const AgentSchema& schema = plugin->schema();
-    std::cout << fmt::format("\n{} {} (ABI {}) - {}\n  {}\n  file: {}\n", schema.id, schema.version,
-                             schema.abi_version, schema.name, schema.description,
-                             schema.library.string());
+    std::cout << fmt::format("\n{} {} (ABI {}) - {}\n  {}\n  reads: {}\n  file: {}\n", schema.id,
+                             schema.version, schema.abi_version, schema.name, schema.description,
+                             fmt::join(reads_names(schema.reads), ", "), schema.library.string());
     for (const ParamSpec& param : schema.params) {
       std::cout << fmt::format("    {:<24} {:<7} {}\n      {}\n", param.key,
                                param_type_name(param.type), describe_range(param), param.help);

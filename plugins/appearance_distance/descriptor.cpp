@@ -71,7 +71,7 @@ constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descripto
     "2015): k nearest neighbours over a bounded exemplar memory, its confidence from its own "
     "error on held-out teacher samples. Says nothing until it has learnt enough; keeps what it "
     "learnt across runs in the host's state folder.",
-    kParams);
+    kParams, MONOCLE_READS_COLOUR);
 
 }  // namespace
 

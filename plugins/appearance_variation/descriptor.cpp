@@ -21,7 +21,8 @@ constexpr std::array kParams{
         "Width and height of the central region the robot heads into, as a share of the frame's."),
     int_param(
         keys::kWorkingWidth, 160, 32, 1920, "px",
-        "Width the gray image is area-averaged down to before analysis (denoises and saves time)."),
+        "Width aimed at when the gray image is area-averaged by a whole factor before analysis "
+        "(denoises and saves time; 160: the host's small gray image is used as it is)."),
     double_param(keys::kBlurSigma, 0.8, 0.0, 5.0, "px",
                  "Gaussian blur sigma on the working image, in working pixels (0 = none)."),
     double_param(
@@ -56,7 +57,7 @@ constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descripto
     "where it meets the floor with the frame's camera, carried forward or from its "
     "growth when the contact is out of view. Reports distance, TTC and region; "
     "without a camera only the plain-view proxy, with low confidence.",
-    kParams);
+    kParams, MONOCLE_READS_SMALL_GRAY);
 
 }  // namespace
 

@@ -76,7 +76,7 @@ constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descripto
     "space of that column, the nearest on the robot's path the distance ahead (obstacle by the "
     "danger rule). At any pitch that shows the floor; without a camera, active only when "
     "looking down, and without distances.",
-    kParams);
+    kParams, MONOCLE_READS_COLOUR);
 
 }  // namespace
 

@@ -63,7 +63,8 @@ constexpr std::array kParams{
                  "(at most twice as long) and now, not over one frame interval: more growth "
                  "to measure, and an object tells itself from its background (0: frame pairs)"),
     int_param(keys::kAnalysisWidth, 160, 32, 1920, "px",
-              "evaluate_confidence measures texture on the gray image downscaled to this width"),
+              "evaluate_confidence measures texture on the gray image area-averaged by the whole "
+              "factor nearest to this width (160: the host's small gray image)"),
     double_param(keys::kGradientThreshold, 4.0, 0.5, 255.0, "gray levels/px",
                  "a downscaled pixel counts as textured when |dI/dx|+|dI/dy| exceeds this"),
     double_param(keys::kTextureShareFull, 0.15, 0.005, 1.0, "share",
@@ -108,7 +109,7 @@ constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descripto
     "frame's danger rule (distance = speed x TTC, the speed measured or, without it, from "
     "the floor's flow and the camera height). Confident "
     "in well-textured scenes where tracking succeeds; not on plain walls.",
-    kParams);
+    kParams, MONOCLE_READS_SMALL_GRAY);
 
 }  // namespace
 

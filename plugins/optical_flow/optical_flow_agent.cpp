@@ -108,16 +108,17 @@ OpticalFlowAgent::OpticalFlowAgent(const sdk::Host& host, const sdk::Params& par
       anchors_(settings_.baseline_s, settings_.min_inliers),
       floor_speed_(settings_.floor.speed) {}
 
-double OpticalFlowAgent::textured_share_of(const monocle_frame& frame, const cv::Mat& gray) {
+double OpticalFlowAgent::textured_share_of(const monocle_frame& frame) {
   if (measured_sequence_ != frame.sequence) {
-    measured_share_ = texture_meter_.textured_share(gray);
+    measured_share_ = texture_meter_.textured_share(frame);
     measured_sequence_ = frame.sequence;
   }
   return measured_share_;
 }
 
 float OpticalFlowAgent::evaluate_confidence(const monocle_frame& frame) {
-  const double share = textured_share_of(frame, checked_gray(frame));
+  (void)checked_gray(frame);  // refuses a frame without a usable gray plane
+  const double share = textured_share_of(frame);
   const double texture_q = texture_quality(share, settings_.confidence) *
                            forward_view_quality(frame, settings_.confidence);
   return static_cast<float>(scene_confidence(texture_q, settings_.confidence));
@@ -125,7 +126,7 @@ float OpticalFlowAgent::evaluate_confidence(const monocle_frame& frame) {
 
 void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) {
   const cv::Mat gray = checked_gray(frame);
-  const double share = textured_share_of(frame, gray);
+  const double share = textured_share_of(frame);
   const double texture_q = texture_quality(share, settings_.confidence) *
                            forward_view_quality(frame, settings_.confidence);
   const double dt_s = frame.timestamp_s - reference_time_s_;

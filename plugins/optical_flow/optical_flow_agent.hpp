@@ -45,7 +45,7 @@ class OpticalFlowAgent final : public sdk::Agent {
 
   // Textured share of `frame`, measured once per frame even when both
   // evaluate_confidence() and process() ask for it.
-  double textured_share_of(const monocle_frame& frame, const cv::Mat& gray);
+  double textured_share_of(const monocle_frame& frame);
   Estimate per_object(double dt_s, const cv::Size& image_size, sdk::Result& result);
   // The floor speed from this frame's pairs, when the frame has a camera
   // (also reported as diagnostic values).

@@ -2,20 +2,14 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <algorithm>
-#include <cmath>
-
 namespace monocle::agents::optical_flow {
 
-double TextureMeter::textured_share(const cv::Mat& gray) {
-  if (gray.empty()) return 0.0;
-  const int width = std::min(settings_.analysis_width_px, gray.cols);
-  const int height = std::max(
-      1, static_cast<int>(std::lround(static_cast<double>(gray.rows) * width / gray.cols)));
-  // INTER_AREA averages, which also suppresses pixel noise that is no texture.
-  cv::resize(gray, small_, cv::Size(width, height), 0.0, 0.0, cv::INTER_AREA);
-  cv::Sobel(small_, dx_, CV_16S, 1, 0, 3);
-  cv::Sobel(small_, dy_, CV_16S, 0, 1, 3);
+double TextureMeter::textured_share(const monocle_frame& frame) {
+  // Area averaging also suppresses pixel noise that is no texture.
+  if (!small_.update(frame)) return 0.0;
+  const cv::Mat& small = small_.gray();
+  cv::Sobel(small, dx_, CV_16S, 1, 0, 3);
+  cv::Sobel(small, dy_, CV_16S, 0, 1, 3);
   // A 3x3 Sobel answers 8 g to a ramp of slope g: scale back to gray levels/px.
   constexpr double kSobelGain = 1.0 / 8.0;
   cv::convertScaleAbs(dx_, abs_dx_, kSobelGain);

@@ -54,6 +54,15 @@ monocle_test_plugin(monocle_agent_state_probe state state_probe_agent.cpp)
 monocle_test_plugin(monocle_agent_state_probe_v2 state state_probe_agent.cpp)
 target_compile_definitions(monocle_agent_state_probe_v2 PRIVATE STATE_PROBE_REVISION=2)
 
+# frames/: an agent that reports ABI revision 4's derived images (the small
+# gray image, a gray image when no agent reads colour), and the same agent
+# declaring that it reads only the gray plane.
+monocle_test_plugin(monocle_agent_frame_probe frames frame_probe_agent.cpp)
+target_link_libraries(monocle_agent_frame_probe PRIVATE opencv_imgproc)
+monocle_test_plugin(monocle_agent_frame_probe_gray frames frame_probe_agent.cpp)
+target_link_libraries(monocle_agent_frame_probe_gray PRIVATE opencv_imgproc)
+target_compile_definitions(monocle_agent_frame_probe_gray PRIVATE FRAME_PROBE_READS=0)
+
 # faulty/: an agent that crashes, hangs or eats memory on a chosen frame, for
 # the isolation tests (isolation: process), which put it beside the real agents.
 monocle_test_plugin(monocle_agent_test_faulty faulty faulty_agent.cpp)

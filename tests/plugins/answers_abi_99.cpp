@@ -2,9 +2,15 @@
 #include <monocle/agent_abi.h>
 
 namespace {
-const monocle_agent_descriptor kDescriptor = {
-    sizeof(monocle_agent_descriptor), "abi_99", "ABI 99", "0.0.1",
-    "Answers the wrong ABI.",         nullptr,  0};
+const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
+                                              "abi_99",
+                                              "ABI 99",
+                                              "0.0.1",
+                                              "Answers the wrong ABI.",
+                                              nullptr,
+                                              0,
+                                              0,  // reserved_r4
+                                              0};
 const monocle_agent_api kApi = {sizeof(monocle_agent_api),
                                 99,
                                 &kDescriptor,

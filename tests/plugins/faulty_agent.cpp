@@ -54,7 +54,9 @@ const monocle_agent_descriptor kDescriptor = {
     "1.0.0",
     "Crashes, hangs or eats memory on purpose. For tests.",
     kParams,
-    sizeof(kParams) / sizeof(kParams[0])};
+    sizeof(kParams) / sizeof(kParams[0]),
+    0,  // reserved_r4
+    0};
 
 // A forged host log line, a terminal escape and bytes that are not UTF-8.
 constexpr const char* kBadText =

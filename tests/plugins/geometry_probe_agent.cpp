@@ -16,6 +16,8 @@ const monocle_agent_descriptor kDescriptor = {
     "1.0.0",
     "Echoes the frame's camera, danger and speed; reports typed distance, FOE and free space.",
     nullptr,
+    0,
+    0,  // reserved_r4
     0};
 
 class GeometryProbe final : public monocle::sdk::Agent {

@@ -8,6 +8,8 @@ const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
                                               "0.0.1",
                                               "Incomplete table.",
                                               nullptr,
+                                              0,
+                                              0,  // reserved_r4
                                               0};
 monocle_status create(const monocle_host*, const monocle_param_value*, uint32_t,
                       monocle_agent** out) noexcept {

@@ -28,7 +28,9 @@ const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
                                               "1.0.0",
                                               "Misbehaves across the raw C ABI. For tests.",
                                               kParams,
-                                              1};
+                                              1,
+                                              0,  // reserved_r4
+                                              0};
 
 monocle_status create(const monocle_host* /*host*/, const monocle_param_value* params,
                       uint32_t count, monocle_agent** out) {

@@ -38,7 +38,9 @@ const monocle_agent_descriptor kDescriptor = {
     "1.0.0",
     "Steerable confidence, optional slowness, re-entry detection. For scheduler tests.",
     kParams,
-    sizeof(kParams) / sizeof(kParams[0])};
+    sizeof(kParams) / sizeof(kParams[0]),
+    0,  // reserved_r4
+    0};
 
 class SchedulingProbe final : public monocle::sdk::Agent {
  public:

@@ -26,6 +26,8 @@ const monocle_agent_descriptor kDescriptor = {
     "1.0.0",
     "Reports the host's state folder and the runs that wrote into it before.",
     nullptr,
+    0,
+    0,  // reserved_r4
     0};
 
 class StateProbe final : public monocle::sdk::Agent {

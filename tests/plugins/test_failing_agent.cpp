@@ -20,7 +20,9 @@ const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
                                               "1.0.0",
                                               "Fails in process() on purpose. For tests.",
                                               kParams,
-                                              1};
+                                              1,
+                                              0,  // reserved_r4
+                                              0};
 
 class TestFailingAgent final : public monocle::sdk::Agent {
  public:

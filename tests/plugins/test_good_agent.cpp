@@ -28,7 +28,9 @@ const monocle_agent_descriptor kDescriptor = {
     "1.0.0",
     "Dark frame = obstacle; confidence steered by parameters. For tests.",
     kParams,
-    sizeof(kParams) / sizeof(kParams[0])};
+    sizeof(kParams) / sizeof(kParams[0]),
+    0,  // reserved_r4
+    0};
 
 class TestGoodAgent final : public monocle::sdk::Agent {
  public:

@@ -118,6 +118,18 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
+std::filesystem::path plugin_folder_of(const std::filesystem::path& dir,
+                                       const std::vector<std::string>& test_plugins) {
+  const std::filesystem::path folder = dir / "plugins";
+  std::filesystem::create_directories(folder);
+  for (const std::string& plugin : test_plugins) {
+    const std::filesystem::path from = std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / plugin;
+    std::filesystem::copy_file(from, folder / from.filename(),
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  return folder;
+}
+
 std::vector<nlohmann::json> read_json_lines(const std::filesystem::path& file) {
   std::vector<nlohmann::json> lines;
   std::ifstream in(file);

@@ -68,6 +68,11 @@ std::string read_text(const std::filesystem::path& file);
 std::vector<nlohmann::json> read_json_lines(const std::filesystem::path& file);
 // Lines in a text file so far (0 if it does not exist yet).
 size_t lines_in(const std::filesystem::path& file);
+// A plugins folder `dir`/plugins holding copies of the test plugins named
+// (paths under MONOCLE_TEST_PLUGIN_DIR, "state/monocle_agent_state_probe.so"),
+// for a run that loads exactly those.
+std::filesystem::path plugin_folder_of(const std::filesystem::path& dir,
+                                       const std::vector<std::string>& test_plugins);
 
 // Waits (bounded: 10 s) until `done` holds; what a test asserts is `done`,
 // not the time it took.

@@ -19,15 +19,9 @@ using nlohmann::json;
 
 // The plugins folder of the run: both state probes and the frozen v1 agent.
 fs::path plugin_folder(const TempDir& dir) {
-  const fs::path folder = dir / "plugins";
-  fs::create_directories(folder);
-  const fs::path test_plugins(MONOCLE_TEST_PLUGIN_DIR);
-  for (const fs::path& plugin : {test_plugins / "state/monocle_agent_state_probe.so",
-                                 test_plugins / "state/monocle_agent_state_probe_v2.so",
-                                 test_plugins / "frozen_v1/monocle_agent_frozen_v1.so"}) {
-    fs::copy_file(plugin, folder / plugin.filename(), fs::copy_options::overwrite_existing);
-  }
-  return folder;
+  return monocle::test::plugin_folder_of(
+      dir.path(), {"state/monocle_agent_state_probe.so", "state/monocle_agent_state_probe_v2.so",
+                   "frozen_v1/monocle_agent_frozen_v1.so"});
 }
 
 std::vector<json> run_probes(const TempDir& dir, const std::vector<std::string>& extra) {

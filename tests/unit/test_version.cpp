@@ -15,7 +15,7 @@ TEST(Version, NamesVersionCommitAbiRangeAndOpenCv) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.out.rfind("monocle ", 0), 0U) << run.out;
   EXPECT_NE(run.out.find("(commit "), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("agent ABI revisions 1..3"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("agent ABI revisions 1..4"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find(std::string("OpenCV ") + CV_VERSION), std::string::npos) << run.out;
 }
 

@@ -134,6 +134,10 @@ AgentInstance::~AgentInstance() {
   link_.agent = nullptr;
 }
 
+uint32_t AgentInstance::reads() const noexcept {
+  return plugin_->schema().reads;
+}
+
 uint64_t AgentInstance::restarts() const noexcept {
   return backend_->restarts();
 }

@@ -139,8 +139,14 @@ std::unique_ptr<FrameLease> FrameArena::publish(const monocle_frame& frame) {
   if (chosen == slots_.size()) slots_.emplace_back();
   Slot& slot = slots_[chosen];
   slot.holds_frame = false;
-  const std::size_t image_bytes = align_up(packed_bytes(frame.image));
-  const std::size_t needed = std::max<std::size_t>(image_bytes + packed_bytes(frame.gray), 4096);
+  // A plane that is another plane (a gray run's image is its gray plane; a
+  // small frame's small gray image is its gray plane) is copied once.
+  const bool image_is_gray = frame.image.data == frame.gray.data;
+  const bool small_is_gray = frame.small_gray.data == frame.gray.data;
+  const std::size_t gray_offset = image_is_gray ? 0 : align_up(packed_bytes(frame.image));
+  const std::size_t small_offset = gray_offset + align_up(packed_bytes(frame.gray));
+  const std::size_t needed = std::max<std::size_t>(
+      small_offset + (small_is_gray ? 0 : packed_bytes(frame.small_gray)), 4096);
   if (!slot.memfd.valid() || slot.mapping.size() < needed) {
     UniqueFd memfd(::memfd_create("monocle-frame", MFD_CLOEXEC));
     if (!memfd.valid()) throw_errno("memfd_create for a frame slot");
@@ -160,8 +166,11 @@ std::unique_ptr<FrameLease> FrameArena::publish(const monocle_frame& frame) {
   wire.slot_bytes = slot.mapping.size();
   wire.sequence = frame.sequence;
   wire.timestamp_s = frame.timestamp_s;
-  wire.image = copy_plane(frame.image, slot.mapping.data(), 0);
-  wire.gray = copy_plane(frame.gray, slot.mapping.data(), image_bytes);
+  wire.gray = copy_plane(frame.gray, slot.mapping.data(), gray_offset);
+  wire.image = image_is_gray ? wire.gray : copy_plane(frame.image, slot.mapping.data(), 0);
+  wire.small_gray =
+      small_is_gray ? wire.gray : copy_plane(frame.small_gray, slot.mapping.data(), small_offset);
+  wire.small_factor = frame.small_factor;
   wire.frame_struct_size = frame.struct_size;
   wire.orientation_known = frame.orientation_known;
   wire.pitch_deg = frame.pitch_deg;
@@ -206,6 +215,8 @@ monocle_frame SlotMappings::frame_of(const FrameWire& wire, UniqueFd fd) {
   frame.timestamp_s = wire.timestamp_s;
   frame.image = view_of(wire.image, mapping);
   frame.gray = view_of(wire.gray, mapping);
+  frame.small_gray = view_of(wire.small_gray, mapping);
+  frame.small_factor = wire.small_factor;
   frame.orientation_known = wire.orientation_known;
   frame.pitch_deg = wire.pitch_deg;
   frame.roll_deg = wire.roll_deg;

@@ -15,6 +15,9 @@ AgentSchema schema_from_descriptor(const monocle_agent_descriptor& descriptor, u
   schema.version = text_or_empty(descriptor.version);
   schema.description = text_or_empty(descriptor.description);
   schema.abi_version = abi_version;
+  if (abi_version >= 4 && MONOCLE_STRUCT_HAS(&descriptor, monocle_agent_descriptor, reads)) {
+    schema.reads = descriptor.reads;
+  }
   schema.library = library;
   for (uint32_t i = 0; i < descriptor.param_count && descriptor.params != nullptr; ++i) {
     const monocle_param_decl& decl = descriptor.params[i];

@@ -13,6 +13,7 @@
 #include "fresh_decision.hpp"
 
 #include <monocle/sdk/opencv.hpp>
+#include <monocle/sdk/small_gray.hpp>
 
 #include <opencv2/core/utility.hpp>
 
@@ -28,16 +29,35 @@
 
 namespace monocle {
 namespace {
+// What the host derives once per frame for the agents that read it (ABI
+// revision 4), in place of each agent deriving its own.
+struct DerivedPlanes {
+  bool colour = true;       // some agent reads `image` in colour
+  bool small_gray = false;  // some agent reads `small_gray`
+};
+
+DerivedPlanes derived_planes_for(const std::vector<std::unique_ptr<AgentInstance>>& agents) {
+  DerivedPlanes planes{false, false};
+  for (const std::unique_ptr<AgentInstance>& agent : agents) {
+    planes.colour = planes.colour || (agent->reads() & MONOCLE_READS_COLOUR) != 0;
+    planes.small_gray = planes.small_gray || (agent->reads() & MONOCLE_READS_SMALL_GRAY) != 0;
+  }
+  return planes;
+}
+
 // The frame as agents see it. `camera` points into the frame's inputs and `danger` into the
-// session, valid for as long as the frame is handed out.
+// session, valid for as long as the frame is handed out. Without an agent that reads colour,
+// `image` is the gray plane, so nothing downstream (a runner's shared memory, a realtime
+// copy) moves three channels no one reads.
 monocle_frame to_abi(const CapturedFrame& captured, const monocle_camera* camera,
-                     const monocle_danger& danger, const std::optional<Orientation>& mounting) {
+                     const monocle_danger& danger, const std::optional<Orientation>& mounting,
+                     const DerivedPlanes& planes) {
   monocle_frame frame{};
   frame.struct_size = sizeof(frame);
   frame.sequence = captured.sequence;
   frame.timestamp_s = captured.timestamp_s;
-  frame.image = sdk::image_view_of(captured.image);
   frame.gray = sdk::image_view_of(captured.gray);
+  frame.image = planes.colour ? sdk::image_view_of(captured.image) : frame.gray;
   // The measured orientation (IMU, --pitch) wins over the mounting one.
   const std::optional<Orientation>& orientation =
       captured.orientation.has_value() ? captured.orientation : mounting;
@@ -51,6 +71,19 @@ monocle_frame to_abi(const CapturedFrame& captured, const monocle_camera* camera
   frame.speed_known = captured.speed_mps.has_value() ? 1 : 0;
   frame.speed_mps = captured.speed_mps.value_or(0.0);
   return frame;
+}
+
+// Fills the frame's small gray image (revision 4): the gray plane itself when
+// it is already about MONOCLE_SMALL_GRAY_WIDTH wide, else reduced into `buffer`.
+void add_small_gray(const CapturedFrame& captured, cv::Mat& buffer, monocle_frame& frame) {
+  const int factor = sdk::reduction_factor(captured.gray.cols, MONOCLE_SMALL_GRAY_WIDTH);
+  if (factor == 1) {
+    frame.small_gray = frame.gray;
+  } else {
+    sdk::reduce_by(captured.gray, factor, buffer);
+    frame.small_gray = sdk::image_view_of(buffer);
+  }
+  frame.small_factor = factor;
 }
 
 long peak_rss_kib() {
@@ -124,6 +157,7 @@ void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameR
 struct FrameInputs {
   CapturedFrame captured;      // its pixels are the source's buffers
   monocle_camera camera{};     // the frame's camera, when the session has one
+  cv::Mat small_gray;          // revision 4's small gray image, when an agent reads it
   monocle_frame frame{};       // the ABI's view of the above
   std::vector<Message> inbox;  // the messages delivered this frame
 };
@@ -169,6 +203,7 @@ struct Session::State {
   MessageSpace space;
   std::vector<std::string> active_ids;
   std::vector<std::unique_ptr<AgentInstance>> agents;
+  DerivedPlanes planes;  // what the agents read beyond the gray plane
   std::unique_ptr<Scheduler> scheduler;
   std::unique_ptr<Arbiter> arbiter;
   bool live = false;  // frames have a deadline: nothing is recomputed for the decision
@@ -238,6 +273,9 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
         host.catalog.find(id), *settings, state.space, host.ontology.host.quarantine_after,
         options.learned_state));
   }
+  state.planes = derived_planes_for(state.agents);
+  spdlog::debug("run: the agents read {}, {}", state.planes.colour ? "colour" : "no colour",
+                state.planes.small_gray ? "the small gray image" : "no small gray image");
   SchedulerOptions scheduling;
   scheduling.realtime = options.realtime || state.source->kind() == SourceKind::camera ||
                         state.source->kind() == SourceKind::pipeline_or_url;
@@ -355,7 +393,8 @@ const FrameRecord* Session::step() {
     inputs.camera = state.camera;
     camera = &inputs.camera;
   }
-  inputs.frame = to_abi(captured, camera, state.danger, state.mounting);
+  inputs.frame = to_abi(captured, camera, state.danger, state.mounting, state.planes);
+  if (state.planes.small_gray) add_small_gray(captured, inputs.small_gray, inputs.frame);
   inputs.inbox = state.space.drain();
   const monocle_frame& frame = inputs.frame;
   const std::vector<Message>& inbox = inputs.inbox;

@@ -37,8 +37,13 @@ class FrameCopy {
  public:
   const monocle_frame& assign(const monocle_frame& source) {
     frame_ = source;
-    frame_.image = copy_plane(source.image, image_);
     frame_.gray = copy_plane(source.gray, gray_);
+    // A gray run's image is the gray plane (no agent reads colour): one copy.
+    frame_.image =
+        source.image.data == source.gray.data ? frame_.gray : copy_plane(source.image, image_);
+    frame_.small_gray = source.small_gray.data == source.gray.data
+                            ? frame_.gray
+                            : copy_plane(source.small_gray, small_gray_);
     // The camera and danger the host lends are copied too: the host may
     // update its own (a new frame size) while this agent still works.
     if (source.camera != nullptr) {
@@ -72,6 +77,7 @@ class FrameCopy {
 
   cv::Mat image_;
   cv::Mat gray_;
+  cv::Mat small_gray_;
   monocle_camera camera_{};
   monocle_danger danger_{};
   monocle_frame frame_{};

@@ -22,7 +22,9 @@ const monocle_agent_descriptor kDescriptor = {
     "0.1.0",
     "Reports an obstacle when the central region has almost no edges.",
     kParams,
-    2};
+    2,
+    0,   // reserved_r4
+    0};  // reads: the gray plane only (add MONOCLE_READS_COLOUR to be given colour)
 
 class EdgeDensityAgent final : public monocle::sdk::Agent {
  public:

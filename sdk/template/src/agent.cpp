@@ -73,7 +73,9 @@ const monocle_agent_descriptor kDescriptor = {
     "0.1.0",
     "Finds the first rows above the floor strip just ahead that do not look like the floor.",
     kParams,
-    sizeof(kParams) / sizeof(kParams[0])};
+    sizeof(kParams) / sizeof(kParams[0]),
+    0,   // reserved_r4
+    0};  // reads: the gray plane only (add MONOCLE_READS_COLOUR to be given colour)
 
 {{ClassName}}::{{ClassName}}(const monocle::sdk::Host& host, const monocle::sdk::Params& params)
     : host_(host),

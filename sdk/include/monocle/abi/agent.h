@@ -41,7 +41,23 @@ typedef struct monocle_agent_descriptor {
   const char* description; /* one paragraph */
   const monocle_param_decl* params;
   uint32_t param_count;
+  /* Revision 4. The explicit padding keeps `reads` off revision 3's tail
+   * padding (version.h); leave it 0. */
+  uint32_t reserved_r4;
+  /* The frame members this agent reads beyond `gray` (monocle_frame_reads
+   * flags, OR-ed), so the host derives only what some agent reads: without
+   * MONOCLE_READS_COLOUR, `image` may be GRAY8. Read by the host only from a
+   * plugin that answered revision 4 or later; an older plugin is taken to
+   * read colour and nothing derived. */
+  uint32_t reads;
 } monocle_agent_descriptor;
+
+/* What an agent reads of a frame (monocle_agent_descriptor.reads). `gray`,
+ * the orientation, camera, danger and speed are always given. */
+typedef enum monocle_frame_reads {
+  MONOCLE_READS_COLOUR = 1u << 0,    /* `image` as captured in colour (BGR8) */
+  MONOCLE_READS_SMALL_GRAY = 1u << 1 /* `small_gray` (image.h) */
+} monocle_frame_reads;
 
 /* Grows at its end (version.h): a new function goes last and is optional;
  * the host copies what struct_size covers at load and takes the rest as NULL. */

@@ -28,7 +28,11 @@ typedef struct monocle_image_view {
 
 /* One frame as the hardware agent delivered it, plus what the host derived
  * from it once for every agent (so no agent repeats the conversion). Grows at
- * its end (version.h): an agent reads only what struct_size covers. */
+ * its end (version.h): an agent reads only what struct_size covers.
+ * `image` is BGR8 only when some agent of the run reads colour (revision 4:
+ * MONOCLE_READS_COLOUR, or any plugin of revision 3 or older); otherwise it
+ * may be the GRAY8 `gray` plane itself, so every agent must cope with a
+ * GRAY8 image, as it always had to for a gray camera. */
 typedef struct monocle_frame {
   uint32_t struct_size;     /* sizeof(monocle_frame) as the host compiled it */
   uint64_t sequence;        /* 0-based index of the frame in the run */
@@ -46,6 +50,21 @@ typedef struct monocle_frame {
   const monocle_danger* danger; /* the danger rule; NULL only from a revision-1 host */
   double speed_mps;             /* forward speed, m/s; only meaningful when speed_known != 0 */
   int32_t speed_known;
+  /* Revision 4: images derived once per frame by the host, for every agent
+   * that reads them, instead of each agent deriving its own. Each is present
+   * only when some agent of the run declared it in its descriptor's `reads`
+   * (agent.h); otherwise, and from an older host, data is NULL.
+   * small_gray: `gray` area-averaged over small_factor x small_factor pixels
+   * (GRAY8, cv::resize with INTER_AREA and fx = fy = 1/small_factor), where
+   * small_factor is the whole number nearest to gray.width /
+   * MONOCLE_SMALL_GRAY_WIDTH, at least 1; small_factor is 0 when absent.
+   * small_gray starts at revision 3's sizeof() (it is 8-byte aligned). */
+  monocle_image_view small_gray;
+  int32_t small_factor;
 } monocle_frame;
+
+/* The width small_gray is aimed at: the 160-px working image the shipped
+ * surface agents and optical_flow's texture check analyse (revision 4). */
+#define MONOCLE_SMALL_GRAY_WIDTH 160
 
 #endif /* MONOCLE_ABI_IMAGE_H */

@@ -28,13 +28,16 @@
 
 /* The ABI revision this header describes. The host offers a [min, max] range
  * of revisions it speaks; the plugin answers with one inside that range. */
-#define MONOCLE_ABI_VERSION 3u
+#define MONOCLE_ABI_VERSION 4u
 /* What each revision added (a host or plugin may speak any from 1 up):
  *   1  the first published revision
  *   2  monocle_frame: camera, danger, speed; monocle_result: distance,
  *      focus of expansion, free-space boundary (camera.h)
  *   3  monocle_host: state_dir (a folder where the agent keeps what it
- *      learnt across runs) */
+ *      learnt across runs)
+ *   4  monocle_agent_descriptor: reads (what the agent reads of a frame);
+ *      monocle_frame: small_gray, small_factor (derived once by the host);
+ *      `image` may be GRAY8 when no agent reads colour */
 
 /* The bytes from the start of `type` up to the end of `member`: the smallest
  * struct_size that covers `member`. */

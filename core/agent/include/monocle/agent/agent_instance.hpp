@@ -62,6 +62,8 @@ class AgentInstance {
   void deliver(const Message& message) noexcept;
 
   [[nodiscard]] const std::string& id() const noexcept { return id_; }
+  // What the agent reads of a frame beyond `gray` (AgentSchema::reads).
+  [[nodiscard]] uint32_t reads() const noexcept;
   [[nodiscard]] double weight() const noexcept { return weight_; }
   [[nodiscard]] int min_period() const noexcept { return min_period_; }
   [[nodiscard]] int max_period() const noexcept { return max_period_; }

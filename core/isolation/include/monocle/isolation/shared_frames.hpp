@@ -49,7 +49,8 @@ struct FrameWire {
   monocle_danger danger{};
   double speed_mps = 0.0;
   int32_t speed_known = 0;
-  int32_t padding = 0;
+  int32_t small_factor = 0;  // revision 4's small gray image, when the host derived one
+  PlaneWire small_gray;
 };
 
 // A mapping of shared memory, unmapped when its owner goes.

@@ -37,7 +37,7 @@
 
 namespace monocle::wire {
 
-inline constexpr uint32_t kWireVersion = 1;
+inline constexpr uint32_t kWireVersion = 2;  // 2: frames carry the small gray image
 inline constexpr std::size_t kMaxWireMessage = 64 * 1024;
 
 enum class Op : uint32_t {

@@ -29,6 +29,10 @@ struct AgentSchema {
   std::string version;
   std::string description;
   uint32_t abi_version = 0;
+  // What the agent reads of a frame beyond `gray` (monocle_frame_reads): the
+  // descriptor's `reads` from a plugin of revision 4 or later; an older
+  // plugin may read the colour image and knows nothing derived.
+  uint32_t reads = MONOCLE_READS_COLOUR;
   std::filesystem::path library;  // the plugin file it came from
   std::vector<ParamSpec> params;  // in declaration order
 };

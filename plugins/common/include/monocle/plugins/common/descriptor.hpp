@@ -16,15 +16,15 @@ namespace monocle::plugins::common {
 template <std::size_t N>
 [[nodiscard]] constexpr monocle_agent_descriptor make_descriptor(
     const char* id, const char* name, const char* version, const char* description,
-    const std::array<monocle_param_decl, N>& params) noexcept {
+    const std::array<monocle_param_decl, N>& params, uint32_t reads) noexcept {
   return monocle_agent_descriptor{
       sizeof(monocle_agent_descriptor), id, name, version, description, params.data(),
-      static_cast<uint32_t>(N)};
+      static_cast<uint32_t>(N),         0,  reads};
 }
 // A temporary array would leave the descriptor dangling.
 template <std::size_t N>
 void make_descriptor(const char*, const char*, const char*, const char*,
-                     const std::array<monocle_param_decl, N>&&) = delete;
+                     const std::array<monocle_param_decl, N>&&, uint32_t) = delete;
 
 }  // namespace monocle::plugins::common
 
