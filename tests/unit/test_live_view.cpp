@@ -15,6 +15,7 @@
 #include <boost/beast/websocket.hpp>
 
 #include <stdexcept>
+#include <string>
 
 namespace monocle {
 namespace {
@@ -35,6 +36,23 @@ TEST(ServeAddress, TakesAHostAnIpv6HostAndLocalhost) {
 TEST(ServeAddress, RefusesWhatIsNotAnAddress) {
   for (const char* bad : {"", "x", "70000", "example.org:80", ":80", "127.0.0.1:", "1.2.3.4:-1"}) {
     EXPECT_THROW(parse_serve_address(bad), std::invalid_argument) << bad;
+  }
+}
+
+// The shared port parser (base/port_number.hpp) with port 0 admitted, and
+// the text a user sees for a port it refuses.
+TEST(ServeAddress, PortZeroIsAnyFreePortAndABadPortSaysTheRange) {
+  EXPECT_EQ(parse_serve_address("0").port, 0);
+  EXPECT_EQ(parse_serve_address("127.0.0.1:65535").port, 65535);
+  for (const char* bad : {"70000", "127.0.0.1:", "1.2.3.4:-1", "127.0.0.1:8o", "+80"}) {
+    try {
+      (void)parse_serve_address(bad);
+      ADD_FAILURE() << bad << " was taken";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_EQ(std::string(error.what()), std::string("'") + bad +
+                                               "': the port must be a number from 0 to 65535 (0: "
+                                               "any free port)");
+    }
   }
 }
 

@@ -1,22 +1,22 @@
 #include "monocle/live/serve_address.hpp"
 
+#include "monocle/base/port_number.hpp"
+
 #include <boost/asio/ip/address.hpp>
 
-#include <charconv>
+#include <optional>
 #include <stdexcept>
 
 namespace monocle {
 namespace {
 
 uint16_t parse_port(const std::string& text, const std::string& whole) {
-  unsigned value = 0;
-  const char* const end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end || value > 65535) {
+  const std::optional<uint16_t> port = parse_port_number(text, 0);  // 0: any free port
+  if (!port.has_value()) {
     throw std::invalid_argument("'" + whole +
                                 "': the port must be a number from 0 to 65535 (0: any free port)");
   }
-  return static_cast<uint16_t>(value);
+  return *port;
 }
 
 }  // namespace
