@@ -75,9 +75,8 @@ void AppearanceDistanceAgent::save_state() const {
 
 const Features* AppearanceDistanceAgent::features_of(const monocle_frame& frame) {
   if (const Features* kept = history_.find(frame.sequence)) return kept;
-  std::optional<Features> features = features_.compute(frame);
-  if (!features.has_value()) return nullptr;
-  history_.keep(frame.sequence, std::move(*features));
+  if (!features_.compute(frame, scratch_)) return nullptr;
+  history_.keep(frame.sequence, scratch_);  // scratch_ gets the dropped frame's buffer
   return history_.find(frame.sequence);
 }
 

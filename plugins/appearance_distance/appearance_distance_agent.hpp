@@ -68,6 +68,7 @@ class AppearanceDistanceAgent final : public sdk::Agent {
   Settings settings_;
   AppearanceFeatures features_;
   FeatureHistory history_;
+  Features scratch_;  // the next frame's features are computed into it
   ExemplarModel model_;
   HeldOutError held_out_;
   TeacherInbox inbox_;

@@ -44,7 +44,8 @@ void AppearanceFeatures::update_saturation(const monocle_frame& frame) {
   if (image.data == nullptr || image.format != MONOCLE_PIXEL_BGR8) {
     // A gray source has no colour: saturation 0 everywhere, the same for
     // every frame, so it neither helps nor misleads the neighbours.
-    saturation_ = cv::Mat::zeros(working_.gray().size(), CV_8UC1);
+    saturation_.create(working_.gray().size(), CV_8UC1);  // reused from frame to frame
+    saturation_.setTo(cv::Scalar::all(0));
     return;
   }
   const cv::Mat source = sdk::view_of(image);  // borrowed for this call, read only
@@ -54,7 +55,13 @@ void AppearanceFeatures::update_saturation(const monocle_frame& frame) {
 }
 
 std::optional<Features> AppearanceFeatures::compute(const monocle_frame& frame) {
-  if (!working_.update(frame)) return std::nullopt;
+  Features features;
+  if (!compute(frame, features)) return std::nullopt;
+  return features;
+}
+
+bool AppearanceFeatures::compute(const monocle_frame& frame, Features& into) {
+  if (!working_.update(frame)) return false;
   const cv::Mat& gray = working_.gray();
   cv::Sobel(gray, gradient_x_, CV_32F, 1, 0);
   cv::Sobel(gray, gradient_y_, CV_32F, 0, 1);
@@ -62,7 +69,8 @@ std::optional<Features> AppearanceFeatures::compute(const monocle_frame& frame) 
   update_saturation(frame);
 
   const cv::Rect region = region_in_working();
-  Features features;
+  Features& features = into;
+  features.clear();
   features.reserve(static_cast<size_t>(dimension()));
   for (int row = 0; row < settings_.grid_rows; ++row) {
     const int y0 = region.y + region.height * row / settings_.grid_rows;
@@ -85,7 +93,7 @@ std::optional<Features> AppearanceFeatures::compute(const monocle_frame& frame) 
   // Looking down, the same appearance means a nearer floor point.
   const std::optional<double> pitch = plugins::common::downward_pitch_deg(frame);
   features.push_back(static_cast<float>(pitch.value_or(0.0) / 90.0));
-  return features;
+  return true;
 }
 
 }  // namespace monocle::agents::appearance_distance

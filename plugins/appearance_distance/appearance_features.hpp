@@ -40,7 +40,11 @@ class AppearanceFeatures {
  public:
   explicit AppearanceFeatures(const FeatureSettings& settings);
 
-  // The features of `frame`, or nullopt without a usable gray plane.
+  // The features of `frame` into `into` (its old contents replaced, its
+  // buffer reused: no allocation once it has held one frame's). False, and
+  // `into` left as it was, without a usable gray plane.
+  [[nodiscard]] bool compute(const monocle_frame& frame, Features& into);
+  // The same in a vector of its own, or nullopt without a usable gray plane.
   [[nodiscard]] std::optional<Features> compute(const monocle_frame& frame);
 
   [[nodiscard]] int dimension() const noexcept;

@@ -8,25 +8,33 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
-#include <utility>
+#include <vector>
 
 namespace monocle::agents::appearance_distance {
 
 class FeatureHistory {
  public:
-  explicit FeatureHistory(size_t frames) : capacity_(frames) {}
+  // Room for `frames` frames, made once: keeping a frame reuses the buffer
+  // of the one it drops (no allocation in the steady state).
+  explicit FeatureHistory(size_t frames) : slots_(frames) {}
 
-  // Keeps `features` for `sequence`, dropping the oldest frame when full.
-  // A sequence already kept is replaced.
-  void keep(uint64_t sequence, Features features);
+  // Keeps `features` for `sequence`, dropping the oldest frame when full; a
+  // sequence already kept is replaced. The kept values are swapped in, and
+  // `features` gets the dropped (or replaced) frame's buffer back to fill
+  // next time.
+  void keep(uint64_t sequence, Features& features) noexcept;
   // The features of frame `sequence`, or nullptr when it was not kept (or
   // has been dropped since).
   [[nodiscard]] const Features* find(uint64_t sequence) const noexcept;
 
  private:
-  size_t capacity_;
-  std::deque<std::pair<uint64_t, Features>> frames_;
+  struct Slot {
+    bool used = false;
+    uint64_t sequence = 0;
+    Features values;
+  };
+  std::vector<Slot> slots_;
+  size_t oldest_ = 0;  // the slot the next new frame takes, round the ring
 };
 
 }  // namespace monocle::agents::appearance_distance

@@ -368,10 +368,7 @@ void print_busiest_sites() {
 }
 
 // Allocations a frame the agent's own code still makes, at most: a ratchet,
-// lowered as each agent is fixed, with 0 the goal for every agent. What is
-// left (issue 14): appearance_distance returns its feature vector by value
-// and keeps a copy of it per frame in its history (it is disabled in the
-// shipped ontology).
+// lowered as each agent was fixed, now 0 for every agent (issue 14).
 struct Expectation {
   std::string agent;
   double own_per_frame;
@@ -420,7 +417,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedAgents, AgentAllocations,
                          ::testing::Values(Expectation{"optical_flow", 0.0},
                                            Expectation{"appearance_variation", 0.0},
                                            Expectation{"floor_detection", 0.0},
-                                           Expectation{"appearance_distance", 1.2}),
+                                           Expectation{"appearance_distance", 0.0}),
                          [](const auto& test) { return test.param.agent; });
 
 }  // namespace
