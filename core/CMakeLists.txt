@@ -76,7 +76,9 @@ monocle_add_role(inputs DEPENDS hardware
 monocle_add_role(isolation DEPENDS base plugin)
 add_executable(monocle-agent-runner ${CMAKE_CURRENT_SOURCE_DIR}/isolation/runner/runner_main.cpp)
 target_compile_options(monocle-agent-runner PRIVATE ${MONOCLE_WARNINGS})
-target_link_libraries(monocle-agent-runner PRIVATE monocle_isolation)
+# opencv_core for cv::setNumThreads (host.opencv_threads): the plugins it
+# loads link it anyway, so it costs the runner no start time.
+target_link_libraries(monocle-agent-runner PRIVATE monocle_isolation opencv_core)
 monocle_add_role(agent DEPENDS plugin isolation ontology messages)
 monocle_add_role(schedule DEPENDS agent
   PUBLIC_LIBS Threads::Threads

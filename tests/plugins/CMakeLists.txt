@@ -60,3 +60,7 @@ monocle_test_plugin(monocle_agent_test_faulty faulty faulty_agent.cpp)
 
 # raw_throwing/: raw C ABI, no SDK, an exception escaping process().
 monocle_test_plugin(monocle_agent_test_raw_throwing raw_throwing raw_throwing_agent.cpp)
+
+# threads/: an agent that reports cv::getNumThreads() of its process, for the
+# test that the runner applies host.opencv_threads (isolation: process).
+monocle_test_plugin(monocle_agent_threads_probe threads threads_probe_agent.cpp)

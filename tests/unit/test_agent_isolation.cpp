@@ -11,6 +11,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <string>
 
 namespace {
@@ -84,6 +85,25 @@ TEST(AgentIsolation, AnswersAndPostsTheSameInAndOutOfProcess) {
   }
   EXPECT_EQ(far.restarts(), 0U);
   EXPECT_EQ(far.failures(), 0U);
+}
+
+// OpenCV's thread count is process-wide: the host sets its own from
+// host.opencv_threads (session.cpp), and the runner must set the agent's
+// process the same way, or the agent's calls cost differently out of process.
+TEST(AgentIsolation, TheRunnerAppliesTheHostsOpenCvThreads) {
+  const auto plugin = load_test_plugin("threads", "monocle_agent_threads_probe.so");
+  const auto settings = settings_with_defaults(plugin->schema(), "threads_probe", {});
+  const auto frame = gray_frame(100, 0);
+  // 1, the shipped value, and 3: a runner left at OpenCV's default reports
+  // one figure (its pool's size) for both, so one of them fails.
+  for (const int threads : {1, 3}) {
+    MessageSpace space;
+    AgentInstance far(plugin, isolated(settings), space, 3, std::nullopt, threads);
+    monocle_result result{};
+    const auto processed = far.process(frame.frame(), result);
+    ASSERT_TRUE(processed.ok) << processed.error;
+    EXPECT_EQ(value_of(result, "opencv_threads"), threads);
+  }
 }
 
 TEST(AgentIsolation, MessagesReachTheAgentInItsProcess) {

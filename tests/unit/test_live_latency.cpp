@@ -3,7 +3,9 @@
 // --realtime file, both at a frame rate the agents cannot keep up with. The
 // source drops what the run cannot take (latest frame wins), the summary
 // counts it, and capture-to-decision latency stays bounded instead of
-// growing with a queue.
+// growing with a queue: its p99 within the run's own bound, one frame period
+// plus the slowest agent's estimation (summary latency_bound_ms,
+// output/latency_bound.hpp).
 #include "host_process.hpp"
 
 #include <gtest/gtest.h>
@@ -68,6 +70,16 @@ void expect_dropped_and_bounded(const TempDir& dir, uint64_t produced) {
   EXPECT_LE(latency.at("p50").get<double>(), latency.at("p95").get<double>());
   EXPECT_LE(latency.at("p95").get<double>(), latency.at("p99").get<double>());
   EXPECT_LT(latency.at("p99").get<double>(), kLatencyBoundMs);
+  // Issue 14's target, judged on the run's own figures: the frame period
+  // from the source's rate, the slowest estimation from the agents' calls.
+  ASSERT_TRUE(summary.at("latency_bound_ms").is_number()) << "the source has a rate";
+  const double period = summary.at("frame_period_ms").get<double>();
+  const double slowest = summary.at("slowest_estimation").at("p99_ms").get<double>();
+  EXPECT_DOUBLE_EQ(summary.at("latency_bound_ms").get<double>(), period + slowest);
+  EXPECT_LE(latency.at("p99").get<double>(), summary.at("latency_bound_ms").get<double>())
+      << "p99 latency above one frame period (" << period << " ms) + the slowest agent's "
+      << "estimation (" << summary.at("slowest_estimation").at("agent") << ", " << slowest
+      << " ms)";
   // A queue would make the last decisions' latency grow with the run; with
   // frames dropped it stays of the order of the first ones.
   const double early = latency.at("early_p50").get<double>();

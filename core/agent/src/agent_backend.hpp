@@ -64,12 +64,14 @@ using RestartNotice = std::function<void(const std::string& text, uint64_t frame
 
 // Starts the agent's runner and creates the agent in it; the plugin's
 // host-service calls are forwarded to `host` (which must outlive the
-// backend). Throws std::runtime_error naming the plugin when that fails.
+// backend). The runner sets OpenCV's threads to `opencv_threads` as the host
+// does in its own process (host.opencv_threads; 0: OpenCV's default).
+// Throws std::runtime_error naming the plugin when that fails.
 std::unique_ptr<AgentBackend> make_process_backend(std::shared_ptr<const PluginLibrary> plugin,
                                                    const monocle_host& host,
                                                    std::span<const monocle_param_value> params,
                                                    const AgentSettings& settings, int64_t epoch_ns,
-                                                   RestartNotice notice);
+                                                   int opencv_threads, RestartNotice notice);
 
 }  // namespace monocle
 

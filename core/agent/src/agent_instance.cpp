@@ -79,7 +79,8 @@ spdlog::level::level_enum to_spdlog(int32_t level) {
 AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
                              const AgentSettings& settings, MessageSpace& messages,
                              int quarantine_after,
-                             const std::optional<std::filesystem::path>& learned_state)
+                             const std::optional<std::filesystem::path>& learned_state,
+                             int opencv_threads)
     : plugin_(std::move(plugin)),
       id_(settings.id),
       weight_(settings.weight),
@@ -118,7 +119,7 @@ AgentInstance::AgentInstance(std::shared_ptr<const PluginLibrary> plugin,
     const int64_t epoch_ns =
         std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_.time_since_epoch()).count();
     backend_ = make_process_backend(
-        plugin_, link_.host, values, settings, epoch_ns,
+        plugin_, link_.host, values, settings, epoch_ns, opencv_threads,
         [this](const std::string& text, uint64_t frame) { post_restart_notice(text, frame); });
   } else {
     backend_ = make_in_process_backend(plugin_, link_.host, values, id_);
@@ -199,9 +200,12 @@ CallOutcome AgentInstance::evaluate_confidence(const monocle_frame& frame,
 CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& result) noexcept {
   std::memset(&result, 0, sizeof(result));
   result.struct_size = sizeof(result);
+  const auto started = std::chrono::steady_clock::now();
   const ThreadCpuStopwatch watch;
   double foreign_cpu_ms = 0.0;
   const monocle_status status = backend_->process(frame, result, foreign_cpu_ms);
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   if (status == MONOCLE_OK) {
     // Contain a sloppy agent: keep the result inside its documented ranges.
     if (!(result.confidence >= 0.0F && result.confidence <= 1.0F)) result.confidence = 0.0F;
@@ -212,8 +216,10 @@ CallOutcome AgentInstance::process(const monocle_frame& frame, monocle_result& r
     clamp_region(frame, result);
     drop_meaningless_answers(result);
   }
-  return account(status, watch.elapsed_ms() + foreign_cpu_ms, "process", frame.sequence,
-                 consecutive_process_failures_);
+  CallOutcome outcome = account(status, watch.elapsed_ms() + foreign_cpu_ms, "process",
+                                frame.sequence, consecutive_process_failures_);
+  outcome.wall_ms = wall_ms;
+  return outcome;
 }
 
 std::string AgentInstance::quarantine_reason() const {

@@ -42,7 +42,8 @@ class ForwardedServices final : public RemoteHostServices {
 class ProcessBackend final : public AgentBackend {
  public:
   ProcessBackend(std::shared_ptr<const PluginLibrary> plugin, const monocle_host& host,
-                 const AgentSettings& settings, int64_t epoch_ns, RestartNotice notice)
+                 const AgentSettings& settings, int64_t epoch_ns, int opencv_threads,
+                 RestartNotice notice)
       : plugin_(std::move(plugin)),
         settings_(settings),
         epoch_ns_(epoch_ns),
@@ -53,6 +54,7 @@ class ProcessBackend final : public AgentBackend {
     options_.plugin = plugin_->file();
     options_.agent_id = settings_.id;
     options_.memory_limit_bytes = static_cast<uint64_t>(settings_.memory_limit_mb) * kMiB;
+    options_.opencv_threads = opencv_threads;
     start();  // throws: a runner that cannot start at all is bad set-up
   }
 
@@ -198,9 +200,9 @@ std::unique_ptr<AgentBackend> make_process_backend(std::shared_ptr<const PluginL
                                                    const monocle_host& host,
                                                    std::span<const monocle_param_value> /*params*/,
                                                    const AgentSettings& settings, int64_t epoch_ns,
-                                                   RestartNotice notice) {
+                                                   int opencv_threads, RestartNotice notice) {
   return std::make_unique<ProcessBackend>(std::move(plugin), host, settings, epoch_ns,
-                                          std::move(notice));
+                                          opencv_threads, std::move(notice));
 }
 
 }  // namespace monocle

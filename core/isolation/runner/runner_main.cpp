@@ -1,6 +1,7 @@
 // monocle-agent-runner: one agent plugin in a process of its own.
 //
-//   monocle-agent-runner --plugin FILE --agent ID --parent PID   (socket on fd 3)
+//   monocle-agent-runner --plugin FILE --agent ID --parent PID [--opencv-threads N]
+//                                                                  (socket on fd 3)
 //
 // Started by the host (isolation/runner_process.cpp), never by hand. It loads
 // the plugin through the host's own loader (PluginLibrary: the same ABI
@@ -9,7 +10,10 @@
 // host sends destroy or closes its end. Frames arrive as slots of shared
 // memory mapped read-only (shared_frames.hpp). The plugin's host-service
 // calls (log, post_message) are sent back to the host; now_ns is answered
-// here from the same monotonic clock, against the host's epoch.
+// here from the same monotonic clock, against the host's epoch. OpenCV's
+// thread count is process-wide: the runner sets it as the host sets its own
+// (host.opencv_threads, passed as --opencv-threads; 0 or absent: OpenCV's
+// default), so an agent's calls cost the same in and out of process.
 //
 // Before loading anything it drops what it cheaply can: it dies with the host
 // (PR_SET_PDEATHSIG), gains no privileges through exec (PR_SET_NO_NEW_PRIVS),
@@ -24,6 +28,8 @@
 #include "monocle/plugin/plugin_library.hpp"
 
 #include <monocle/agent_abi.h>
+
+#include <opencv2/core/utility.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -52,6 +58,7 @@ struct Arguments {
   std::string plugin;
   std::string agent;
   long parent = 0;
+  int opencv_threads = 0;  // 0: OpenCV's default
 };
 
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
@@ -64,6 +71,11 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.agent = argv[i + 1];
     } else if (key == "--parent") {
       arguments.parent = std::strtol(argv[i + 1], nullptr, 10);
+    } else if (key == "--opencv-threads") {
+      char* end = nullptr;
+      const long threads = std::strtol(argv[i + 1], &end, 10);
+      if (end == argv[i + 1] || *end != '\0' || threads < 0 || threads > 1024) return std::nullopt;
+      arguments.opencv_threads = static_cast<int>(threads);
     } else {
       return std::nullopt;
     }
@@ -334,12 +346,16 @@ int main(int argc, char** argv) {
   if (!arguments.has_value()) {
     std::fprintf(stderr,
                  "monocle-agent-runner: started by the monocle host only "
-                 "(--plugin FILE --agent ID --parent PID, socket on fd 3)\n");
+                 "(--plugin FILE --agent ID --parent PID [--opencv-threads N], socket on fd "
+                 "3)\n");
     return 2;
   }
   drop_what_we_can(arguments->parent);
   // The loader's own log lines would go to stdout; the host logs what matters.
   spdlog::set_level(spdlog::level::off);
+  // Before the plugin is loaded and creates anything: as session.cpp does in
+  // the host. OpenCV reads a negative count as its default.
+  cv::setNumThreads(arguments->opencv_threads == 0 ? -1 : arguments->opencv_threads);
 
   std::unique_ptr<Served> served;
   try {

@@ -35,7 +35,7 @@ RemoteAgent::RemoteAgent(const RemoteAgentOptions& options,
                          RemoteHostServices& services)
     : options_(options),
       services_(services),
-      process_(options.runner, options.plugin, options.agent_id) {
+      process_(options.runner, options.plugin, options.agent_id, options.opencv_threads) {
   const std::string plugin = options_.plugin.string();
   // ready: the runner loaded the plugin (or says why not).
   {

@@ -123,7 +123,8 @@ std::string describe_wait_status(int status) {
 }
 
 RunnerProcess::RunnerProcess(const std::filesystem::path& runner,
-                             const std::filesystem::path& plugin, const std::string& agent_id) {
+                             const std::filesystem::path& plugin, const std::string& agent_id,
+                             int opencv_threads) {
   int ends[2] = {-1, -1};
   if (::socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, ends) != 0) {
     throw std::system_error(errno, std::generic_category(), "socketpair for an agent runner");
@@ -154,10 +155,13 @@ RunnerProcess::RunnerProcess(const std::filesystem::path& runner,
   const std::string runner_text = runner.string();
   const std::string plugin_text = plugin.string();
   const std::string parent = std::to_string(::getpid());
-  std::vector<char*> argv{const_cast<char*>(runner_text.c_str()), const_cast<char*>("--plugin"),
-                          const_cast<char*>(plugin_text.c_str()), const_cast<char*>("--agent"),
-                          const_cast<char*>(agent_id.c_str()),    const_cast<char*>("--parent"),
-                          const_cast<char*>(parent.c_str()),      nullptr};
+  const std::string threads = std::to_string(opencv_threads);
+  std::vector<char*> argv{
+      const_cast<char*>(runner_text.c_str()), const_cast<char*>("--plugin"),
+      const_cast<char*>(plugin_text.c_str()), const_cast<char*>("--agent"),
+      const_cast<char*>(agent_id.c_str()),    const_cast<char*>("--parent"),
+      const_cast<char*>(parent.c_str()),      const_cast<char*>("--opencv-threads"),
+      const_cast<char*>(threads.c_str()),     nullptr};
   const int failed = Spawner::instance().run([&] {
     return ::posix_spawn(&pid_, runner_text.c_str(), &setup.actions, &setup.attributes, argv.data(),
                          environ);

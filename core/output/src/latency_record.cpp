@@ -22,6 +22,10 @@ void LatencyRecord::add(std::chrono::steady_clock::duration latency) {
   ms_.push_back(std::chrono::duration<float, std::milli>(latency).count());
 }
 
+void LatencyRecord::add_ms(double ms) {
+  ms_.push_back(static_cast<float>(ms));
+}
+
 std::optional<LatencySummary> LatencyRecord::summary() const {
   if (ms_.empty()) return std::nullopt;
   LatencySummary summary;

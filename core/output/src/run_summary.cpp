@@ -13,6 +13,19 @@ nlohmann::json latency_json(const std::optional<LatencySummary>& latency) {
           {"late_p50", latency->late_p50_ms}};
 }
 
+nlohmann::json process_wall_json(const std::optional<LatencySummary>& wall) {
+  if (!wall.has_value()) return nullptr;
+  return {{"calls", wall->decisions},
+          {"p50", wall->p50_ms},
+          {"p99", wall->p99_ms},
+          {"max", wall->max_ms}};
+}
+
+nlohmann::json optional_number(const std::optional<double>& value) {
+  if (!value.has_value()) return nullptr;
+  return *value;
+}
+
 // Every field but the optional ones.
 nlohmann::json required_fields(const RunSummary& summary) {
   nlohmann::json agents = nlohmann::json::array();
@@ -26,6 +39,7 @@ nlohmann::json required_fields(const RunSummary& summary) {
                       {"isolation", agent.isolation},
                       {"confidence_cpu_ms", agent.confidence_cpu_ms},
                       {"process_cpu_ms", agent.process_cpu_ms},
+                      {"process_wall_ms", process_wall_json(agent.process_wall)},
                       {"cpu_ms_per_frame", summary.frames > 0
                                                ? (agent.confidence_cpu_ms + agent.process_cpu_ms) /
                                                      static_cast<double>(summary.frames)
@@ -83,6 +97,15 @@ nlohmann::json to_json(const RunSummary& summary) {
   }
   // New optional fields: the schema version stays (docs/output.md).
   if (summary.first_frame_ms.has_value()) json["first_frame_ms"] = *summary.first_frame_ms;
+  json["frame_period_ms"] = optional_number(summary.frame_period_ms);
+  if (const std::optional<LatencyBound>& bound = summary.latency_bound; bound.has_value()) {
+    json["slowest_estimation"] = {{"agent", bound->slowest_agent},
+                                  {"p99_ms", bound->slowest_estimation_ms}};
+    json["latency_bound_ms"] = bound->bound_ms;
+  } else {
+    json["slowest_estimation"] = nullptr;
+    json["latency_bound_ms"] = nullptr;
+  }
   if (const std::optional<LiveViewSummary>& live = summary.live_view; live.has_value()) {
     json["live_view"] = {{"url", live->url},
                          {"clients", live->clients},
@@ -124,6 +147,13 @@ std::string to_text(const RunSummary& summary) {
         "  latency capture to decision: p50 {:.1f} ms  p95 {:.1f} ms  p99 {:.1f} ms  max {:.1f} "
         "ms\n",
         latency.p50_ms, latency.p95_ms, latency.p99_ms, latency.max_ms);
+  }
+  if (summary.latency_bound.has_value() && summary.frame_period_ms.has_value()) {
+    const LatencyBound& bound = *summary.latency_bound;
+    text += fmt::format(
+        "  latency bound: frame period {:.1f} ms + slowest estimation {:.1f} ms ({}, p99) = "
+        "{:.1f} ms\n",
+        *summary.frame_period_ms, bound.slowest_estimation_ms, bound.slowest_agent, bound.bound_ms);
   }
   for (const AgentRunStats& agent : summary.agents) {
     text += fmt::format(

@@ -6,6 +6,8 @@
 #include "monocle/decide/arbiter.hpp"
 #include "monocle/messages/message_sinks.hpp"
 #include "monocle/messages/message_space.hpp"
+#include "monocle/output/latency_bound.hpp"
+#include "monocle/output/latency_record.hpp"
 #include "monocle/schedule/scheduler.hpp"
 #include "monocle/schedule/scheduler_factory.hpp"
 
@@ -101,15 +103,20 @@ void post_frame_messages(MessageSpace& space, const FrameRecord& record) {
               decision.score, record.frame});
 }
 
-void accumulate(std::vector<AgentRunStats>& stats, const std::vector<AgentFrameReport>& reports) {
+// `process_wall` keeps each agent's process() wall times for the summary's
+// latency bound (output/latency_bound.hpp).
+void accumulate(std::vector<AgentRunStats>& stats, std::vector<LatencyRecord>& process_wall,
+                const std::vector<AgentFrameReport>& reports) {
   for (size_t i = 0; i < reports.size(); ++i) {
     const AgentFrameReport& report = reports[i];
     AgentRunStats& agent = stats[i];
     if (report.evaluated) ++agent.evaluations;
-    if (report.ran)
+    if (report.ran) {
       ++agent.runs;
-    else
+      process_wall[i].add_ms(report.process_wall_ms);
+    } else {
       ++agent.skipped;
+    }
     agent.confidence_cpu_ms += report.confidence_cpu_ms;
     agent.process_cpu_ms += report.process_cpu_ms;
   }
@@ -185,6 +192,7 @@ struct Session::State {
   uint64_t abandonments_seen = 0;  // the scheduler's count when inputs were last retired
   FrameRecord record;
   RunSummary summary;
+  std::vector<LatencyRecord> process_wall;  // per agent, as summary.agents
   std::chrono::steady_clock::time_point wall_start;
   std::chrono::steady_clock::time_point source_opened_at;  // for first_frame_ms
   double cpu_start = 0.0;
@@ -236,7 +244,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
     const AgentSettings* settings = host.ontology.find_agent(id);
     state.agents.push_back(std::make_unique<AgentInstance>(
         host.catalog.find(id), *settings, state.space, host.ontology.host.quarantine_after,
-        options.learned_state));
+        options.learned_state, host.ontology.host.opencv_threads));
   }
   SchedulerOptions scheduling;
   scheduling.realtime = options.realtime || state.source->kind() == SourceKind::camera ||
@@ -265,6 +273,7 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
     stats.id = agent->id();
     state.summary.agents.push_back(std::move(stats));
   }
+  state.process_wall.resize(state.agents.size());
   spdlog::info("run: {} agent(s) [{}], schedule {}, arbiter {}, source {}", state.agents.size(),
                fmt::join(state.active_ids, ", "), state.summary.schedule,
                arbiter_name(deciding.arbiter), state.summary.source);
@@ -377,7 +386,7 @@ const FrameRecord* Session::step() {
   record.decision = decide_fresh_enough(*state.arbiter, *state.scheduler, state.agents, frame,
                                         record.agents, state.live);
   post_frame_messages(state.space, record);
-  accumulate(summary.agents, record.agents);
+  accumulate(summary.agents, state.process_wall, record.agents);
   ++summary.frames;
   if (record.decision.obstacle) ++summary.obstacle_frames;
   if (!record.decision.known) ++summary.unknown_frames;
@@ -417,7 +426,12 @@ RunSummary Session::finish() {
     summary.agents[i].isolation = isolation_name(state.agents[i]->isolation());
     summary.agents[i].quarantined = state.agents[i]->quarantined();
     summary.agents[i].quarantine_reason = state.agents[i]->quarantine_reason();
+    summary.agents[i].process_wall = state.process_wall[i].summary();
   }
+  if (const double fps = state.source->nominal_fps(); fps > 0.0) {
+    summary.frame_period_ms = 1000.0 / fps;
+  }
+  summary.latency_bound = latency_bound(summary.frame_period_ms, summary.agents);
   return summary;
 }
 

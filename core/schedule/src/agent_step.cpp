@@ -25,6 +25,7 @@ bool begin_agent_frame(const AgentInstance& agent, AgentFrameReport& report) noe
   report.ran = false;
   report.confidence_cpu_ms = 0.0;
   report.process_cpu_ms = 0.0;
+  report.process_wall_ms = 0.0;
   report.error.clear();
   report.quarantined = agent.quarantined();
   return !report.quarantined;
@@ -55,6 +56,7 @@ void run_estimation(AgentInstance& agent, const monocle_frame& frame, AgentFrame
   monocle_result fresh{};
   const CallOutcome full = agent.process(frame, fresh);
   report.process_cpu_ms = full.cpu_ms;
+  report.process_wall_ms = full.wall_ms;
   if (full.ok) {
     // The one meaning of "obstacle", whoever wrote the agent.
     if (frame.danger != nullptr) apply_danger_rule(*frame.danger, fresh);

@@ -31,6 +31,10 @@ class AgentBackend;
 struct CallOutcome {
   bool ok = false;
   double cpu_ms = 0.0;
+  // From the call to its return as the calling thread saw it: with waits,
+  // preemption and, out of process, the channel (the live latency bound,
+  // output/latency_bound.hpp, is in wall time).
+  double wall_ms = 0.0;
   std::string error;  // empty when ok
 };
 
@@ -42,12 +46,15 @@ class AgentInstance {
   // folder) and a plugin of ABI revision 3 or later, creates
   // <learned_state>/<agent id>/ first and offers it as the host's state_dir
   // (in process only: a runner offers no state_dir); an older plugin would
-  // not ask, so nothing is created for it. Throws std::runtime_error naming
-  // the agent and plugin when create() fails, the runner cannot start or the
-  // folder cannot be created.
+  // not ask, so nothing is created for it. In its own process the agent's
+  // OpenCV calls use `opencv_threads` threads (host.opencv_threads, which
+  // the host applies to its own process; 0: OpenCV's default). Throws
+  // std::runtime_error naming the agent and plugin when create() fails, the
+  // runner cannot start or the folder cannot be created.
   AgentInstance(std::shared_ptr<const PluginLibrary> plugin, const AgentSettings& settings,
                 MessageSpace& messages, int quarantine_after,
-                const std::optional<std::filesystem::path>& learned_state = std::nullopt);
+                const std::optional<std::filesystem::path>& learned_state = std::nullopt,
+                int opencv_threads = 0);
   AgentInstance(const AgentInstance&) = delete;
   AgentInstance& operator=(const AgentInstance&) = delete;
   AgentInstance(AgentInstance&&) = delete;

@@ -25,7 +25,8 @@ struct AgentFrameReport {
   int period = 1;                       // frames between full estimations at this moment
   double confidence_cpu_ms = 0.0;
   double process_cpu_ms = 0.0;
-  std::string error;  // this frame's failure, if any
+  double process_wall_ms = 0.0;  // process()'s wall time this frame, 0 when it did not run
+  std::string error;             // this frame's failure, if any
   bool quarantined = false;
 
   [[nodiscard]] uint64_t age(uint64_t frame) const noexcept { return frame - result_frame; }

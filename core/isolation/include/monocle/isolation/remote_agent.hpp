@@ -41,7 +41,8 @@ struct RemoteAgentOptions {
   std::filesystem::path runner;  // the monocle-agent-runner executable
   std::filesystem::path plugin;  // the .so, as the host's catalog found it
   std::string agent_id;
-  uint64_t memory_limit_bytes = 0;                  // 0: no cap
+  uint64_t memory_limit_bytes = 0;  // 0: no cap
+  int opencv_threads = 0;  // host.opencv_threads, applied in the runner (0: OpenCV's default)
   std::chrono::milliseconds start_deadline{30000};  // for the runner to load the plugin and create
 };
 

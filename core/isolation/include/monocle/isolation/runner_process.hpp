@@ -27,9 +27,11 @@ std::string describe_wait_status(int status);
 class RunnerProcess {
  public:
   // Starts `runner` for `plugin` (the agent `agent_id`), its socket as fd 3,
-  // stdin /dev/null, stdout and stderr the host's. Throws std::system_error.
+  // stdin /dev/null, stdout and stderr the host's. `opencv_threads` is the
+  // host's host.opencv_threads, for the runner to apply (0: OpenCV's
+  // default). Throws std::system_error.
   RunnerProcess(const std::filesystem::path& runner, const std::filesystem::path& plugin,
-                const std::string& agent_id);
+                const std::string& agent_id, int opencv_threads = 0);
   RunnerProcess(const RunnerProcess&) = delete;
   RunnerProcess& operator=(const RunnerProcess&) = delete;
   RunnerProcess(RunnerProcess&&) = delete;

@@ -1,6 +1,7 @@
 // Capture-to-decision latency over a run: each frame's time from when the
 // source captured it (CapturedFrame::captured_at) to when its decision was
-// written, summed up as percentiles for the run summary.
+// written, summed up as percentiles for the run summary. The same record
+// keeps each agent's process() wall times (AgentRunStats::process_wall).
 #ifndef MONOCLE_OUTPUT_LATENCY_RECORD_HPP
 #define MONOCLE_OUTPUT_LATENCY_RECORD_HPP
 
@@ -15,6 +16,7 @@ namespace monocle {
 class LatencyRecord {
  public:
   void add(std::chrono::steady_clock::duration latency);
+  void add_ms(double ms);
   // None before the first decision.
   [[nodiscard]] std::optional<LatencySummary> summary() const;
 

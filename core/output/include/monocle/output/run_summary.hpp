@@ -11,6 +11,17 @@
 
 namespace monocle {
 
+// Capture-to-decision latency in milliseconds (output/latency_record.hpp).
+struct LatencySummary {
+  uint64_t decisions = 0;  // how many latencies were measured
+  double p50_ms = 0.0;
+  double p95_ms = 0.0;
+  double p99_ms = 0.0;
+  double max_ms = 0.0;
+  double early_p50_ms = 0.0;  // median over the first tenth of the decisions
+  double late_p50_ms = 0.0;   // median over the last tenth
+};
+
 struct AgentRunStats {
   std::string id;
   uint64_t evaluations = 0;  // confidence checks that succeeded
@@ -21,6 +32,9 @@ struct AgentRunStats {
   std::string isolation = "in_process";
   double confidence_cpu_ms = 0.0;
   double process_cpu_ms = 0.0;
+  // The wall time of each successful process() call, as percentiles
+  // (`decisions` counts the calls); none when it never ran.
+  std::optional<LatencySummary> process_wall;
   bool quarantined = false;
   std::string quarantine_reason;
 };
@@ -34,17 +48,6 @@ struct PublishAccount {
   uint64_t dropped = 0;      // the oldest of a full queue while the broker was away, lost with
                              // a connection, or still queued when the run ended without one
   uint64_t connections = 0;  // 2 or more: it reconnected
-};
-
-// Capture-to-decision latency in milliseconds (output/latency_record.hpp).
-struct LatencySummary {
-  uint64_t decisions = 0;  // how many latencies were measured
-  double p50_ms = 0.0;
-  double p95_ms = 0.0;
-  double p99_ms = 0.0;
-  double max_ms = 0.0;
-  double early_p50_ms = 0.0;  // median over the first tenth of the decisions
-  double late_p50_ms = 0.0;   // median over the last tenth
 };
 
 // What the live view (--serve) did over the run.
@@ -61,6 +64,15 @@ struct LiveInputAccount {
   uint64_t received = 0;        // samples taken
   uint64_t malformed = 0;       // payloads dropped as malformed
   uint64_t unknown_frames = 0;  // frames that found no sample within the timeout
+};
+
+// What the live p99 latency is judged against (docs/performance.md): one
+// frame period plus the slowest agent's estimation, the p99 of its
+// process() wall times (output/latency_bound.hpp says why the p99).
+struct LatencyBound {
+  std::string slowest_agent;
+  double slowest_estimation_ms = 0.0;  // that agent's process() wall time, p99
+  double bound_ms = 0.0;               // frame period + slowest_estimation_ms
 };
 
 struct RunSummary {
@@ -85,8 +97,11 @@ struct RunSummary {
   bool input_failed = false;   // the source broke off (truncated file, camera gone)
   bool output_failed = false;  // an output could not be written: the run stopped there
   std::vector<AgentRunStats> agents;
-  std::optional<PublishAccount> publish;           // with --publish
-  std::optional<LatencySummary> latency;           // none when no decision was written
+  std::optional<PublishAccount> publish;  // with --publish
+  std::optional<LatencySummary> latency;  // none when no decision was written
+  // The source's frame period (1000 / its nominal fps); none without a rate.
+  std::optional<double> frame_period_ms;
+  std::optional<LatencyBound> latency_bound;       // output/latency_bound.hpp
   std::optional<LiveViewSummary> live_view;        // with --serve only
   std::optional<LiveInputAccount> imu_input;       // with a live --imu only
   std::optional<LiveInputAccount> odometry_input;  // with a live --odometry only
