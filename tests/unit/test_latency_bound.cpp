@@ -40,6 +40,19 @@ TEST(LatencyBound, IsTheFramePeriodPlusTheLargestP99OfTheAgentsEstimations) {
   EXPECT_NEAR(bound->bound_ms, 1000.0 / 30.0 + 9.0, 1e-9);
 }
 
+TEST(LatencyBound, TheSteadyP99LeavesTheFirstDecisionOut) {
+  LatencyRecord record;
+  record.add_ms(130.0);  // every agent's first call
+  for (int i = 0; i < 40; ++i) record.add_ms(10.0 + i % 3);
+  const auto latency = record.summary();
+  ASSERT_TRUE(latency.has_value());
+  EXPECT_DOUBLE_EQ(latency->p99_ms, 130.0);  // 41 decisions: the p99 is the slowest
+  EXPECT_DOUBLE_EQ(latency->steady_p99_ms, 12.0);
+  LatencyRecord one;
+  one.add_ms(5.0);
+  EXPECT_DOUBLE_EQ(one.summary()->steady_p99_ms, 5.0);
+}
+
 TEST(LatencyBound, NoneWithoutAFrameRateOrWithoutAnEstimation) {
   EXPECT_FALSE(monocle::latency_bound(std::nullopt, {agent("a", {4.0})}).has_value());
   EXPECT_FALSE(monocle::latency_bound(33.3, {agent("idle", {})}).has_value());

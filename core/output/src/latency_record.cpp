@@ -39,6 +39,8 @@ std::optional<LatencySummary> LatencyRecord::summary() const {
   const auto tenth = static_cast<std::ptrdiff_t>(std::max<size_t>(1, ms_.size() / 10));
   summary.early_p50_ms = percentile({ms_.begin(), ms_.begin() + tenth}, 0.50);
   summary.late_p50_ms = percentile({ms_.end() - tenth, ms_.end()}, 0.50);
+  summary.steady_p99_ms =
+      ms_.size() > 1 ? percentile({ms_.begin() + 1, ms_.end()}, 0.99) : summary.p99_ms;
   return summary;
 }
 

@@ -7,10 +7,10 @@ namespace {
 
 nlohmann::json latency_json(const std::optional<LatencySummary>& latency) {
   if (!latency.has_value()) return nullptr;
-  return {{"decisions", latency->decisions}, {"p50", latency->p50_ms},
-          {"p95", latency->p95_ms},          {"p99", latency->p99_ms},
-          {"max", latency->max_ms},          {"early_p50", latency->early_p50_ms},
-          {"late_p50", latency->late_p50_ms}};
+  return {{"decisions", latency->decisions},  {"p50", latency->p50_ms},
+          {"p95", latency->p95_ms},           {"p99", latency->p99_ms},
+          {"max", latency->max_ms},           {"early_p50", latency->early_p50_ms},
+          {"late_p50", latency->late_p50_ms}, {"steady_p99", latency->steady_p99_ms}};
 }
 
 nlohmann::json process_wall_json(const std::optional<LatencySummary>& wall) {

@@ -20,6 +20,10 @@ struct LatencySummary {
   double max_ms = 0.0;
   double early_p50_ms = 0.0;  // median over the first tenth of the decisions
   double late_p50_ms = 0.0;   // median over the last tenth
+  // The p99 of every decision but the first, which waits for every agent's
+  // first call (their buffers built, caches cold): what the latency bound
+  // judges (output/latency_bound.hpp). The p99 itself when there is one.
+  double steady_p99_ms = 0.0;
 };
 
 struct AgentRunStats {
