@@ -22,6 +22,10 @@ void LatencyRecord::add(std::chrono::steady_clock::duration latency) {
   ms_.push_back(std::chrono::duration<float, std::milli>(latency).count());
 }
 
+void LatencyRecord::add_ms(double ms) {
+  ms_.push_back(static_cast<float>(ms));
+}
+
 std::optional<LatencySummary> LatencyRecord::summary() const {
   if (ms_.empty()) return std::nullopt;
   LatencySummary summary;
@@ -35,6 +39,8 @@ std::optional<LatencySummary> LatencyRecord::summary() const {
   const auto tenth = static_cast<std::ptrdiff_t>(std::max<size_t>(1, ms_.size() / 10));
   summary.early_p50_ms = percentile({ms_.begin(), ms_.begin() + tenth}, 0.50);
   summary.late_p50_ms = percentile({ms_.end() - tenth, ms_.end()}, 0.50);
+  summary.steady_p99_ms =
+      ms_.size() > 1 ? percentile({ms_.begin() + 1, ms_.end()}, 0.99) : summary.p99_ms;
   return summary;
 }
 
