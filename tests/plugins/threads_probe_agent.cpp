@@ -14,6 +14,8 @@ const monocle_agent_descriptor kDescriptor = {
     "1.0.0",
     "Reports cv::getNumThreads() of the process it runs in.",
     nullptr,
+    0,
+    0,  // reserved_r4
     0};
 
 class ThreadsProbe final : public monocle::sdk::Agent {
