@@ -4,7 +4,9 @@
 #define MONOCLE_TESTS_AGENT_REPORTS_HPP
 
 #include <monocle/agent/agent_report.hpp>
+#include <monocle/ontology/confidence_calibration.hpp>
 
+#include <initializer_list>
 #include <string>
 
 namespace monocle::test {
@@ -22,6 +24,21 @@ inline AgentFrameReport fresh_answer(const std::string& id, float confidence, bo
   report.gate_confidence = confidence;
   report.result.obstacle = obstacle ? 1 : 0;
   return report;
+}
+
+// A calibration that takes every named agent's confidence as calibrated
+// already (an identity Platt map), weight 1, no bias: arbiter tests that
+// isolate the fusion itself.
+inline ConfidenceCalibration identity_calibration(std::initializer_list<const char*> ids) {
+  ConfidenceCalibration calibration;
+  for (const char* id : ids) {
+    AgentCalibration agent;
+    agent.agent_id = id;
+    agent.version = "1.0.0";
+    agent.any_answer = ConfidenceMap{};  // platt a=1, b=0: p = confidence
+    calibration.agents.push_back(agent);
+  }
+  return calibration;
 }
 
 }  // namespace monocle::test

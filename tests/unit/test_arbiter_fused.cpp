@@ -13,20 +13,7 @@
 namespace {
 
 using monocle::test::fresh_answer;
-
-// Every agent's confidence taken as calibrated already (an identity Platt
-// map), weight 1, no bias: the fixture isolates the fusion itself.
-monocle::ConfidenceCalibration identity_calibration(std::initializer_list<const char*> ids) {
-  monocle::ConfidenceCalibration calibration;
-  for (const char* id : ids) {
-    monocle::AgentCalibration agent;
-    agent.agent_id = id;
-    agent.version = "1.0.0";
-    agent.any_answer = monocle::ConfidenceMap{};  // platt a=1, b=0: p = confidence
-    calibration.agents.push_back(agent);
-  }
-  return calibration;
-}
+using monocle::test::identity_calibration;
 
 TEST(FusedArbiter, TwoAgreeingHalfSureAgentsOutvoteOneSureAgentThatIsWrong) {
   const std::vector<monocle::AgentFrameReport> reports{

@@ -6,6 +6,7 @@
 
 #include <monocle/agent_abi.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -29,11 +30,14 @@ struct AgentFrameReport {
   bool quarantined = false;
 
   [[nodiscard]] uint64_t age(uint64_t frame) const noexcept { return frame - result_frame; }
-  // The confidence the arbiter uses: the fresh result's when it ran, otherwise
-  // this frame's scene judgement (a carried result is only as good as the
-  // agent's current view of the scene).
+  // The confidence the arbiter uses: the fresh result's when it ran. A
+  // carried result is only as good as the agent's current view of the scene,
+  // and no better than the estimate said when it was computed: the lower of
+  // the two. (The scene judgement alone made a carried optical-flow answer
+  // count almost twice what the same answer counts fresh: 0.95 against
+  // about 0.5; docs/performance.md, "Agreement with all-threads".)
   [[nodiscard]] float confidence() const noexcept {
-    return ran ? result.confidence : gate_confidence;
+    return ran ? result.confidence : std::min(result.confidence, gate_confidence);
   }
 };
 
