@@ -14,10 +14,8 @@ for build in "$old" "$new"; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-data=../shared/data
-clips=("sample|--source tests/data/sample/video.avi --imu tests/data/sample/imu.csv --camera tests/data/sample/camera.yaml")
-[ -f "$data/cup_plain_wall/cup.mp4" ] && clips+=("cup_plain_wall|--source $data/cup_plain_wall/cup.mp4")
-[ -d "$data/visp_cube_floor/frames" ] && clips+=("visp_cube_floor|--source $data/visp_cube_floor/frames --fps 25 --pitch -45")
+# shellcheck source=bench/run_clips.sh
+source bench/run_clips.sh
 [ -d "$data/drone_corridor/episode_01/frames" ] &&
   clips+=("drone_corridor_01|--source $data/drone_corridor/episode_01/frames --fps 5 --camera eval/cameras/drone_corridor.yaml")
 for clip in "${clips[@]}"; do

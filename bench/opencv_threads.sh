@@ -14,10 +14,8 @@ trap 'rm -rf "$work" config/.opencv-threads-0.yaml config/.opencv-threads-1.yaml
 for threads in 0 1; do
   sed "s/^  opencv_threads: .*/  opencv_threads: $threads/" config/ontology.yaml >"config/.opencv-threads-$threads.yaml"
 done
-data=../shared/data
-clips=("sample|--source tests/data/sample/video.avi --imu tests/data/sample/imu.csv --camera tests/data/sample/camera.yaml")
-[ -f "$data/cup_plain_wall/cup.mp4" ] && clips+=("cup_plain_wall|--source $data/cup_plain_wall/cup.mp4")
-[ -d "$data/visp_cube_floor/frames" ] && clips+=("visp_cube_floor|--source $data/visp_cube_floor/frames --fps 25 --pitch -45")
+# shellcheck source=bench/run_clips.sh
+source bench/run_clips.sh
 for clip in "${clips[@]}"; do
   name=${clip%%|*}
   read -r -a args <<<"${clip#*|}"

@@ -56,7 +56,7 @@ target_compile_options(monocle_test_support PRIVATE ${MONOCLE_WARNINGS})
 target_link_libraries(monocle_test_support PUBLIC monocle::sdk monocle_plugin_common ${OpenCV_LIBS} GTest::gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(monocle_test_support PRIVATE MONOCLE_HOST_BINARY="$<TARGET_FILE:monocle>"
-  MONOCLE_TEST_PLUGIN_DIR="${MONOCLE_TEST_PLUGIN_DIR}")
+  MONOCLE_TEST_PLUGIN_DIR="${MONOCLE_TEST_PLUGIN_DIR}" MONOCLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Test plugins built through the real ABI (good and deliberately broken ones).
 add_subdirectory(plugins)

@@ -130,6 +130,30 @@ std::filesystem::path plugin_folder_of(const std::filesystem::path& dir,
   return folder;
 }
 
+std::vector<nlohmann::json> run_sample(const std::filesystem::path& dir,
+                                       const std::string& ontology_yaml,
+                                       const std::filesystem::path& plugin_folder, int frames,
+                                       const std::vector<std::string>& extra) {
+  write_text(dir / "ontology.yaml", ontology_yaml);
+  std::vector<std::string> args{"run",
+                                "--config",
+                                (dir / "ontology.yaml").string(),
+                                "--plugin-path",
+                                plugin_folder.string(),
+                                "--source",
+                                std::string(MONOCLE_SOURCE_DIR) + "/tests/data/sample/video.avi",
+                                "--max-frames",
+                                std::to_string(frames),
+                                "--out",
+                                (dir / "decisions.jsonl").string(),
+                                "--log-level",
+                                "warn"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const HostRun run = run_host(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return read_json_lines(dir / "decisions.jsonl");
+}
+
 std::vector<nlohmann::json> read_json_lines(const std::filesystem::path& file) {
   std::vector<nlohmann::json> lines;
   std::ifstream in(file);

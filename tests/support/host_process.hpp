@@ -73,6 +73,14 @@ size_t lines_in(const std::filesystem::path& file);
 // for a run that loads exactly those.
 std::filesystem::path plugin_folder_of(const std::filesystem::path& dir,
                                        const std::vector<std::string>& test_plugins);
+// Runs the host on the first `frames` frames of the bundled sample with the
+// ontology `ontology_yaml` (written to `dir`/ontology.yaml), the plugins of
+// `plugin_folder` and the options `extra`; expects exit 0 and returns the
+// decision lines (`dir`/decisions.jsonl).
+std::vector<nlohmann::json> run_sample(const std::filesystem::path& dir,
+                                       const std::string& ontology_yaml,
+                                       const std::filesystem::path& plugin_folder, int frames,
+                                       const std::vector<std::string>& extra = {});
 
 // Waits (bounded: 10 s) until `done` holds; what a test asserts is `done`,
 // not the time it took.

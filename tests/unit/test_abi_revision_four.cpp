@@ -29,26 +29,10 @@ fs::path plugin_folder(const TempDir& dir) {
 std::vector<json> run_with(const TempDir& dir, const std::string& agents_yaml,
                            const std::vector<std::string>& extra = {},
                            const std::string& schedule = "all-threads") {
-  monocle::test::write_text(dir / "ontology.yaml", "version: 1\nagents:\n" + agents_yaml);
-  std::vector<std::string> args{"run",
-                                "--config",
-                                (dir / "ontology.yaml").string(),
-                                "--plugin-path",
-                                plugin_folder(dir).string(),
-                                "--source",
-                                std::string(MONOCLE_SOURCE_DIR) + "/tests/data/sample/video.avi",
-                                "--max-frames",
-                                "4",
-                                "--schedule",
-                                schedule,
-                                "--out",
-                                (dir / "decisions.jsonl").string(),
-                                "--log-level",
-                                "warn"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const monocle::test::HostRun run = monocle::test::run_host(args);
-  EXPECT_EQ(run.exit_code, 0) << run.err;
-  return monocle::test::read_json_lines(dir / "decisions.jsonl");
+  std::vector<std::string> options{"--schedule", schedule};
+  options.insert(options.end(), extra.begin(), extra.end());
+  return monocle::test::run_sample(dir.path(), "version: 1\nagents:\n" + agents_yaml,
+                                   plugin_folder(dir), 4, options);
 }
 
 const json& values_of(const json& line, const char* agent) {

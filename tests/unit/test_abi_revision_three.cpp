@@ -25,26 +25,9 @@ fs::path plugin_folder(const TempDir& dir) {
 }
 
 std::vector<json> run_probes(const TempDir& dir, const std::vector<std::string>& extra) {
-  monocle::test::write_text(dir / "ontology.yaml",
-                            "version: 1\nagents:\n  state_probe: {}\n  state_probe_v2: {}\n"
-                            "  frozen_v1: {}\n");
-  std::vector<std::string> args{"run",
-                                "--config",
-                                (dir / "ontology.yaml").string(),
-                                "--plugin-path",
-                                plugin_folder(dir).string(),
-                                "--source",
-                                std::string(MONOCLE_SOURCE_DIR) + "/tests/data/sample/video.avi",
-                                "--max-frames",
-                                "3",
-                                "--out",
-                                (dir / "decisions.jsonl").string(),
-                                "--log-level",
-                                "warn"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const monocle::test::HostRun run = monocle::test::run_host(args);
-  EXPECT_EQ(run.exit_code, 0) << run.err;
-  const std::vector<json> lines = monocle::test::read_json_lines(dir / "decisions.jsonl");
+  const std::vector<json> lines = monocle::test::run_sample(
+      dir.path(), "version: 1\nagents:\n  state_probe: {}\n  state_probe_v2: {}\n  frozen_v1: {}\n",
+      plugin_folder(dir), 3, extra);
   EXPECT_EQ(lines.size(), 3U);
   for (const json& line : lines) {
     for (const char* agent : {"state_probe", "state_probe_v2", "frozen_v1"}) {

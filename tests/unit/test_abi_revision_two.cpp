@@ -16,25 +16,9 @@ using nlohmann::json;
 
 json first_probe(const TempDir& dir, const std::string& sections,
                  const std::vector<std::string>& extra) {
-  monocle::test::write_text(dir / "ontology.yaml",
-                            "version: 1\n" + sections + "agents:\n  geometry_probe: {}\n");
-  std::vector<std::string> args{"run",
-                                "--config",
-                                (dir / "ontology.yaml").string(),
-                                "--plugin-path",
-                                std::string(MONOCLE_TEST_PLUGIN_DIR) + "/geometry",
-                                "--source",
-                                std::string(MONOCLE_SOURCE_DIR) + "/tests/data/sample/video.avi",
-                                "--max-frames",
-                                "3",
-                                "--out",
-                                (dir / "decisions.jsonl").string(),
-                                "--log-level",
-                                "warn"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const monocle::test::HostRun run = monocle::test::run_host(args);
-  EXPECT_EQ(run.exit_code, 0) << run.err;
-  const std::vector<json> lines = monocle::test::read_json_lines(dir / "decisions.jsonl");
+  const std::vector<json> lines = monocle::test::run_sample(
+      dir.path(), "version: 1\n" + sections + "agents:\n  geometry_probe: {}\n",
+      std::string(MONOCLE_TEST_PLUGIN_DIR) + "/geometry", 3, extra);
   EXPECT_EQ(lines.size(), 3U);
   return lines.empty() ? json::object() : lines.front();
 }

@@ -21,6 +21,7 @@
 // a plugin's printf cannot mix into `--out -`. Exit codes: 0 after destroy or
 // end of input, 2 bad arguments, 3 the host is already gone, 4 channel error.
 #include "monocle/base/cpu_clock.hpp"
+#include "monocle/base/opencv_threads.hpp"
 #include "monocle/base/printable_text.hpp"
 #include "monocle/isolation/shared_frames.hpp"
 #include "monocle/isolation/wire.hpp"
@@ -28,8 +29,6 @@
 #include "monocle/plugin/plugin_library.hpp"
 
 #include <monocle/agent_abi.h>
-
-#include <opencv2/core/utility.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -354,8 +353,8 @@ int main(int argc, char** argv) {
   // The loader's own log lines would go to stdout; the host logs what matters.
   spdlog::set_level(spdlog::level::off);
   // Before the plugin is loaded and creates anything: as session.cpp does in
-  // the host. OpenCV reads a negative count as its default.
-  cv::setNumThreads(arguments->opencv_threads == 0 ? -1 : arguments->opencv_threads);
+  // the host.
+  monocle::apply_opencv_threads(arguments->opencv_threads);
 
   std::unique_ptr<Served> served;
   try {

@@ -3,6 +3,7 @@
 #include "monocle/agent/agent_instance.hpp"
 #include "monocle/base/cpu_clock.hpp"
 #include "monocle/base/diagnostics.hpp"
+#include "monocle/base/opencv_threads.hpp"
 #include "monocle/decide/arbiter.hpp"
 #include "monocle/messages/message_sinks.hpp"
 #include "monocle/messages/message_space.hpp"
@@ -16,8 +17,6 @@
 
 #include <monocle/sdk/opencv.hpp>
 #include <monocle/sdk/small_gray.hpp>
-
-#include <opencv2/core/utility.hpp>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -34,12 +33,12 @@ namespace {
 // What the host derives once per frame for the agents that read it (ABI
 // revision 4), in place of each agent deriving its own.
 struct DerivedPlanes {
-  bool colour = true;       // some agent reads `image` in colour
+  bool colour = false;      // some agent reads `image` in colour
   bool small_gray = false;  // some agent reads `small_gray`
 };
 
 DerivedPlanes derived_planes_for(const std::vector<std::unique_ptr<AgentInstance>>& agents) {
-  DerivedPlanes planes{false, false};
+  DerivedPlanes planes;
   for (const std::unique_ptr<AgentInstance>& agent : agents) {
     planes.colour = planes.colour || (agent->reads() & MONOCLE_READS_COLOUR) != 0;
     planes.small_gray = planes.small_gray || (agent->reads() & MONOCLE_READS_SMALL_GRAY) != 0;
@@ -241,9 +240,8 @@ Session::Session(const PreparedHost& host, std::unique_ptr<FrameSource> source,
   // Process-wide, before any agent runs. 1 keeps each OpenCV call on the
   // agent's worker: the workers already run the agents side by side, and
   // OpenCV's own pool on top of them only spins (docs/performance.md,
-  // "OpenCV's threads"). OpenCV reads a negative count as its default.
-  const int opencv_threads = host.ontology.host.opencv_threads;
-  cv::setNumThreads(opencv_threads == 0 ? -1 : opencv_threads);
+  // "OpenCV's threads").
+  apply_opencv_threads(host.ontology.host.opencv_threads);
   state.source = std::move(source);
   state.max_frames = options.max_frames;
   state.stop = options.stop != nullptr ? options.stop : process_stop_flag();
