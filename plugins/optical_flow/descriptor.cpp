@@ -33,6 +33,11 @@ constexpr std::array kParams{
     double_param(keys::kMinCentreRadius, 10.0, 0.0, 1000.0, "px",
                  "per_vector_centre only: vectors this close to the image centre carry no "
                  "usable radial expansion and are ignored"),
+    int_param(keys::kTrackWidth, 0, 0, 4096, "px",
+              "0: corners are found and tracked on the full frame; else on the gray image "
+              "area-averaged by the whole factor nearest to frame width / this (320: 1280x720 "
+              "at 320x180), for a fraction of the cost on large frames, measured less accurate "
+              "(docs/agents-optical-flow.md); every *_px parameter is in the tracked pixels"),
     int_param(keys::kMaxCorners, 300, 16, 2000, "points",
               "cap on the number of tracked FAST corners"),
     double_param(keys::kRedetectBelow, 0.6, 0.0, 1.0, "share of max_corners",

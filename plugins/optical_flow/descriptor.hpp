@@ -13,6 +13,7 @@ inline constexpr const char* kMaxRegions = "max_regions";
 inline constexpr const char* kMinRegionPoints = "min_region_points";
 inline constexpr const char* kObstacleVectorShare = "obstacle_vector_share";
 inline constexpr const char* kMinCentreRadius = "min_centre_radius_px";
+inline constexpr const char* kTrackWidth = "track_width_px";
 inline constexpr const char* kMaxCorners = "max_corners";
 inline constexpr const char* kRedetectBelow = "redetect_below";
 inline constexpr const char* kFastThreshold = "fast_threshold";

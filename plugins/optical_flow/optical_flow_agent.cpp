@@ -96,6 +96,7 @@ OpticalFlowAgent::OpticalFlowAgent(const sdk::Host& host, const sdk::Params& par
     : host_(host),
       settings_(read_settings(params)),
       texture_meter_(settings_.texture),
+      tracking_(settings_.track_width_px),
       tracker_(settings_.tracker),
       fitter_(settings_.ransac_threshold_px, settings_.min_inliers),
       region_finder_(RegionSettings{
@@ -125,7 +126,7 @@ float OpticalFlowAgent::evaluate_confidence(const monocle_frame& frame) {
 }
 
 void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) {
-  const cv::Mat gray = checked_gray(frame);
+  const cv::Mat& gray = tracking_.update(checked_gray(frame));
   const double share = textured_share_of(frame);
   const double texture_q = texture_quality(share, settings_.confidence) *
                            forward_view_quality(frame, settings_.confidence);
@@ -186,12 +187,12 @@ void OpticalFlowAgent::process(const monocle_frame& frame, sdk::Result& result) 
   result.set_obstacle(by_vectors || plugins::common::is_dangerous(rule, distance, estimate.ttc_s));
   result.set_ttc(estimate.ttc_s);
   if (estimate.region.has_value()) {
-    const cv::Rect& box = *estimate.region;
+    const cv::Rect box = tracking_.to_frame(*estimate.region);
     result.set_region(box.x, box.y, box.width, box.height);
   }
   if (estimate.focus_of_expansion.has_value() && in_reach(*estimate.focus_of_expansion)) {
-    result.set_focus_of_expansion(static_cast<float>(estimate.focus_of_expansion->x),
-                                  static_cast<float>(estimate.focus_of_expansion->y));
+    const cv::Point2d focus = tracking_.to_frame(*estimate.focus_of_expansion);
+    result.set_focus_of_expansion(static_cast<float>(focus.x), static_cast<float>(focus.y));
   }
   result.set_confidence(static_cast<float>(grounded_confidence(
       result_confidence(texture_q, tracking_q, settings_.confidence), speed, distance, settings_)));
@@ -202,8 +203,8 @@ FloorSpeed OpticalFlowAgent::floor_speed_of(const monocle_frame& frame, double b
   const std::optional<plugins::common::FloorCamera> camera =
       plugins::common::floor_camera_of(frame);
   if (!camera.has_value()) return {};
-  const FloorSpeed speed =
-      floor_speed_.update(*camera, pair_from_, pair_to_, baseline_s, frame.timestamp_s);
+  const FloorSpeed speed = floor_speed_.update(tracking_.in_tracking_pixels(*camera), pair_from_,
+                                               pair_to_, baseline_s, frame.timestamp_s);
   result.add_value("floor_speed_mps", speed.known ? speed.speed_mps : kNoTtc);
   result.add_value("floor_points", static_cast<double>(speed.floor_points));
   return speed;
@@ -237,10 +238,8 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::S
   result.add_value("scale", nearest->scale);
   result.add_value("divergence_per_s", (nearest->scale - 1.0) / dt_s);
   result.add_value("ttc_fit_s", nearest->ttc_s);
-  if (nearest->focus_of_expansion.has_value()) {
-    result.add_value("foe_x", nearest->focus_of_expansion->x);
-    result.add_value("foe_y", nearest->focus_of_expansion->y);
-  }
+  if (nearest->focus_of_expansion.has_value())
+    add_focus_values(*nearest->focus_of_expansion, result);
   return estimate;
 }
 
@@ -258,8 +257,7 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::whole_frame(double dt_s, const cv::
     result.add_value("rotation_deg_per_s", fit.rotation_rad * 180.0 / std::numbers::pi / dt_s);
     result.add_value("ttc_fit_s", fit_ttc);
     if (fit.focus_of_expansion.has_value()) {
-      result.add_value("foe_x", fit.focus_of_expansion->x);
-      result.add_value("foe_y", fit.focus_of_expansion->y);
+      add_focus_values(*fit.focus_of_expansion, result);
       estimate.focus_of_expansion = fit.focus_of_expansion;
       if (std::isfinite(fit_ttc))
         estimate.region = around_focus(*fit.focus_of_expansion, image_size);
@@ -280,6 +278,12 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::whole_frame(double dt_s, const cv::
     estimate.vector_vote = ttc_rule_s > 0.0 && votes.share_below >= settings_.obstacle_vector_share;
   }
   return estimate;
+}
+
+void OpticalFlowAgent::add_focus_values(const cv::Point2d& focus, sdk::Result& result) const {
+  const cv::Point2d in_frame = tracking_.to_frame(focus);
+  result.add_value("foe_x", in_frame.x);
+  result.add_value("foe_y", in_frame.y);
 }
 
 }  // namespace monocle::agents::optical_flow

@@ -12,6 +12,7 @@
 #include "settings.hpp"
 #include "texture_meter.hpp"
 #include "track_anchors.hpp"
+#include "tracking_image.hpp"
 
 #include <monocle/sdk/agent_plugin.hpp>
 
@@ -52,10 +53,15 @@ class OpticalFlowAgent final : public sdk::Agent {
   FloorSpeed floor_speed_of(const monocle_frame& frame, double baseline_s, sdk::Result& result);
   Estimate whole_frame(double dt_s, const cv::Size& image_size, double ttc_rule_s,
                        sdk::Result& result);
+  // The diagnostic values foe_x, foe_y: a focus of expansion in frame pixels.
+  void add_focus_values(const cv::Point2d& focus, sdk::Result& result) const;
 
   sdk::Host host_;
   Settings settings_;
   TextureMeter texture_meter_;
+  // Estimates work in its pixels (the sizes, the regions, the focus of
+  // expansion) and are brought back to frame pixels when reported.
+  TrackingImage tracking_;
   FeatureTracker tracker_;
   ExpansionFitter fitter_;
   ExpandingRegionFinder region_finder_;

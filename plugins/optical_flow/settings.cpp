@@ -29,6 +29,7 @@ Settings read_settings(const sdk::Params& params) {
       .max_ttc_s = params.number(keys::kMaxTtc),
       .max_gap_s = params.number(keys::kMaxGap),
       .baseline_s = params.number(keys::kBaseline),
+      .track_width_px = params.integer(keys::kTrackWidth),
       .tracker =
           {
               .max_corners = params.integer(keys::kMaxCorners),

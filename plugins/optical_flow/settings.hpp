@@ -60,6 +60,7 @@ struct Settings {
   double max_ttc_s;
   double max_gap_s;
   double baseline_s;
+  int track_width_px;
   TrackerSettings tracker;
   TextureSettings texture;
   ConfidenceSettings confidence;
