@@ -118,6 +118,19 @@ TEST(HostLibrary, PulledFromTheSampleDecidesAsMonocleRun) {
   // last one when the run finished.
   EXPECT_EQ(decision_messages, 150U);
   EXPECT_NE(summary.json.find("\"frames\": 150"), std::string::npos) << summary.json;
+  // What the command line's summary says of timing, typed.
+  EXPECT_EQ(summary.frames_dropped, 0U);
+  EXPECT_EQ(summary.frames_skipped, 0U);
+  ASSERT_TRUE(summary.first_frame_ms.has_value());
+  EXPECT_GT(*summary.first_frame_ms, 0.0);
+  ASSERT_TRUE(summary.latency.has_value());
+  EXPECT_EQ(summary.latency->decisions, 150U);
+  EXPECT_LE(summary.latency->p50_ms, summary.latency->p99_ms);
+  EXPECT_LE(summary.latency->steady_p99_ms, summary.latency->max_ms);
+  ASSERT_TRUE(summary.frame_period_ms.has_value());
+  EXPECT_NEAR(*summary.frame_period_ms, 1000.0 / 15.0, 1e-6);  // the sample's 15 fps
+  ASSERT_TRUE(summary.latency_bound_ms.has_value());
+  EXPECT_GT(*summary.latency_bound_ms, *summary.frame_period_ms);
 }
 
 TEST(HostLibrary, PushedFramesAreDecidedAsTheSameFramesFromTheFile) {

@@ -6,6 +6,7 @@
 #include "monocle/inputs/live_input_address.hpp"
 #include "monocle/ontology/ontology_parse.hpp"
 #include "monocle/ontology/schedule_names.hpp"
+#include "monocle/output/latency_record.hpp"
 #include "monocle/run/host_setup.hpp"
 #include "monocle/run/live_inputs.hpp"
 #include "monocle/run/session.hpp"
@@ -17,6 +18,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 
 namespace monocle::host {
@@ -152,6 +154,9 @@ struct Host::State {
   // The open run, if any; `pushed` is its source in push mode (owned by it).
   std::unique_ptr<Session> session;
   PushedFrames* pushed = nullptr;
+  // Capture to the decision handed back, as `monocle run` measures capture
+  // to the decision line written.
+  LatencyRecord latency;
 
   void require_no_run(const char* call) const {
     if (session) throw Error(std::string(call) + ": a run is open; finish() it first");
@@ -160,6 +165,15 @@ struct Host::State {
   void start(std::unique_ptr<FrameSource> source, SessionOptions options) {
     options.stop = stop;
     session = std::make_unique<Session>(prepared, std::move(source), options);
+    latency = LatencyRecord{};
+  }
+
+  // The public form of the frame the session just decided.
+  std::optional<Decision> decided(const FrameRecord* record) {
+    if (record == nullptr) return std::nullopt;
+    Decision decision = to_public(*record);
+    latency.add(std::chrono::steady_clock::now() - session->frame().captured_at);
+    return decision;
   }
 };
 
@@ -208,9 +222,7 @@ std::optional<Decision> Host::next() {
     if (!state.session || state.pushed != nullptr) {
       throw Error("next: no source is open; call open() first");
     }
-    const FrameRecord* record = state.session->step();
-    if (record == nullptr) return std::nullopt;
-    return to_public(*record);
+    return state.decided(state.session->step());
   });
 }
 
@@ -234,9 +246,7 @@ std::optional<Decision> Host::push(const Frame& frame) {
     if (!state.session) open_push();
     if (state.pushed == nullptr) throw Error("push: a source is open; frames come from it");
     state.pushed->offer(frame);
-    const FrameRecord* record = state.session->step();
-    if (record == nullptr) return std::nullopt;
-    return to_public(*record);
+    return state.decided(state.session->step());
   });
 }
 
@@ -249,6 +259,7 @@ Summary Host::finish() {
     State& state = *state_;
     if (!state.session) throw Error("finish: no run is open");
     RunSummary summary = state.session->finish();
+    summary.latency = state.latency.summary();
     summary.output = "the program";  // what `monocle run` names its --out file
     state.session.reset();
     state.pushed = nullptr;

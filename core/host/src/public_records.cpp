@@ -65,9 +65,19 @@ Summary to_public(const RunSummary& summary) {
   account.frames = summary.frames;
   account.obstacle_frames = summary.obstacle_frames;
   account.unknown_frames = summary.unknown_frames;
+  account.frames_skipped = summary.frames_skipped;
+  account.frames_dropped = summary.frames_dropped;
   account.wall_s = summary.wall_s;
   account.cpu_s = summary.cpu_s;
   account.fps = summary.fps;
+  account.first_frame_ms = summary.first_frame_ms;
+  if (summary.latency.has_value()) {
+    const LatencySummary& latency = *summary.latency;
+    account.latency = LatencyAccount{latency.decisions, latency.p50_ms, latency.p95_ms,
+                                     latency.p99_ms,    latency.max_ms, latency.steady_p99_ms};
+  }
+  account.frame_period_ms = summary.frame_period_ms;
+  if (summary.latency_bound.has_value()) account.latency_bound_ms = summary.latency_bound->bound_ms;
   account.end_reason = summary.end_reason;
   account.input_failed = summary.input_failed;
   for (const AgentRunStats& stats : summary.agents) {

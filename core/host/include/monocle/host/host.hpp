@@ -155,14 +155,37 @@ struct AgentSummary {
   bool quarantined = false;
 };
 
+// Capture-to-decision latency over a run, in milliseconds (docs/output.md,
+// the summary's "latency_ms").
+struct LatencyAccount {
+  std::uint64_t decisions = 0;  // latencies measured
+  double p50_ms = 0.0;
+  double p95_ms = 0.0;
+  double p99_ms = 0.0;
+  double max_ms = 0.0;
+  // The p99 of every decision but the first, which waits for every agent's
+  // first call: what latency_bound_ms judges.
+  double steady_p99_ms = 0.0;
+};
+
 // The run summary (docs/output.md).
 struct Summary {
   std::uint64_t frames = 0;
   std::uint64_t obstacle_frames = 0;
   std::uint64_t unknown_frames = 0;
+  std::uint64_t frames_skipped = 0;  // undecodable frames left out (skip_bad_frames)
+  std::uint64_t frames_dropped = 0;  // left out because the run fell behind: latest frame wins
   double wall_s = 0.0;
   double cpu_s = 0.0;
   double fps = 0.0;
+  // From when the source began to open to its first frame; none without one.
+  std::optional<double> first_frame_ms;
+  std::optional<LatencyAccount> latency;  // none when nothing was decided
+  std::optional<double> frame_period_ms;  // the source's nominal period; none without a rate
+  // One frame period plus the slowest agent's estimation (the p99 of its
+  // process() wall times): what a live run's steady p99 should stay under
+  // (docs/performance.md). None without a period or an estimation.
+  std::optional<double> latency_bound_ms;
   std::string end_reason;  // "end of input", "interrupted", "--max-frames", "input failed: ..."
   bool input_failed = false;
   std::vector<AgentSummary> agents;
