@@ -23,4 +23,11 @@ if(MONOCLE_BUILD_TESTS)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(Bench.MeasureQuickPrintsTheTable PROPERTIES LABELS bench TIMEOUT 120
     PASS_REGULAR_EXPRESSION "\\| 320x240 \\| sample \\| 30 \\|.*\\| 320x240 \\| \\*\\*total, 1 clip\\*\\* \\| 30 \\|.*load average at end")
+  # --keep DIR leaves the re-encoded clip behind for `monocle run` to replay
+  # (docs/performance.md, "F1 at 1280x720"); without it the folder is removed.
+  set(_keep ${CMAKE_CURRENT_BINARY_DIR}/measure-keep)
+  add_test(NAME Bench.MeasureKeepLeavesTheClips
+    COMMAND sh -c "rm -rf '${_keep}' && '$<TARGET_FILE:bench_measure>' --quick --keep '${_keep}' --plugin-path '${MONOCLE_PLUGIN_OUTPUT_DIR}' >/dev/null 2>&1 && test -s '${_keep}/sample.320x240.avi'"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Bench.MeasureKeepLeavesTheClips PROPERTIES LABELS bench TIMEOUT 120)
 endif()

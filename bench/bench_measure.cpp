@@ -11,10 +11,13 @@
 //
 //   bench_measure [--quick] [--repetitions N] [--sizes WxH,...] [--clips NAME,...]
 //                 [--max-frames N] [--root DIR] [--config FILE] [--plugin-path DIR]
+//                 [--keep DIR]
 //
 // Run from the source root (or give --root): clips come from eval/sample.yaml,
 // eval/shared.yaml, eval/drone-corridor.yaml and eval/generated-report.yaml
 // (render those first: build/bin/scenegen --out build/scenarios).
+// --keep DIR writes the re-encoded clips to DIR and leaves them there
+// (CLIP.WxH.avi), so `monocle run` can replay one frame by frame.
 #include "bench_stats.hpp"
 #include "one_core.hpp"
 
@@ -76,6 +79,7 @@ struct Args {
   fs::path root = ".";
   std::optional<fs::path> config;
   std::optional<fs::path> plugins;
+  std::optional<fs::path> keep;  // where the re-encoded clips stay; a temporary folder otherwise
 };
 
 // The clips of the benchmark, by manifest and name: all of the first three
@@ -102,7 +106,7 @@ const std::vector<Pick>& picks() {
   std::cerr << "bench_measure: " << message
             << "\nusage: bench_measure [--quick] [--repetitions N] [--sizes WxH,...] "
                "[--clips NAME,...] [--max-frames N] [--root DIR] [--config FILE] "
-               "[--plugin-path DIR]\n";
+               "[--plugin-path DIR] [--keep DIR]\n";
   std::exit(2);
 }
 
@@ -164,6 +168,8 @@ Args parse_args(int argc, char** argv) {
       args.config = fs::path(value());
     } else if (arg == "--plugin-path") {
       args.plugins = fs::path(value());
+    } else if (arg == "--keep") {
+      args.keep = fs::path(value());
     } else if (arg == "--help" || arg == "-h") {
       usage_error("runs the issue-14 benchmark");
     } else {
@@ -494,8 +500,12 @@ int main(int argc, char** argv) {
   const Args args = parse_args(argc, argv);
   // The table goes to stdout; the host's logs to stderr, where they belong.
   spdlog::set_default_logger(spdlog::stderr_color_mt("bench"));
-  const fs::path folder =
-      fs::temp_directory_path() / fmt::format("bench_measure-{}", static_cast<long>(getpid()));
+  const fs::path folder = args.keep.value_or(
+      fs::temp_directory_path() / fmt::format("bench_measure-{}", static_cast<long>(getpid())));
+  // Only the folder of our own making is removed at the end.
+  const auto remove_folder = [&]() {
+    if (!args.keep) fs::remove_all(folder);
+  };
   try {
     const std::vector<monocle::EvalClip> clips = benchmark_clips(args);
     if (clips.empty()) {
@@ -544,11 +554,12 @@ int main(int argc, char** argv) {
     }
     print_targets(totals);
     fmt::print("load average at end {}\n", load_average());
+    if (args.keep) fmt::print("re-encoded clips kept in {}\n", folder.string());
   } catch (const std::exception& error) {
     std::cerr << "bench_measure: " << error.what() << "\n";
-    fs::remove_all(folder);
+    remove_folder();
     return 1;
   }
-  fs::remove_all(folder);
+  remove_folder();
   return 0;
 }
