@@ -238,8 +238,9 @@ OpticalFlowAgent::Estimate OpticalFlowAgent::per_object(double dt_s, const cv::S
   result.add_value("scale", nearest->scale);
   result.add_value("divergence_per_s", (nearest->scale - 1.0) / dt_s);
   result.add_value("ttc_fit_s", nearest->ttc_s);
-  if (nearest->focus_of_expansion.has_value())
+  if (nearest->focus_of_expansion.has_value()) {
     add_focus_values(*nearest->focus_of_expansion, result);
+  }
   return estimate;
 }
 
