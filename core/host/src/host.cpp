@@ -187,7 +187,9 @@ void Host::open(const SourceOptions& source) {
     state.stop->store(false);
     monocle::SourceOptions opening = source_for(source);
     opening.stop = state.stop.get();  // a live source's wait ends on stop()
-    state.inputs.reset();             // the last run's
+    // The program sees decisions, never the frames: the agents alone ask for colour.
+    opening.colour = agents_read_colour(state.prepared, state.session_options.only);
+    state.inputs.reset();  // the last run's
     state.inputs.emplace(live_inputs_for(source), opening);
     std::unique_ptr<FrameSource> frames = open_frame_source(opening);
     SessionOptions options = state.session_options;

@@ -39,14 +39,26 @@ bool read_bytes(const std::filesystem::path& file, std::vector<uchar>& bytes, st
   return true;
 }
 
+// Whether an image decodes straight to gray when the run needs no colour
+// (SourceOptions::colour): a JPEG (its signature, SOI and the next marker),
+// whose decoder hands out its luma plane as it is, without the chroma
+// upsampling and colour conversion: a third less CPU than colour plus
+// FramePlanes' conversion. OpenCV's other decoders make gray by decoding
+// colour and converting it themselves: PNG, TIFF and WebP are no faster so,
+// BMP and PNM slower (docs/performance.md); those decode as in colour.
+bool decodes_to_gray(const std::vector<uchar>& bytes) {
+  return bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+}
+
 class ImageFolderSource final : public FrameSource {
  public:
   ImageFolderSource(std::filesystem::path folder, std::vector<std::filesystem::path> images,
-                    double fps, bool skip_bad_frames)
+                    double fps, bool skip_bad_frames, bool colour)
       : folder_(std::move(folder)),
         images_(std::move(images)),
         fps_(fps),
-        skip_bad_frames_(skip_bad_frames) {}
+        skip_bad_frames_(skip_bad_frames),
+        colour_(colour) {}
 
   // Decodes image `index` into decoded_; false with `why` when it cannot.
   bool decode(size_t index, std::string& why) {
@@ -64,10 +76,15 @@ class ImageFolderSource final : public FrameSource {
     // the same from frame to frame (frame_source.hpp), at a fraction of the
     // decoding's cost.
     scratch_.release();
+    // IMREAD_UNCHANGED keeps gray images gray (no BGR round trip) and lets
+    // FramePlanes bring 16-bit and alpha images to 8-bit on its own terms.
+    // The orientation is ignored in gray as it is in colour (UNCHANGED):
+    // the same pixels either way, only without colour.
+    const bool gray = !colour_ && decodes_to_gray(bytes_);
+    const int flags =
+        gray ? cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION : cv::IMREAD_UNCHANGED;
     try {
-      // IMREAD_UNCHANGED keeps gray images gray (no BGR round trip) and lets
-      // FramePlanes bring 16-bit and alpha images to 8-bit on its own terms.
-      cv::imdecode(bytes_, cv::IMREAD_UNCHANGED, &scratch_);
+      cv::imdecode(bytes_, flags, &scratch_);
     } catch (const cv::Exception& error) {
       why = std::string("decoder error: ") + error.what();
       return false;
@@ -83,6 +100,7 @@ class ImageFolderSource final : public FrameSource {
       return false;
     }
     scratch_.copyTo(decoded_);
+    decoded_gray_ = decoded_gray_ || gray;
     return true;
   }
 
@@ -136,7 +154,8 @@ class ImageFolderSource final : public FrameSource {
   [[nodiscard]] std::string describe() const override {
     return "image folder " + folder_.string() + " (" + std::to_string(images_.size()) +
            " images, " + std::to_string(first_size_.width) + "x" +
-           std::to_string(first_size_.height) + ", " + fps_text(fps_) + ")";
+           std::to_string(first_size_.height) + ", " + fps_text(fps_) +
+           (decoded_gray_ ? ", decoded to gray" : "") + ")";
   }
 
   [[nodiscard]] double nominal_fps() const noexcept override { return fps_; }
@@ -182,9 +201,11 @@ class ImageFolderSource final : public FrameSource {
   std::vector<std::filesystem::path> images_;
   double fps_;
   bool skip_bad_frames_;
-  std::vector<uchar> bytes_;  // encoded file, capacity kept between images
-  cv::Mat scratch_;           // what imdecode made of the latest file
-  cv::Mat decoded_;           // the latest good image; same buffer while the size stays
+  bool colour_;                // SourceOptions::colour
+  bool decoded_gray_ = false;  // an image was decoded straight to gray (!colour_)
+  std::vector<uchar> bytes_;   // encoded file, capacity kept between images
+  cv::Mat scratch_;            // what imdecode made of the latest file
+  cv::Mat decoded_;            // the latest good image; same buffer while the size stays
   FramePlanes planes_;
   cv::Size first_size_;
   bool primed_size_ = false;  // first_size_ is known
@@ -216,7 +237,7 @@ std::unique_ptr<FrameSource> open_image_folder(const std::filesystem::path& fold
   if (!problems.empty()) throw InputError(std::move(problems));
 
   auto source = std::make_unique<ImageFolderSource>(folder, std::move(images), *options.fps,
-                                                    options.skip_bad_frames);
+                                                    options.skip_bad_frames, options.colour);
   source->prime();
   return source;
 }

@@ -48,7 +48,10 @@ RunSummary run_session(const RunOptions& options) {
   // Open everything that can fail on user input before creating any agent:
   // the source, the decisions file and the summary file.
   SourceOptions source_options = options.source;
-  source_options.stop = options.session.stop.get();   // a live source's wait ends on a signal
+  source_options.stop = options.session.stop.get();  // a live source's wait ends on a signal
+  // The overlay video and the live view draw the frames as captured.
+  source_options.colour = agents_read_colour(host, options.session.only) ||
+                          options.overlay.has_value() || options.serve.has_value();
   LiveInputs inputs(options.inputs, source_options);  // before the source, which reads them
   const auto source_opened_at = std::chrono::steady_clock::now();
   std::unique_ptr<FrameSource> source = open_frame_source(source_options);

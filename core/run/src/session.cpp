@@ -9,6 +9,7 @@
 #include "monocle/messages/message_space.hpp"
 #include "monocle/output/latency_bound.hpp"
 #include "monocle/output/latency_record.hpp"
+#include "monocle/plugin/plugin_library.hpp"
 #include "monocle/schedule/scheduler.hpp"
 #include "monocle/schedule/scheduler_factory.hpp"
 
@@ -189,6 +190,16 @@ void warn_if_orientation_unknown(const PreparedHost& host, const SourceOptions& 
       "floor_detection is enabled but the camera orientation is unknown (no --imu, no --pitch): "
       "it finds the floor from the camera's pitch, so it cannot run as designed and its "
       "confidence stays 0; pass --imu FILE or --pitch DEG, or disable it in the ontology");
+}
+
+bool agents_read_colour(const PreparedHost& host, const std::optional<std::string>& only) {
+  const std::vector<std::string> ids =
+      only.has_value() ? std::vector<std::string>{*only} : host.active_ids;
+  return std::any_of(ids.begin(), ids.end(), [&](const std::string& id) {
+    const std::shared_ptr<const PluginLibrary> plugin = host.catalog.find(id);
+    // An id the session will refuse (--only of no active agent): colour, as ever.
+    return plugin == nullptr || (plugin->schema().reads & MONOCLE_READS_COLOUR) != 0;
+  });
 }
 
 std::atomic<bool>& stop_requested() noexcept {

@@ -49,6 +49,8 @@ RunSummary trace_clip(const PreparedHost& host, const EvalClip& clip, const Clip
   source.fps = clip.fps;
   source.imu = clip.imu;
   source.fixed_pitch_deg = clip.pitch_deg;
+  // The report's pictures open the clip again, in colour (plots.cpp).
+  source.colour = agents_read_colour(host, options.only);
   // The clip's own camera and its labels' danger rule: the system answers
   // the question the labels ask.
   options.camera = truth.camera.camera;

@@ -35,7 +35,7 @@ struct CapturedFrame {
   uint64_t sequence = 0;   // 0-based
   double timestamp_s = 0;  // from the container for files, the clock for live sources
   cv::Mat image;           // BGR8 or GRAY8 as decoded
-  cv::Mat gray;            // GRAY8, same size
+  cv::Mat gray;            // GRAY8, same size: `image` itself when that is GRAY8
   std::optional<Orientation> orientation;
   std::optional<double> speed_mps;  // forward speed, from --odometry or --speed
   // With a live --imu / --odometry: how old the value taken was; with none
@@ -67,6 +67,12 @@ struct SourceOptions {
   // An image of a folder that does not decode is skipped (counted, warned
   // about) instead of ending the run (--skip-bad-frames).
   bool skip_bad_frames = false;
+  // The run needs the frames in colour: an agent reads colour, or an output
+  // draws the frames (the overlay video, the live view). Without that, a
+  // source whose decoder makes gray for less than colour plus a conversion
+  // (a folder's JPEG images) decodes straight to GRAY8, and `image` is the
+  // gray plane; the others decode as they do in colour (docs/sources.md).
+  bool colour = true;
   // Set when the run is to end (a signal): a source that waits for its next
   // frame (a GStreamer pipeline with nothing to give) looks at it every
   // 200 ms and then ends its stream. nullptr: nothing asks.

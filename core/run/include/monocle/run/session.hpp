@@ -68,6 +68,15 @@ struct SessionOptions {
 void warn_if_orientation_unknown(const PreparedHost& host, const SourceOptions& source,
                                  const SessionOptions& session);
 
+// Whether an agent the session would create (`only`, else every active
+// agent) reads the colour image (MONOCLE_READS_COLOUR; a plugin of revision
+// 3 or older counts as reading it). Known from the plugins' descriptors,
+// before the source opens: a run without such an agent, and without an
+// output that draws the frames, opens its source with colour off
+// (SourceOptions::colour).
+[[nodiscard]] bool agents_read_colour(const PreparedHost& host,
+                                      const std::optional<std::string>& only);
+
 class Session {
  public:
   // [host-main] Creates the agents of `host` (or `options.only` alone), the
