@@ -79,7 +79,7 @@ class ImageFolderSource final : public FrameSource {
     // IMREAD_UNCHANGED keeps gray images gray (no BGR round trip) and lets
     // FramePlanes bring 16-bit and alpha images to 8-bit on its own terms.
     // The orientation is ignored in gray as it is in colour (UNCHANGED):
-    // the same pixels either way, only without colour.
+    // the same picture either way, only without colour.
     const bool gray = !colour_ && decodes_to_gray(bytes_);
     const int flags =
         gray ? cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION : cv::IMREAD_UNCHANGED;
