@@ -82,12 +82,35 @@ std::optional<AgentCalibration> fit_candidate(const Candidate& candidate,
   return fitted;
 }
 
-double loss_of(const AgentCalibration& calibration, const std::vector<AnswerSample>& samples) {
-  double sum = 0.0;
+// Mean log loss of `probability_right` on `samples`, balanced by answer: the
+// mean over obstacle answers and the mean over clear answers count alike.
+// Obstacle answers are rare (one in ten or fewer for most agents), so over all
+// answers at once a map that is poor on them but good on clear ones wins the
+// choice, and on unseen clips it turns real obstacles down (docs/calibration.md).
+template <typename ProbabilityRight>
+double balanced_loss(const std::vector<AnswerSample>& samples,
+                     const ProbabilityRight& probability_right) {
+  std::array<double, 2> sum{};
+  std::array<size_t, 2> count{};
   for (const AnswerSample& s : samples) {
-    sum += outcome_loss(calibration.probability_right(s.obstacle, s.confidence), s.right);
+    const size_t kind = s.obstacle ? 1 : 0;
+    sum[kind] += outcome_loss(probability_right(s), s.right);
+    ++count[kind];
   }
-  return samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
+  double total = 0.0;
+  size_t kinds = 0;
+  for (size_t kind = 0; kind < 2; ++kind) {
+    if (count[kind] == 0) continue;
+    total += sum[kind] / static_cast<double>(count[kind]);
+    ++kinds;
+  }
+  return kinds == 0 ? 0.0 : total / static_cast<double>(kinds);
+}
+
+double loss_of(const AgentCalibration& calibration, const std::vector<AnswerSample>& samples) {
+  return balanced_loss(samples, [&](const AnswerSample& s) {
+    return calibration.probability_right(s.obstacle, s.confidence);
+  });
 }
 
 // Fold of each clip: clips dealt round-robin into at most `folds` folds.
@@ -104,7 +127,8 @@ std::vector<size_t> fold_of_clips(const std::vector<AnswerSample>& samples, size
   return fold;
 }
 
-// Held-out log loss of `candidate`: fitted without each fold, scored on it.
+// Held-out log loss of `candidate` (balanced by answer, as loss_of): fitted
+// without each fold, scored on it.
 // With one clip only, the frames are split into contiguous halves instead.
 std::optional<double> held_out_loss(const Candidate& candidate,
                                     const std::vector<AnswerSample>& samples,
@@ -233,9 +257,8 @@ std::optional<AgentCalibration> fit_agent(const std::vector<AnswerSample>& sampl
   report = AgentFitReport{};
   report.samples = samples.size();
   if (samples.size() < options.least_samples) return std::nullopt;
-  double stated = 0.0;
-  for (const AnswerSample& s : samples) stated += outcome_loss(s.confidence, s.right);
-  report.stated_log_loss = stated / static_cast<double>(samples.size());
+  report.stated_log_loss =
+      balanced_loss(samples, [](const AnswerSample& s) { return s.confidence; });
 
   const std::array<Candidate, 4> candidates{
       Candidate{CalibrationMethod::isotonic, Split::any},

@@ -7,7 +7,10 @@
 // log-odds), each for every answer at once or separately for "obstacle" and
 // "clear" answers. The one with the lowest log loss on held-out clips wins:
 // folds are whole clips, because neighbouring frames of one clip are nearly
-// the same sample and would make any curve look good.
+// the same sample and would make any curve look good. The loss is balanced by
+// answer (the mean of the obstacle answers' and the clear answers' mean
+// losses), so that the rare answer, obstacle, weighs in the choice as much as
+// the common one.
 #ifndef MONOCLE_EVAL_CONFIDENCE_FIT_HPP
 #define MONOCLE_EVAL_CONFIDENCE_FIT_HPP
 
@@ -39,9 +42,9 @@ struct FitOptions {
 struct AgentFitReport {
   std::string choice;  // "isotonic, by answer", "platt, any answer", ...
   size_t samples = 0;
-  double held_out_log_loss = 0.0;            // the winner's, on clips it was not fitted on
-  double stated_log_loss = 0.0;              // the stated confidence's, on the same answers
-  std::map<std::string, double> candidates;  // every candidate's held-out log loss
+  double held_out_log_loss = 0.0;            // the winner's (balanced), on clips not fitted on
+  double stated_log_loss = 0.0;              // the stated confidence's (balanced), same answers
+  std::map<std::string, double> candidates;  // every candidate's held-out (balanced) log loss
 };
 
 ConfidenceMap fit_isotonic(const std::vector<AnswerSample>& samples, size_t least_bin_count);
