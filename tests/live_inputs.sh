@@ -10,7 +10,8 @@
 #      malformed ones (warned about in one line) and the unknown frames; the
 #      silence is warned about once, not per frame;
 #   2. --odometry udp://... with --input-timeout 0.3: the same from a python3
-#      UDP sender, ages within 0.3 s, exact counts (loopback UDP);
+#      UDP sender, ages within 0.3 s, exact counts (loopback UDP), a packet
+#      sent late dropped and counted as out of order;
 #   3. a broker absent at the start, started, killed mid-run and restarted: the
 #      run goes to its end with exit 0; the input is unknown, known, unknown
 #      and known again; each outage warned about;
@@ -143,6 +144,8 @@ for i in range(40):
     if i == 5:
         for bad in [b"{}", b'{"t": 1.0, "speed_mps": "fast"}']:
             s.sendto(bad, ("127.0.0.1", int(sys.argv[1])))
+        # A packet delivered late: sent before the sample just taken.
+        s.sendto(json.dumps({"t": 0.2, "speed_mps": 9.0}).encode(), ("127.0.0.1", int(sys.argv[1])))
     time.sleep(0.05)
 PY
 status=0
@@ -159,6 +162,7 @@ assert all(a is None for a in ages[-20:]), ages[-20:]
 assert all("imu_age_ms" not in line["inputs"] for line in lines), "an IMU age without a live --imu"
 account = json.load(open(sys.argv[2]))["inputs"]["odometry"]
 assert account["received"] == 40 and account["malformed"] == 2, account
+assert account["out_of_order"] == 1, account
 assert account["unknown_frames"] == ages.count(None), (account, ages.count(None))
 assert account["address"].startswith("udp://127.0.0.1:"), account
 print(f"odometry: {len(known)} frames known (max age {max(known):.1f} ms), summary {account}")

@@ -2,7 +2,8 @@
 // moves (hardware/live_value.hpp, inputs/latest_value.hpp): each frame takes
 // the newest sample with its age; past the timeout the value is unknown;
 // silence and return are logged once each, however many frames pass, and
-// malformed samples are dropped and counted, never taken.
+// malformed samples are dropped and counted, never taken; so are samples
+// delivered after a newer one.
 #include <monocle/hardware/frame_source.hpp>
 #include <monocle/hardware/live_value.hpp>
 #include <monocle/inputs/latest_value.hpp>
@@ -121,6 +122,37 @@ TEST(LatestValue, DropsAndCountsMalformedSamplesKeepingTheLastGoodOne) {
   EXPECT_EQ(value.received(), 1U);
   EXPECT_DOUBLE_EQ(value.latest()->value, 0.5);
   EXPECT_EQ(value.latest()->received_at, kStart);
+}
+
+TEST(LatestValue, DropsASampleDeliveredAfterANewerOneAndCountsIt) {
+  // UDP delivered t 2.0 before t 1.9: the older reading must not replace the newer.
+  LatestValue<double> value("--odometry test");
+  value.offer(R"({"t": 2.0, "speed_mps": 0.8})", kStart);
+  value.offer(R"({"t": 1.9, "speed_mps": 0.3})", kStart + milliseconds(5));
+  EXPECT_DOUBLE_EQ(value.latest()->value, 0.8);
+  EXPECT_EQ(value.latest()->received_at, kStart);
+  EXPECT_EQ(value.out_of_order(), 1U);
+  EXPECT_EQ(value.received(), 1U);
+  EXPECT_EQ(value.malformed(), 0U);
+  // The same time again is not older: taken (a sender at a coarse clock).
+  value.offer(R"({"t": 2.0, "speed_mps": 0.9})", kStart + milliseconds(10));
+  EXPECT_DOUBLE_EQ(value.latest()->value, 0.9);
+  value.offer(R"({"t": 2.1, "speed_mps": 1.0})", kStart + milliseconds(60));
+  EXPECT_DOUBLE_EQ(value.latest()->value, 1.0);
+  EXPECT_EQ(value.received(), 3U);
+  EXPECT_EQ(value.out_of_order(), 1U);
+}
+
+TEST(LatestValue, ASenderWhoseTimeStartsAgainIsTakenNotDroppedForever) {
+  // A restarted sender counts t from 0 again: more than 1 s back is a new
+  // start, and every sample after it is taken.
+  LatestValue<Orientation> value("--imu test");
+  value.offer(R"({"t": 500.0, "pitch_deg": -10})", kStart);
+  value.offer(R"({"t": 0.05, "pitch_deg": -20})", kStart + milliseconds(100));
+  value.offer(R"({"t": 0.10, "pitch_deg": -21})", kStart + milliseconds(150));
+  EXPECT_FLOAT_EQ(value.latest()->value.pitch_deg, -21.0F);
+  EXPECT_EQ(value.received(), 3U);
+  EXPECT_EQ(value.out_of_order(), 0U);
 }
 
 TEST(LiveInput, AFrameTakesTheFreshValueWithItsAgeOrNothing) {

@@ -9,6 +9,11 @@ namespace {
 
 constexpr std::chrono::seconds kWarningInterval{5};
 constexpr size_t kShownPayload = 80;  // characters of a refused payload in the warning
+// A sample sent up to this long before the latest one arrived after it: UDP
+// delivers out of order, and taking it would put an older reading in place of
+// a newer one. Further back than this is the sender's clock starting again
+// (a restarted sender whose "t" counts from its own start), not a late packet.
+constexpr double kReorderWindowS = 1.0;
 
 std::variant<Sample<Orientation>, std::string> parse(std::string_view payload, Orientation*) {
   return parse_orientation_payload(payload);
@@ -20,18 +25,26 @@ std::variant<Sample<double>, std::string> parse(std::string_view payload, double
 }  // namespace
 
 template <class T>
-LatestValue<T>::LatestValue(std::string name) : name_(std::move(name)), gate_(kWarningInterval) {}
+LatestValue<T>::LatestValue(std::string name)
+    : name_(std::move(name)), gate_(kWarningInterval), late_gate_(kWarningInterval) {}
 
 template <class T>
 void LatestValue<T>::offer(std::string_view payload, SteadyClock::time_point received_at) noexcept {
   try {
     auto parsed = parse(payload, static_cast<T*>(nullptr));
     if (const Sample<T>* sample = std::get_if<Sample<T>>(&parsed)) {
-      {
-        const std::lock_guard lock(mutex_);
-        latest_ = Timed<T>{sample->value, received_at, sample->t};
+      if (take(*sample, received_at)) {
+        ++received_;
+        return;
       }
-      ++received_;
+      ++out_of_order_;
+      if (!late_gate_.allow(received_at)) return;
+      spdlog::warn(
+          "{}: dropped a sample sent before the one already taken (t {} after {}){}", name_,
+          sample->t, last_sender_t_.value_or(0.0),
+          late_gate_.held_back() > 0
+              ? fmt::format("; {} more dropped since the last warning", late_gate_.held_back())
+              : std::string());
       return;
     }
     ++malformed_;
@@ -45,6 +58,22 @@ void LatestValue<T>::offer(std::string_view payload, SteadyClock::time_point rec
                      : std::string());
   } catch (...) {  // out of memory while logging: the sample is lost, the run goes on
   }
+}
+
+template <class T>
+bool LatestValue<T>::take(const Sample<T>& sample, SteadyClock::time_point received_at) {
+  const bool earlier = last_sender_t_.has_value() && sample.t < *last_sender_t_;
+  if (earlier && *last_sender_t_ - sample.t <= kReorderWindowS) return false;
+  if (earlier) {
+    spdlog::info(
+        "{}: the sender's time went back {:.3f} s (t {} after {}): taken as the sender "
+        "starting again",
+        name_, *last_sender_t_ - sample.t, sample.t, *last_sender_t_);
+  }
+  last_sender_t_ = sample.t;
+  const std::lock_guard lock(mutex_);
+  latest_ = Timed<T>{sample.value, received_at, sample.t};
+  return true;
 }
 
 template <class T>

@@ -74,13 +74,16 @@ nlohmann::json input_json(const LiveInputAccount& input) {
   return {{"address", input.address},
           {"received", input.received},
           {"malformed", input.malformed},
+          {"out_of_order", input.out_of_order},
           {"unknown_frames", input.unknown_frames}};
 }
 
 std::string input_text(const char* flag, const LiveInputAccount& input) {
   return fmt::format(
-      "  {} {}: {} sample(s) received, {} malformed dropped, unknown on {} frame(s)\n", flag,
-      input.address, input.received, input.malformed, input.unknown_frames);
+      "  {} {}: {} sample(s) received, {} malformed dropped, {} out of order dropped, unknown "
+      "on {} frame(s)\n",
+      flag, input.address, input.received, input.malformed, input.out_of_order,
+      input.unknown_frames);
 }
 
 }  // namespace

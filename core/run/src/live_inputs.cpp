@@ -38,7 +38,7 @@ template <class T>
 std::optional<LiveInputAccount> LiveInputs::account(const std::optional<Input<T>>& input) {
   if (!input.has_value()) return std::nullopt;
   return LiveInputAccount{input->address, input->value->received(), input->value->malformed(),
-                          input->unknown_frames};
+                          input->value->out_of_order(), input->unknown_frames};
 }
 
 LiveInputs::LiveInputs(const LiveInputOptions& options, SourceOptions& source)

@@ -67,6 +67,7 @@ struct LiveInputAccount {
   std::string address;          // mqtt://HOST:PORT/TOPIC or udp://HOST:PORT
   uint64_t received = 0;        // samples taken
   uint64_t malformed = 0;       // payloads dropped as malformed
+  uint64_t out_of_order = 0;    // samples dropped as sent before the latest taken
   uint64_t unknown_frames = 0;  // frames that found no sample within the timeout
 };
 
