@@ -16,8 +16,13 @@
 // Run from the source root (or give --root): clips come from eval/sample.yaml,
 // eval/shared.yaml, eval/drone-corridor.yaml and eval/generated-report.yaml
 // (render those first: build/bin/scenegen --out build/scenarios).
-// --keep DIR writes the re-encoded clips to DIR and leaves them there
-// (CLIP.WxH.avi), so `monocle run` can replay one frame by frame.
+// Each clip is centre-cropped to the size's aspect ratio, then scaled (square
+// pixels, as a camera of that size would see); a clip with a camera file runs
+// with it adjusted to the crop (CLIP.WxH.camera.yaml: a horizontal crop
+// narrows the field of view).
+// --keep DIR writes the re-encoded clips and their cameras to DIR and leaves
+// them there (CLIP.WxH.avi, CLIP.WxH.camera.yaml), so `monocle run` can
+// replay one frame by frame (docs/performance.md, "F1 at 1280x720").
 #include "bench_stats.hpp"
 #include "one_core.hpp"
 
@@ -27,6 +32,7 @@
 #include <monocle/eval/metrics.hpp>
 #include <monocle/eval/trace.hpp>
 #include <monocle/hardware/frame_source.hpp>
+#include <monocle/ontology/ontology_parse.hpp>
 #include <monocle/output/run_summary.hpp>
 #include <monocle/run/host_setup.hpp>
 #include <monocle/run/session.hpp>
@@ -43,9 +49,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -203,24 +211,109 @@ std::vector<monocle::EvalClip> benchmark_clips(const Args& args) {
   return clips;
 }
 
-// `clip` decoded by the host's own source and written at `size` as MJPG:
-// every clip then costs the same decode at the same size.
-fs::path reencode(const monocle::EvalClip& clip, const FrameSize& size, const fs::path& folder) {
+// The centre of a `source`-sized frame with `target`'s aspect ratio: what a
+// camera of that aspect ratio would see, so scaling it to `target` keeps the
+// pixels square (the cameras are described by a horizontal field of view with
+// square pixels; a stretch would make floor distances and vertical angles
+// wrong, docs/performance.md "F1 at 1280x720").
+cv::Rect centre_crop(const cv::Size& source, const FrameSize& target) {
+  // source.width / source.height against target.width / target.height, in
+  // integers so an equal aspect ratio is never cropped by a rounding.
+  const int64_t source_wide = static_cast<int64_t>(source.width) * target.height;
+  const int64_t target_wide = static_cast<int64_t>(target.width) * source.height;
+  if (source_wide > target_wide) {
+    const int width =
+        std::clamp(static_cast<int>(std::lround(static_cast<double>(target_wide) / target.height)),
+                   1, source.width);
+    return {(source.width - width) / 2, 0, width, source.height};
+  }
+  const int height =
+      std::clamp(static_cast<int>(std::lround(static_cast<double>(source_wide) / target.width)), 1,
+                 source.height);
+  return {0, (source.height - height) / 2, source.width, height};
+}
+
+// `camera` as seen through `crop` of a `source`-sized frame scaled to
+// `target`. A field of view narrows with a horizontal crop (hfov' =
+// 2 atan(tan(hfov / 2) crop / source)); intrinsics in source pixels move to
+// the crop's corner and scale with it. A vertical crop keeps the field of
+// view.
+monocle::CameraSettings cropped_camera(monocle::CameraSettings camera, const cv::Size& source,
+                                       const cv::Rect& crop, const FrameSize& target) {
+  if (camera.fx.has_value()) {
+    const double scale_x = static_cast<double>(target.width) / crop.width;
+    const double scale_y = static_cast<double>(target.height) / crop.height;
+    camera.cx = (camera.cx.value_or(0.5 * source.width) - crop.x) * scale_x;
+    camera.cy = (camera.cy.value_or(0.5 * source.height) - crop.y) * scale_y;
+    camera.fy = camera.fy.value_or(*camera.fx) * scale_y;
+    camera.fx = *camera.fx * scale_x;
+  } else if (crop.width < source.width) {
+    // camera_for's default when a camera gives neither.
+    const double half_rad = camera.hfov_deg.value_or(60.0) * std::numbers::pi / 360.0;
+    const double narrowed = std::atan(std::tan(half_rad) * crop.width / source.width);
+    camera.hfov_deg = narrowed * 360.0 / std::numbers::pi;
+  }
+  return camera;
+}
+
+// A camera file `load_camera_file` reads back as `file`, every value written
+// out (the danger rule's defaults are not the file's to guess).
+void write_camera_file(const monocle::CameraFile& file, const fs::path& out,
+                       const std::string& from) {
+  std::ofstream yaml(out);
+  yaml << "# " << from << ", adjusted by bench_measure to its centre crop (square pixels)\n";
+  if (file.camera) {
+    const monocle::CameraSettings& c = *file.camera;
+    yaml << fmt::format("camera:\n  height_m: {}\n", c.height_m);
+    if (c.fx) {
+      yaml << fmt::format("  fx: {}\n  fy: {}\n  cx: {}\n  cy: {}\n", *c.fx, *c.fy, *c.cx, *c.cy);
+    } else {
+      yaml << fmt::format("  hfov_deg: {}\n", *c.hfov_deg);
+    }
+    yaml << fmt::format("  k1: {}\n  k2: {}\n", c.k1, c.k2);
+    if (c.pitch_deg)
+      yaml << fmt::format("  pitch_deg: {}\n  roll_deg: {}\n", *c.pitch_deg, c.roll_deg);
+  }
+  if (file.danger) {
+    yaml << fmt::format("danger:\n  distance_m: {}\n  ttc_s: {}\n", file.danger->distance_m,
+                        file.danger->ttc_s);
+  }
+  if (!yaml) throw std::runtime_error("cannot write " + out.string());
+}
+
+// A clip at one size: the video, and the camera it runs with adjusted to the
+// crop when it has one.
+struct Reencoded {
+  fs::path video;
+  std::optional<fs::path> camera;
+};
+
+// `clip` decoded by the host's own source, centre-cropped to `size`'s aspect
+// ratio and written at `size` as MJPG: every clip then costs the same decode
+// at the same size, and is seen as by a camera of that size. `ontology_camera`
+// is the camera of a clip without a camera file (the ontology's), adjusted
+// alike.
+Reencoded reencode(const monocle::EvalClip& clip, const FrameSize& size, const fs::path& folder,
+                   const std::optional<monocle::CameraSettings>& ontology_camera) {
   monocle::SourceOptions options;
   options.source = clip.source.string();
   options.fps = clip.fps;
   const std::unique_ptr<monocle::FrameSource> source = monocle::open_frame_source(options);
   const double fps = source->nominal_fps() > 0.0 ? source->nominal_fps() : 30.0;
-  const fs::path out = folder / (clip.name + "." + size.name() + ".avi");
-  cv::VideoWriter writer(out.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps,
+  Reencoded reencoded;
+  reencoded.video = folder / (clip.name + "." + size.name() + ".avi");
+  cv::VideoWriter writer(reencoded.video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps,
                          cv::Size(size.width, size.height), true);
-  if (!writer.isOpened()) throw std::runtime_error("cannot write " + out.string());
+  if (!writer.isOpened()) throw std::runtime_error("cannot write " + reencoded.video.string());
   monocle::CapturedFrame frame;
   cv::Mat scaled;
   cv::Mat colour;
+  std::optional<std::pair<cv::Size, cv::Rect>> first_crop;  // what the camera is adjusted to
   while (source->next(frame)) {
-    const bool smaller = size.width < frame.image.cols;
-    cv::resize(frame.image, scaled, cv::Size(size.width, size.height), 0, 0,
+    const cv::Rect crop = centre_crop(frame.image.size(), size);
+    if (!first_crop) first_crop.emplace(frame.image.size(), crop);
+    const bool smaller = size.width < crop.width;
+    cv::resize(frame.image(crop), scaled, cv::Size(size.width, size.height), 0, 0,
                smaller ? cv::INTER_AREA : cv::INTER_LINEAR);
     if (scaled.channels() == 1) {
       cv::cvtColor(scaled, colour, cv::COLOR_GRAY2BGR);
@@ -229,7 +322,23 @@ fs::path reencode(const monocle::EvalClip& clip, const FrameSize& size, const fs
       writer.write(scaled);
     }
   }
-  return out;
+  if (first_crop && (clip.camera || ontology_camera)) {
+    // Without a camera file the danger rule stays the ontology's: the file
+    // written has no danger section then.
+    monocle::CameraFile camera;
+    if (clip.camera) {
+      camera = monocle::load_camera_file(*clip.camera);
+    } else {
+      camera.camera = ontology_camera;
+    }
+    if (camera.camera) {
+      camera.camera = cropped_camera(*camera.camera, first_crop->first, first_crop->second, size);
+    }
+    reencoded.camera = folder / (clip.name + "." + size.name() + ".camera.yaml");
+    write_camera_file(camera, *reencoded.camera,
+                      clip.camera ? clip.camera->string() : "the ontology's camera");
+  }
+  return reencoded;
 }
 
 struct Run {
@@ -303,10 +412,13 @@ struct Measured {
   }
 };
 
-Measured measure(monocle::PreparedHost& host, monocle::EvalClip clip, const fs::path& video,
+Measured measure(monocle::PreparedHost& host, monocle::EvalClip clip, const Reencoded& video,
                  const Args& args) {
+  // The camera of the crop: its danger rule judges the labels as the
+  // clip's own does, its field of view is the crop's.
+  if (video.camera) clip.camera = video.camera;
   const monocle::ClipTruth truth = monocle::read_clip_truth(clip);
-  clip.source = video;
+  clip.source = video.video;
   Measured measured;
   measured.clip = clip.name;
   measured.labelled =
@@ -520,10 +632,10 @@ int main(int argc, char** argv) {
 
     fs::create_directories(folder);
     // Every clip at every size, encoded before anything is measured.
-    std::map<std::pair<std::string, std::string>, fs::path> videos;
+    std::map<std::pair<std::string, std::string>, Reencoded> videos;
     for (const FrameSize& size : args.sizes) {
       for (const monocle::EvalClip& clip : clips) {
-        videos[{clip.name, size.name()}] = reencode(clip, size, folder);
+        videos[{clip.name, size.name()}] = reencode(clip, size, folder, host.ontology.camera);
       }
     }
 
