@@ -137,6 +137,32 @@ TEST(AdaptiveScheduler, RatesFollowConfidenceChangesWithinAFewFrames) {
   EXPECT_LE(runs_of(frames, 0, kSwitch + 10, 60), 4);
 }
 
+TEST(AdaptiveScheduler, ACheckThatMovesSinceTheEstimationMakesItDueAtOnce) {
+  // Two rarely running agents whose cheap check moves by 0.2 (more than the
+  // urgency rule's scene change of 0.15) between two of their estimations,
+  // one up and one down: each estimates on that very frame, not when its
+  // period comes round; a check that stays put adds nothing.
+  monocle::MessageSpace space;
+  std::vector<std::unique_ptr<AgentInstance>> agents;
+  agents.push_back(make_test_agent(
+      probe(), space, "rising",
+      {{"confidence", "0.2"}, {"confidence_after", "0.4"}, {"switch_frame", "19"}}));
+  agents.push_back(make_test_agent(
+      probe(), space, "falling",
+      {{"confidence", "0.4"}, {"confidence_after", "0.2"}, {"switch_frame", "21"}}));
+  monocle::AdaptiveScheduler scheduler(agents, 2, replay());
+  const auto frames = run_frames(scheduler, 40);
+
+  // Before the switch only the period: every 8 frames at 0.2, 6 at 0.4.
+  EXPECT_EQ(runs_of(frames, 0, 0, 19), 3);  // 0, 8, 16
+  EXPECT_EQ(runs_of(frames, 1, 0, 21), 4);  // 0, 6, 12, 18
+  EXPECT_TRUE(frames[19][0].ran) << "period 8 from frame 16 would wait until 24";
+  EXPECT_TRUE(frames[21][1].ran) << "a falling check would lengthen the period";
+  // The estimation on the moved check is the new baseline: no second one at once.
+  EXPECT_FALSE(frames[20][0].ran);
+  EXPECT_FALSE(frames[22][1].ran);
+}
+
 TEST(AdaptiveScheduler, ReplayGivesTheSameRunsEveryTime) {
   const auto record = [] {
     monocle::MessageSpace space;

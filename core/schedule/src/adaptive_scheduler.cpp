@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
@@ -117,15 +118,35 @@ class AdaptiveRule final : public EstimationRule {
                          const AgentFrameReport& report,
                          std::span<const Message* const> messages) override {
     const bool scheduled = rate_.observe(report.gate_confidence);
+    const bool moved = scene_moved(report);
     if (judge_carry(report, frame, agent.max_period()) == CarryVerdict::calm) return false;
-    return scheduled || leads(agent, messages) ||
+    return scheduled || moved || leads(agent, messages) ||
            challenges(agent, report.gate_confidence, messages);
   }
-  void estimated() noexcept override { rate_.ran(); }
+  void estimated() noexcept override {
+    rate_.ran();
+    baseline_.reset();
+  }
   [[nodiscard]] int period() const noexcept override { return rate_.period(); }
 
  private:
+  // The agent's cheap check moved by the urgency rule's scene change since
+  // the first check after its last estimation: the scene it judged is gone
+  // (a cut, a turn, something in view), so its result is stale whatever
+  // its period says. Measured from that first check, not from the one the
+  // result was computed under: an agent whose check carries its last
+  // estimate's quality moves it on the next frame by its own doing.
+  [[nodiscard]] bool scene_moved(const AgentFrameReport& report) noexcept {
+    if (!report.evaluated || !report.has_result) return false;
+    if (!baseline_.has_value()) {
+      baseline_ = report.gate_confidence;
+      return false;
+    }
+    return std::fabs(report.gate_confidence - *baseline_) >= UrgencyRule{}.scene_change;
+  }
+
   ExecutionRate rate_;
+  std::optional<float> baseline_;  // [agent strand] first check after the last estimation
 };
 
 // Everything the scheduler keeps for one agent.
