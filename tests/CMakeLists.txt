@@ -170,6 +170,12 @@ add_test(NAME Layering.NoUpwardIncludes COMMAND ${CMAKE_SOURCE_DIR}/tools/check-
 add_test(NAME Layering.CheckCatchesEveryKindOfViolation
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_catches_violations.sh ${CMAKE_SOURCE_DIR})
 
+# The code in .clang-format's style (tools/lint.sh), and the check failing on
+# a line off it.
+add_test(NAME Lint.FormatIsClean COMMAND ${CMAKE_SOURCE_DIR}/tools/lint.sh)
+add_test(NAME Lint.CheckCatchesAMisformattedLine
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_catches_violations.sh ${CMAKE_SOURCE_DIR})
+
 # The decision lines of a real run against docs/schema/decision.schema.json,
 # and lines broken on purpose against it, which must fail (python3-jsonschema).
 add_test(NAME OutputSchema.SampleDecisionsValidate

@@ -30,6 +30,8 @@ packages=(
   # The sanitizer and fuzzing stages (tools/run-tests.sh --sanitize): clang's
   # libFuzzer and its sanitizer runtimes; ccache for rebuilds.
   clang libclang-rt-14-dev ccache
+  # The style checks (tools/lint.sh; ctest Lint.*).
+  clang-format clang-tidy
 )
 
 missing=()

@@ -47,8 +47,9 @@ CarryVerdict judge_carry(const AgentFrameReport& report, const monocle_frame& fr
   bool judged = false;
   double allowed_s = kUnbounded;
   if (result.has_ttc != 0 && danger.ttc_s > 0.0 && !std::isnan(result.ttc_s)) {
-    // A negative TTC is an object moving away: never soon.
-    const double ttc = result.ttc_s < 0.0 ? kUnbounded : result.ttc_s;
+    // A negative TTC is an object moving away: never soon. (The cast keeps
+    // clang-tidy 14 from calling this ternary of two doubles narrowing.)
+    const double ttc = result.ttc_s < 0.0 ? kUnbounded : static_cast<double>(result.ttc_s);
     allowed_s = std::min(allowed_s, standing_time(ttc, danger.ttc_s, 1.0, elapsed_s, rule));
     judged = true;
   }

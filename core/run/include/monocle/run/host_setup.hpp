@@ -20,8 +20,8 @@ struct HostSetupOptions {
   // host.plugin_path only when there is none; then MONOCLE_PLUGIN_PATH, the
   // user's folder and the shipped one: plugin_search_path.hpp).
   std::vector<std::filesystem::path> plugin_paths;
-  std::optional<std::string> only;                   // --only ID: that agent alone
-  bool log_level_from_command_line = false;          // else host.log_level applies
+  std::optional<std::string> only;           // --only ID: that agent alone
+  bool log_level_from_command_line = false;  // else host.log_level applies
 };
 
 struct PreparedHost {

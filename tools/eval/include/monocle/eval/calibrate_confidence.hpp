@@ -21,7 +21,7 @@ struct CalibrateOptions {
   std::filesystem::path out;  // the calibration file to write
   std::filesystem::path config;
   std::vector<std::filesystem::path> plugin_paths;  // searched first (--plugin-path)
-  std::optional<std::string> set;  // only the manifest's clips of this set
+  std::optional<std::string> set;                   // only the manifest's clips of this set
   bool log_level_from_command_line = false;
   std::string command;  // as typed, recorded in the file
   FitOptions fit;
