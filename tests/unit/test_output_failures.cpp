@@ -112,10 +112,19 @@ TEST(OutputFailures, AnOverlayThatIsNotWrittenWhole) {
   monocle::test::HostChild host(
       sample_run({"--out", (dir / "decisions.jsonl").string(), "--overlay", overlay.string(),
                   "--realtime", "--summary", (dir / "summary.json").string()}));
-  for (int i = 0; i < 500 && !std::filesystem::exists(overlay); ++i) {
+  // The overlay's trial open at start-up creates and removes the file too:
+  // only once a decision is written (the first frame reached the outputs)
+  // is the file there the run's own video.
+  const std::filesystem::path decisions = dir / "decisions.jsonl";
+  const auto first_decision_written = [&] {
+    std::error_code error;
+    const auto size = std::filesystem::file_size(decisions, error);  // -1 on error
+    return !error && size > 0 && std::filesystem::exists(overlay, error);
+  };
+  for (int i = 0; i < 500 && !first_decision_written(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  ASSERT_TRUE(std::filesystem::exists(overlay));
+  ASSERT_TRUE(first_decision_written());
   std::filesystem::remove(overlay);
   const HostRun run = host.wait();
   EXPECT_EQ(run.exit_code, 1) << run.err;
