@@ -15,6 +15,13 @@ constexpr size_t kShownPayload = 80;  // characters of a refused payload in the 
 // (a restarted sender whose "t" counts from its own start), not a late packet.
 constexpr double kReorderWindowS = 1.0;
 
+// "; N more dropped since the last warning" when the gate held some back.
+std::string held_back_note(const WarningGate& gate) {
+  return gate.held_back() > 0
+             ? fmt::format("; {} more dropped since the last warning", gate.held_back())
+             : std::string();
+}
+
 std::variant<Sample<Orientation>, std::string> parse(std::string_view payload, Orientation*) {
   return parse_orientation_payload(payload);
 }
@@ -39,12 +46,8 @@ void LatestValue<T>::offer(std::string_view payload, SteadyClock::time_point rec
       }
       ++out_of_order_;
       if (!late_gate_.allow(received_at)) return;
-      spdlog::warn(
-          "{}: dropped a sample sent before the one already taken (t {} after {}){}", name_,
-          sample->t, last_sender_t_.value_or(0.0),
-          late_gate_.held_back() > 0
-              ? fmt::format("; {} more dropped since the last warning", late_gate_.held_back())
-              : std::string());
+      spdlog::warn("{}: dropped a sample sent before the one already taken (t {} after {}){}",
+                   name_, sample->t, last_sender_t_.value_or(0.0), held_back_note(late_gate_));
       return;
     }
     ++malformed_;
@@ -52,10 +55,7 @@ void LatestValue<T>::offer(std::string_view payload, SteadyClock::time_point rec
     const std::string shown(payload.substr(0, kShownPayload));
     spdlog::warn("{}: dropped a malformed sample ({}): '{}'{}{}", name_,
                  std::get<std::string>(parsed), printable_text(shown),
-                 payload.size() > kShownPayload ? "..." : "",
-                 gate_.held_back() > 0
-                     ? fmt::format("; {} more dropped since the last warning", gate_.held_back())
-                     : std::string());
+                 payload.size() > kShownPayload ? "..." : "", held_back_note(gate_));
   } catch (...) {  // out of memory while logging: the sample is lost, the run goes on
   }
 }
