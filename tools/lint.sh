@@ -9,13 +9,16 @@
 #                                    per .cpp, so clang-tidy would guess flags)
 # Prints each violation as FILE:LINE:COLUMN; exit 1 on any, 0 when clean.
 set -euo pipefail
-cd "$(dirname "$0")/.."
 
 tidy=false
 if [[ "${1:-}" == "--tidy" ]]; then
   tidy=true
   shift
 fi
+# FILEs are named from where the script is called; it works from the root.
+files=()
+for file in "$@"; do files+=("$(realpath -m -- "$file")"); done
+cd "$(dirname "$0")/.."
 for tool in clang-format $($tidy && echo clang-tidy); do
   if ! command -v "$tool" >/dev/null; then
     echo "lint: $tool is not installed (tools/install-deps.sh installs it)" >&2
@@ -23,7 +26,6 @@ for tool in clang-format $($tidy && echo clang-tidy); do
   fi
 done
 
-files=("$@")
 if ((${#files[@]} == 0)); then
   if $tidy; then
     echo "lint: --tidy needs the .cpp files to check (all of them take about an hour)" >&2
