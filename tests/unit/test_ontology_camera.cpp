@@ -71,7 +71,8 @@ TEST(OntologyCamera, EveryProblemAtOnceWithItsPlace) {
       "onto.yaml:2:1: error: section 'camera' needs 'height_m', the optical centre's "
       "height above the floor in metres\n"
       "onto.yaml:3:3: error: unknown key 'height' in section 'camera'; valid keys: "
-      "height_m, hfov_deg, fx, fy, cx, cy, k1, k2, pitch_deg, roll_deg\n"
+      "height_m, hfov_deg, fx, fy, cx, cy, image_width, image_height, k1, k2, pitch_deg, "
+      "roll_deg\n"
       "onto.yaml:4:13: error: 'hfov_deg' in section 'camera' must be a number in "
       "1..179, got 200");
 }

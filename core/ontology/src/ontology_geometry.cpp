@@ -14,6 +14,7 @@ using ontology_yaml::Scope;
 constexpr double kMaxHeight = 50.0;
 constexpr double kMaxFocal = 1e5;
 constexpr double kMaxPrincipal = 1e5;
+constexpr int kMaxImageSide = 65536;  // beyond any sensor, and printed plainly in errors
 constexpr double kMaxDistortion = 5.0;
 constexpr double kMaxDanger = 1000.0;
 constexpr double kMaxTtc = 600.0;
@@ -46,6 +47,10 @@ CameraSettings read_camera(const Entry& section, Reader& reader) {
       camera.cx = reader.read_number(entry, scope, 0.0, kMaxPrincipal);
     } else if (key == "cy") {
       camera.cy = reader.read_number(entry, scope, 0.0, kMaxPrincipal);
+    } else if (key == "image_width") {
+      camera.image_width = reader.read_int(entry, scope, 1, kMaxImageSide);
+    } else if (key == "image_height") {
+      camera.image_height = reader.read_int(entry, scope, 1, kMaxImageSide);
     } else if (key == "k1") {
       camera.k1 = reader.read_number(entry, scope, -kMaxDistortion, kMaxDistortion).value_or(0.0);
     } else if (key == "k2") {
@@ -69,11 +74,16 @@ CameraSettings read_camera(const Entry& section, Reader& reader) {
                      : "section 'camera' needs 'hfov_deg' (horizontal field of view in degrees) "
                        "or 'fx' (focal length in pixels)");
   }
-  for (const std::string_view key : {"fy", "cx", "cy"}) {
+  for (const std::string_view key : {"fy", "cx", "cy", "image_width", "image_height"}) {
     if (fov && has(entries, key)) {
       reader.error(section.key_mark, "section 'camera': '" + std::string(key) +
                                          "' goes with 'fx', not with 'hfov_deg'");
     }
+  }
+  if (has(entries, "image_width") != has(entries, "image_height")) {
+    reader.error(section.key_mark,
+                 "section 'camera': 'image_width' and 'image_height' go together (the size the "
+                 "intrinsics were calibrated at)");
   }
   if (has(entries, "roll_deg") && !has(entries, "pitch_deg")) {
     reader.error(section.key_mark,

@@ -12,8 +12,9 @@
 
 namespace monocle::ontology_geometry {
 
-inline constexpr std::array<std::string_view, 10> kCameraKeys{
-    "height_m", "hfov_deg", "fx", "fy", "cx", "cy", "k1", "k2", "pitch_deg", "roll_deg"};
+inline constexpr std::array<std::string_view, 12> kCameraKeys{
+    "height_m",    "hfov_deg",     "fx", "fy", "cx",        "cy",
+    "image_width", "image_height", "k1", "k2", "pitch_deg", "roll_deg"};
 inline constexpr std::array<std::string_view, 2> kDangerKeys{"distance_m", "ttc_s"};
 
 // Reads a 'camera' section; reports every problem through `reader`.

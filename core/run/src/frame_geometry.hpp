@@ -8,13 +8,25 @@
 
 #include <monocle/agent_abi.h>
 
+#include <optional>
+#include <string>
+
 namespace monocle {
 
 // Pinhole intrinsics for a `width` x `height` image: from the field of view
 // (square pixels, principal point at the centre) or from fx (fy defaults to
 // fx, the principal point to the centre), in continuous image coordinates.
+// Intrinsics given with the size they were calibrated at (image_width,
+// image_height) are scaled to `width` x `height`, each axis by its ratio.
 [[nodiscard]] monocle_camera camera_for(const CameraSettings& camera, int width,
                                         int height) noexcept;
+
+// What the user should hear about using `camera`'s intrinsics for frames of
+// `width` x `height`: calibrated at another aspect ratio (scaled per axis,
+// wrong if the source crops), or, without a calibrated size, a principal
+// point outside the frame (calibrated at another size). None when neither.
+[[nodiscard]] std::optional<std::string> camera_size_warning(const CameraSettings& camera,
+                                                             int width, int height);
 
 [[nodiscard]] monocle_danger danger_for(const DangerSettings& danger) noexcept;
 

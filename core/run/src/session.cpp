@@ -405,6 +405,10 @@ const FrameRecord* Session::step() {
   if (state.camera_settings.has_value()) {
     if (captured.image.cols != state.camera_width || captured.image.rows != state.camera_height) {
       state.camera = camera_for(*state.camera_settings, captured.image.cols, captured.image.rows);
+      if (const std::optional<std::string> warning = camera_size_warning(
+              *state.camera_settings, captured.image.cols, captured.image.rows)) {
+        spdlog::warn("{}", *warning);
+      }
       state.camera_width = captured.image.cols;
       state.camera_height = captured.image.rows;
     }

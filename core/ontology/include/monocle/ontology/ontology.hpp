@@ -84,6 +84,11 @@ struct CameraSettings {
   std::optional<double> fy;        //   fy defaults to fx,
   std::optional<double> cx;        //   cx, cy to the image centre
   std::optional<double> cy;
+  // The image size fx, fy, cx, cy were calibrated at (as ROS's camera_info
+  // gives it): frames of another size get them scaled to theirs. Left out,
+  // they are taken at whatever size the source delivers.
+  std::optional<int> image_width;
+  std::optional<int> image_height;
   double k1 = 0.0;  // radial distortion (Brown's model), 0 = none
   double k2 = 0.0;
   std::optional<double> pitch_deg;  // mounting pitch, used when --imu/--pitch give none
