@@ -53,7 +53,7 @@ int calibrate_command(const std::vector<std::string>& args) {
   options.manifest = values["manifest"].as<std::string>();
   options.out = values["out"].as<std::string>();
   options.config = choose_config(optional_text(values, "config"), false);
-  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
+  options.plugin_paths = plugin_folders(values);
   if (values.count("set") > 0) options.set = values["set"].as<std::string>();
   options.fit.least_bin_count = std::max<size_t>(1, values["least-bin"].as<size_t>());
   options.fit.least_samples = std::max<size_t>(2, values["least-samples"].as<size_t>());

@@ -27,7 +27,7 @@ int check_command(const std::vector<std::string>& args) {
 
   HostSetupOptions options;
   options.config = choose_config(optional_text(values, "config"), false);
-  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
+  options.plugin_paths = plugin_folders(values);
   options.log_level_from_command_line = values.count("log-level") > 0;
   const PreparedHost host = prepare_host(options);
 

@@ -47,7 +47,7 @@ int eval_command(const std::vector<std::string>& args) {
   options.manifest = values["manifest"].as<std::string>();
   options.out_dir = values["out"].as<std::string>();
   options.config = choose_config(optional_text(values, "config"), false);
-  for (const std::string& folder : plugin_folders(values)) options.plugin_paths.push_back(folder);
+  options.plugin_paths = plugin_folders(values);
   options.modes.clear();
   boost::split(options.modes, values["modes"].as<std::string>(), boost::is_any_of(","),
                boost::token_compress_on);

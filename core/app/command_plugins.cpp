@@ -85,9 +85,7 @@ int plugins_command(const std::vector<std::string>& args) {
   po::variables_map values;
   if (!parse_options("plugins", args, description, values, &positional)) return kExitOk;
 
-  std::vector<std::filesystem::path> given;
-  for (const std::string& folder : plugin_folders(values)) given.emplace_back(folder);
-  const PluginCatalog catalog = PluginCatalog::search(plugin_search_path(given));
+  const PluginCatalog catalog = PluginCatalog::search(plugin_search_path(plugin_folders(values)));
   std::vector<std::shared_ptr<const PluginLibrary>> shown = catalog.plugins();
   if (const std::optional<std::string> agent = optional_text(values, "agent")) {
     const std::shared_ptr<const PluginLibrary> plugin = catalog.find(*agent);

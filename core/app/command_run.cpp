@@ -153,8 +153,7 @@ int run_command(const std::vector<std::string>& args) {
 
   RunOptions options;
   options.setup.config = choose_config(optional_text(values, "config"), values.count("quiet") > 0);
-  for (const std::string& folder : plugin_folders(values))
-    options.setup.plugin_paths.push_back(folder);
+  options.setup.plugin_paths = plugin_folders(values);
   if (values.count("only") > 0) options.setup.only = values["only"].as<std::string>();
   options.setup.log_level_from_command_line = values.count("log-level") > 0;
   options.source.source = values["source"].as<std::string>();

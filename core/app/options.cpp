@@ -36,9 +36,11 @@ void set_log_level(const std::string& level) {
   spdlog::set_level(parsed);
 }
 
-std::vector<std::string> plugin_folders(const boost::program_options::variables_map& values) {
+std::vector<std::filesystem::path> plugin_folders(
+    const boost::program_options::variables_map& values) {
   if (values.count("plugin-path") == 0) return {};
-  return values["plugin-path"].as<std::vector<std::string>>();
+  const auto& given = values["plugin-path"].as<std::vector<std::string>>();
+  return {given.begin(), given.end()};
 }
 
 std::optional<std::string> optional_text(const boost::program_options::variables_map& values,

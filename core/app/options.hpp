@@ -4,6 +4,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +22,8 @@ bool parse_options(
     const boost::program_options::positional_options_description* positional = nullptr);
 
 // Every --plugin-path given, in order.
-std::vector<std::string> plugin_folders(const boost::program_options::variables_map& values);
+std::vector<std::filesystem::path> plugin_folders(
+    const boost::program_options::variables_map& values);
 
 // The text option `name` if it was given.
 std::optional<std::string> optional_text(const boost::program_options::variables_map& values,

@@ -58,7 +58,7 @@ void AppearanceDistanceAgent::load_state() {
         (error ? std::string() : " (the file is kept as " + aside.filename().string() + ")"));
     return;
   }
-  LearnedState& state = std::get<LearnedState>(loaded);
+  auto& state = std::get<LearnedState>(loaded);
   model_.restore(std::move(state.model));
   held_out_.restore(state.held_out_errors, state.held_out_nearest);
   host_.info("learned state " + state_file_->string() + ": " + std::to_string(model_.size()) +

@@ -51,8 +51,8 @@ void CellStatistics::compute(const cv::Mat& gray, const cv::Mat& gradient) {
   std::fill(counts_.begin(), counts_.end(), 0U);
   const auto bins = static_cast<size_t>(bins_);
   for (int y = 0; y < gray.rows; ++y) {
-    const uint8_t* levels = gray.ptr<uint8_t>(y);
-    const float* gradients = gradient.ptr<float>(y);
+    const auto* levels = gray.ptr<uint8_t>(y);
+    const auto* gradients = gradient.ptr<float>(y);
     const size_t first_cell = cell(0, row_of_y_[static_cast<size_t>(y)]);
     for (int x = 0; x < gray.cols; ++x) {
       const size_t at = first_cell + static_cast<size_t>(column_of_x_[static_cast<size_t>(x)]);

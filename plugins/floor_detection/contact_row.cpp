@@ -40,8 +40,12 @@ int refine_contact_row(const cv::Mat& image, const ContactSearch& search,
     cv::Vec3f above(0.0F, 0.0F, 0.0F);
     cv::Vec3f below(0.0F, 0.0F, 0.0F);
     for (int i = 0; i < k; ++i) {
-      above += means[static_cast<size_t>(y - first - 1 - i)];
-      below += means[static_cast<size_t>(y - first + i)];
+      // Rows first .. last of the search band, from the one above y upwards
+      // and from y downwards (y - k >= first and y + k <= last + 1).
+      const int row_above = y - first - 1 - i;
+      const int row_below = y - first + i;
+      above += means[static_cast<size_t>(row_above)];
+      below += means[static_cast<size_t>(row_below)];
     }
     const float step = static_cast<float>(cv::norm(above - below)) / static_cast<float>(k);
     if (step > best_step) {

@@ -102,8 +102,8 @@ int FloorDetectionAgent::drop_small_blobs(int blobs, int min_cells) {
   // One pass over the grid clears every dropped blob's cells (their area is
   // now 0), instead of a mask per blob: no allocation per frame.
   for (int y = 0; y < labels_.rows; ++y) {
-    const int* const label_row = labels_.ptr<int>(y);
-    uint8_t* const cell_row = not_floor_.ptr<uint8_t>(y);
+    const auto* const label_row = labels_.ptr<int>(y);
+    auto* const cell_row = not_floor_.ptr<uint8_t>(y);
     for (int x = 0; x < labels_.cols; ++x) {
       const int label = label_row[x];
       if (label > 0 && stats_.at<int>(label, cv::CC_STAT_AREA) == 0) cell_row[x] = 0;

@@ -123,7 +123,7 @@ void FloorExemplarModel::update(const CellDescriptors& cells, const cv::Mat& ref
   novelty_.create(cells.grid(), CV_32F);
   for (int index = 0; index < descriptors.rows; ++index) {
     const int own = own_row[static_cast<size_t>(index)];
-    float best;
+    float best = kNone;
     if (own >= 0 && clean_[static_cast<size_t>(own)] == 0) {
       // Not floor by the memory: judged by the memory alone, or this
       // outlier's likes in the strip would vouch for it.

@@ -35,11 +35,11 @@ struct FreeSpace {
 [[nodiscard]] FreeSpace scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
                                         const FreeSpaceSettings& settings, double frame_width,
                                         double cell_width);
-// The same into `out`, whose vectors are reused (an agent keeps one from
+// The same into `result`, whose vectors are reused (an agent keeps one from
 // frame to frame: no allocation once warm).
 void scan_free_space(const cv::Mat& blocked, const CellGeometry& geometry,
                      const FreeSpaceSettings& settings, double frame_width, double cell_width,
-                     FreeSpace& out);
+                     FreeSpace& result);
 
 }  // namespace monocle::agents::floor_detection
 

@@ -22,6 +22,11 @@ namespace monocle {
 // as AgentInstance's own contract. Implementations never throw from a call.
 class AgentBackend {
  public:
+  AgentBackend() = default;
+  AgentBackend(const AgentBackend&) = delete;
+  AgentBackend& operator=(const AgentBackend&) = delete;
+  AgentBackend(AgentBackend&&) = delete;
+  AgentBackend& operator=(AgentBackend&&) = delete;
   virtual ~AgentBackend() = default;
   // `foreign_cpu_ms` receives CPU spent for the call outside this thread (in
   // the runner), to be added to what the caller measured on its thread.

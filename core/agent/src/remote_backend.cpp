@@ -25,7 +25,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-constexpr uint64_t kMiB = 1024 * 1024;
+constexpr uint64_t kMiB = uint64_t{1024} * 1024;
 
 class ForwardedServices final : public RemoteHostServices {
  public:
@@ -42,10 +42,9 @@ class ForwardedServices final : public RemoteHostServices {
 class ProcessBackend final : public AgentBackend {
  public:
   ProcessBackend(std::shared_ptr<const PluginLibrary> plugin, const monocle_host& host,
-                 const AgentSettings& settings, int64_t epoch_ns, int opencv_threads,
-                 RestartNotice notice)
+                 AgentSettings settings, int64_t epoch_ns, int opencv_threads, RestartNotice notice)
       : plugin_(std::move(plugin)),
-        settings_(settings),
+        settings_(std::move(settings)),
         epoch_ns_(epoch_ns),
         notice_(std::move(notice)),
         services_(host),

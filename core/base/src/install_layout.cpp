@@ -27,6 +27,9 @@ std::filesystem::path installed_bin_folder() {
   Dl_info executable{};
   const bool in_library =
       object_of(&kAnchor, self) &&
+      // The auxiliary vector gives the executable's program headers as an
+      // address in an integer: a pointer is what dladdr takes.
+      // NOLINTNEXTLINE(performance-no-int-to-ptr)
       object_of(reinterpret_cast<const void*>(getauxval(AT_PHDR)), executable) &&
       self.dli_fbase != executable.dli_fbase && self.dli_fname != nullptr;
   if (in_library) {

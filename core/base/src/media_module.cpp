@@ -21,7 +21,10 @@ class LoadedModule {
  public:
   explicit LoadedModule(std::filesystem::path file) : file_(std::move(file)) {
     spdlog::debug("media module: loading {}", file_.string());
-    handle_ = dlopen(file_.c_str(), RTLD_LAZY | RTLD_LOCAL | RTLD_NODELETE);
+    // Assigned here, not in the initializer list: the load step is logged
+    // before the attempt, as every load step is.
+    handle_ = dlopen(  // NOLINT(cppcoreguidelines-prefer-member-initializer)
+        file_.c_str(), RTLD_LAZY | RTLD_LOCAL | RTLD_NODELETE);
     if (handle_ == nullptr) {
       const char* why = dlerror();
       throw InputError({Diagnostic{

@@ -21,6 +21,7 @@ constexpr time_series_csv::Format kImuFormat{
 
 OrientationTrack orientation_from_rows(const std::vector<time_series_csv::Row>& rows) {
   std::vector<OrientationTrack::Sample> samples;
+  samples.reserve(rows.size());
   for (const time_series_csv::Row& row : rows) {
     samples.push_back(
         {row.t, Orientation{static_cast<float>(row.values[0]), static_cast<float>(row.values[1])}});

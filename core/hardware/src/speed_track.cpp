@@ -22,6 +22,7 @@ constexpr time_series_csv::Format kOdometryFormat{
 
 SpeedTrack speed_from_rows(const std::vector<time_series_csv::Row>& rows) {
   std::vector<SpeedTrack::Sample> samples;
+  samples.reserve(rows.size());
   for (const time_series_csv::Row& row : rows) samples.push_back({row.t, row.values[0]});
   return SpeedTrack(std::move(samples));
 }

@@ -55,17 +55,21 @@ std::string format_range(double min, double max) {
   return fmt::format("{}..{}", min, max);  // shortest form: -90..90, 0..25.5
 }
 
+// The header line a file of `format` starts with: "t,<column>,...".
+std::string header_of(const Format& format) {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "," + name.
+  std::string header = "t";
+  for (const Column& column : format.columns) {
+    header += ',';
+    header += column.name;
+  }
+  return header;
+}
+
 class Parser {
  public:
   Parser(std::filesystem::path file, const Format& format)
-      : file_(std::move(file)), format_(format) {
-    // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "," + name.
-    header_ = "t";
-    for (const Column& column : format_.columns) {
-      header_ += ',';
-      header_ += column.name;
-    }
-  }
+      : file_(std::move(file)), format_(format), header_(header_of(format)) {}
 
   void problem(int line, int column, std::string message) {
     if (problems_.size() < max_reported_problems) {

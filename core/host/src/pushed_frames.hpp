@@ -19,7 +19,7 @@ class PushedFrames final : public FrameSource {
   // stay valid until then. Throws Error for a frame that is not well-formed.
   void offer(const Frame& frame);
 
-  bool next(CapturedFrame& frame) override;
+  bool next(CapturedFrame& captured) override;
   [[nodiscard]] SourceKind kind() const noexcept override;
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] double nominal_fps() const noexcept override;

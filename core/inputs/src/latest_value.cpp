@@ -22,10 +22,11 @@ std::string held_back_note(const WarningGate& gate) {
              : std::string();
 }
 
-std::variant<Sample<Orientation>, std::string> parse(std::string_view payload, Orientation*) {
+std::variant<Sample<Orientation>, std::string> parse(std::string_view payload,
+                                                     Orientation* /*tag*/) {
   return parse_orientation_payload(payload);
 }
-std::variant<Sample<double>, std::string> parse(std::string_view payload, double*) {
+std::variant<Sample<double>, std::string> parse(std::string_view payload, double* /*tag*/) {
   return parse_speed_payload(payload);
 }
 

@@ -40,7 +40,7 @@ UdpAddress parse_udp(std::string_view rest) {
 
 std::string LiveInputAddress::text() const {
   if (const MqttUrl* mqtt = std::get_if<MqttUrl>(&where)) return mqtt->text();
-  const UdpAddress& udp = std::get<UdpAddress>(where);
+  const auto& udp = std::get<UdpAddress>(where);
   if (udp.host.find(':') != std::string::npos)
     return fmt::format("udp://[{}]:{}", udp.host, udp.port);
   return fmt::format("udp://{}:{}", udp.host, udp.port);

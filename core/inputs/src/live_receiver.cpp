@@ -6,9 +6,9 @@
 namespace monocle {
 
 std::unique_ptr<LiveReceiver> start_receiver(const LiveInputAddress& address, std::string name,
-                                             std::string client_id, PayloadHandler handler) {
+                                             const std::string& client_id, PayloadHandler handler) {
   if (const MqttUrl* mqtt = std::get_if<MqttUrl>(&address.where)) {
-    return make_mqtt_subscriber(*mqtt, std::move(name), std::move(client_id), std::move(handler));
+    return make_mqtt_subscriber(*mqtt, std::move(name), client_id, std::move(handler));
   }
   return make_udp_receiver(std::get<UdpAddress>(address.where), std::move(handler));
 }

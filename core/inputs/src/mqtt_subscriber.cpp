@@ -37,7 +37,7 @@ class MqttSubscriber final : public LiveReceiver {
     options_.set_keep_alive_interval(kKeepAlive);
     options_.set_connect_timeout(kConnectTimeout);
     options_.set_automatic_reconnect(false);  // the thread below reconnects
-    client_.set_message_callback([this](mqtt::const_message_ptr message) {
+    client_.set_message_callback([this](const mqtt::const_message_ptr& message) {
       handler_(message->get_payload_str(), SteadyClock::now());
     });
     client_.set_connection_lost_handler([this](const std::string&) { wake_.notify_all(); });
@@ -147,7 +147,8 @@ class MqttSubscriber final : public LiveReceiver {
 }  // namespace
 
 std::unique_ptr<LiveReceiver> make_mqtt_subscriber(const MqttUrl& url, std::string name,
-                                                   std::string client_id, PayloadHandler handler) {
+                                                   const std::string& client_id,
+                                                   PayloadHandler handler) {
   return std::make_unique<MqttSubscriber>(url, std::move(name), client_id, std::move(handler));
 }
 

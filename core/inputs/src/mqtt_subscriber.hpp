@@ -7,7 +7,8 @@
 namespace monocle {
 
 std::unique_ptr<LiveReceiver> make_mqtt_subscriber(const MqttUrl& url, std::string name,
-                                                   std::string client_id, PayloadHandler handler);
+                                                   const std::string& client_id,
+                                                   PayloadHandler handler);
 
 }  // namespace monocle
 

@@ -15,7 +15,7 @@ using Clock = std::chrono::steady_clock;
 // While a call runs, the runner's memory is looked at this often; a reply
 // ends the wait at once, so a quick call never waits for the poll.
 constexpr std::chrono::milliseconds kPollSlice{50};
-constexpr uint64_t kMiB = 1024 * 1024;
+constexpr uint64_t kMiB = uint64_t{1024} * 1024;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -3,7 +3,6 @@
 #include "monocle/base/install_layout.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -11,6 +10,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <csignal>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -156,12 +156,16 @@ RunnerProcess::RunnerProcess(const std::filesystem::path& runner,
   const std::string plugin_text = plugin.string();
   const std::string parent = std::to_string(::getpid());
   const std::string threads = std::to_string(opencv_threads);
+  // posix_spawn takes argv as char* const[] for C's sake; it does not write
+  // to the strings.
+  // NOLINTBEGIN(cppcoreguidelines-pro-type-const-cast)
   std::vector<char*> argv{
       const_cast<char*>(runner_text.c_str()), const_cast<char*>("--plugin"),
       const_cast<char*>(plugin_text.c_str()), const_cast<char*>("--agent"),
       const_cast<char*>(agent_id.c_str()),    const_cast<char*>("--parent"),
       const_cast<char*>(parent.c_str()),      const_cast<char*>("--opencv-threads"),
       const_cast<char*>(threads.c_str()),     nullptr};
+  // NOLINTEND(cppcoreguidelines-pro-type-const-cast)
   const int failed = Spawner::instance().run([&] {
     return ::posix_spawn(&pid_, runner_text.c_str(), &setup.actions, &setup.attributes, argv.data(),
                          environ);

@@ -69,9 +69,10 @@ monocle_image_view view_of(const PlaneWire& plane, const SharedMapping& mapping)
 
 }  // namespace
 
-SharedMapping::SharedMapping(int fd, std::size_t bytes, bool writable) : bytes_(bytes) {
-  address_ =
-      ::mmap(nullptr, bytes, writable ? PROT_READ | PROT_WRITE : PROT_READ, MAP_SHARED, fd, 0);
+SharedMapping::SharedMapping(int fd, std::size_t bytes, bool writable)
+    : address_(
+          ::mmap(nullptr, bytes, writable ? PROT_READ | PROT_WRITE : PROT_READ, MAP_SHARED, fd, 0)),
+      bytes_(bytes) {
   if (address_ == MAP_FAILED) {
     address_ = nullptr;
     throw_errno("mmap of a frame slot");

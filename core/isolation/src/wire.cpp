@@ -52,7 +52,9 @@ std::string WireReader::text() {
 }
 
 SendResult send_message(int socket, const std::vector<char>& message, int fd, bool wait) noexcept {
-  iovec part{const_cast<char*>(message.data()), message.size()};
+  // iovec's base is not const for readv's sake; sendmsg only reads it.
+  iovec part{const_cast<char*>(message.data()),  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+             message.size()};
   msghdr header{};
   header.msg_iov = &part;
   header.msg_iovlen = 1;

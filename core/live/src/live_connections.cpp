@@ -13,7 +13,7 @@ namespace monocle::live_detail {
 namespace {
 
 constexpr const char* kFoxgloveSubprotocol = "foxglove.websocket.v1";
-constexpr size_t kMaxClientMessageBytes = 64 * 1024;
+constexpr size_t kMaxClientMessageBytes = size_t{64} * 1024;
 
 // Whether the client offered the Foxglove subprotocol among its
 // comma-separated Sec-WebSocket-Protocol values.

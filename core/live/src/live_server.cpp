@@ -136,6 +136,7 @@ std::vector<LiveUpdate> LiveServer::State::updates_of(
         json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   };
   std::vector<LiveUpdate> updates;
+  updates.reserve(messages.size() + decisions.size());
   for (const Message& message : messages) {
     updates.push_back({LiveUpdate::Kind::message, dump(message_update(message)), {}, {}, now_ns});
   }
@@ -215,8 +216,8 @@ void LiveServer::State::work() {
   }
 }
 
-LiveServer::LiveServer(const ServeAddress& address, std::string source,
-                       std::vector<std::string> agent_ids, double fps)
+LiveServer::LiveServer(const ServeAddress& address, const std::string& source,
+                       const std::vector<std::string>& agent_ids, double fps)
     : state_(std::make_unique<State>()) {
   State& state = *state_;
   state.fps = fps > 0.0 ? fps : 30.0;

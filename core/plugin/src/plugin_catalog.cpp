@@ -111,7 +111,7 @@ PluginCatalog PluginCatalog::search(const std::vector<PluginFolder>& search,
     for (const std::filesystem::path& file : shared_objects_in(folder)) {
       const std::optional<std::string> conventional = conventional_id(file);
       if (conventional.has_value() &&
-          (!is_wanted(wanted, *conventional) || pinned.count(*conventional) > 0)) {
+          (!is_wanted(wanted, *conventional) || pinned.contains(*conventional))) {
         spdlog::debug("plugin {}: skipped, agent '{}' is not enabled or is pinned elsewhere",
                       file.string(), *conventional);
         continue;
@@ -119,7 +119,7 @@ PluginCatalog PluginCatalog::search(const std::vector<PluginFolder>& search,
       try {
         std::shared_ptr<const PluginLibrary> plugin = PluginLibrary::load(file);
         const std::string& id = plugin->schema().id;
-        if (pinned.count(id) > 0) continue;
+        if (pinned.contains(id)) continue;
         if (const auto [it, inserted] = owner_of_id.emplace(id, file); !inserted) {
           const bool same_folder = it->second.parent_path() == file.parent_path();
           if (!same_folder && wanted.has_value() && is_wanted(wanted, id)) {

@@ -21,6 +21,7 @@ std::filesystem::path user_plugin_folder() {
 std::vector<PluginFolder> plugin_search_path(const std::vector<std::filesystem::path>& given,
                                              const std::string& given_origin) {
   std::vector<PluginFolder> folders;
+  folders.reserve(given.size());
   for (const std::filesystem::path& folder : given) {
     folders.push_back(PluginFolder{folder, given_origin, true});
   }

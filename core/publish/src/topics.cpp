@@ -2,6 +2,9 @@
 
 #include "monocle/messages/message_sinks.hpp"
 
+#include <string>
+#include <utility>
+
 namespace monocle {
 namespace {
 
@@ -22,7 +25,9 @@ std::vector<Outgoing> decision_publications(const std::string& prefix, const nlo
     nlohmann::json payload = report;
     payload["frame"] = line.value("frame", nlohmann::json());
     payload["t"] = line.value("t", nlohmann::json());
-    out.push_back(Outgoing{prefix + "/agents/" + id, payload_of(payload), false});
+    std::string topic = prefix;
+    topic.append("/agents/").append(id);
+    out.push_back(Outgoing{std::move(topic), payload_of(payload), false});
   }
   return out;
 }

@@ -221,7 +221,9 @@ struct AdaptiveScheduler::State {
   template <typename Step>
   void timed(Lane& lane, const Step& step) noexcept;
   // [host-main, mutex held] `lane` takes work: busy, its deadline set, counted in flight.
-  void hand_over_locked(Lane& lane) noexcept {
+  // Not const: it changes the scheduler's state (the lane, the count in
+  // flight) under the lock, which const would deny.
+  void hand_over_locked(Lane& lane) noexcept {  // NOLINT(readability-make-member-function-const)
     lane.busy = true;
     lane.started = false;
     lane.deadline = lane.deadline_rule.deadline(period_s());

@@ -40,6 +40,8 @@ class MONOCLE_HOST_API Error : public std::runtime_error {
   explicit Error(const std::string& what);
   Error(const Error&) = default;
   Error& operator=(const Error&) = default;
+  Error(Error&&) = default;
+  Error& operator=(Error&&) = default;
   ~Error() override;  // out of line: the type's identity lives in the library
 };
 
@@ -214,8 +216,8 @@ class MONOCLE_HOST_API Host {
   Host& operator=(const Host&) = delete;
   // [host thread] A moved-from Host may only be destroyed or assigned to;
   // no stop() may run on either side during the move.
-  Host(Host&&) noexcept;
-  Host& operator=(Host&&) noexcept;
+  Host(Host&& other) noexcept;
+  Host& operator=(Host&& other) noexcept;
 
   // [host thread] The agents a run creates, in ontology order.
   [[nodiscard]] std::vector<std::string> agents() const;

@@ -33,7 +33,7 @@ class LiveReceiver {
 // Throws std::runtime_error when a UDP port cannot be listened on (in use,
 // a host that is not this machine's).
 std::unique_ptr<LiveReceiver> start_receiver(const LiveInputAddress& address, std::string name,
-                                             std::string client_id, PayloadHandler handler);
+                                             const std::string& client_id, PayloadHandler handler);
 
 }  // namespace monocle
 

@@ -24,6 +24,11 @@ namespace monocle {
 // waiting for the reply (the agent's strand), never concurrently.
 class RemoteHostServices {
  public:
+  RemoteHostServices() = default;
+  RemoteHostServices(const RemoteHostServices&) = delete;
+  RemoteHostServices& operator=(const RemoteHostServices&) = delete;
+  RemoteHostServices(RemoteHostServices&&) = delete;
+  RemoteHostServices& operator=(RemoteHostServices&&) = delete;
   virtual ~RemoteHostServices() = default;
   virtual void log(int32_t level, const char* text) noexcept = 0;
   virtual void post(const monocle_message& message) noexcept = 0;

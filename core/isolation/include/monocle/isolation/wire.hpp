@@ -38,7 +38,7 @@
 namespace monocle::wire {
 
 inline constexpr uint32_t kWireVersion = 2;  // 2: frames carry the small gray image
-inline constexpr std::size_t kMaxWireMessage = 64 * 1024;
+inline constexpr std::size_t kMaxWireMessage = std::size_t{64} * 1024;
 
 enum class Op : uint32_t {
   // host -> runner
@@ -92,7 +92,7 @@ class WireReader {
   template <typename Pod>
   Pod pod() {
     static_assert(std::is_trivially_copyable_v<Pod>);
-    Pod value;
+    Pod value{};
     std::memcpy(&value, take(sizeof(Pod)), sizeof(Pod));
     return value;
   }

@@ -38,8 +38,8 @@ class LiveServer {
 
   // [host-main] Listens at once; throws InputError naming --serve when the
   // address cannot be bound (in use, not this machine's).
-  LiveServer(const ServeAddress& address, std::string source, std::vector<std::string> agent_ids,
-             double fps);
+  LiveServer(const ServeAddress& address, const std::string& source,
+             const std::vector<std::string>& agent_ids, double fps);
   LiveServer(const LiveServer&) = delete;
   LiveServer& operator=(const LiveServer&) = delete;
   LiveServer(LiveServer&&) = delete;

@@ -28,8 +28,7 @@ inline uint32_t declared_struct_size(const void* source) noexcept {
 // caller has checked struct_size against the revision-1 size (sizes.h).
 template <typename Struct>
 Struct copy_known_members(const void* source) noexcept {
-  Struct copy;
-  std::memset(&copy, 0, sizeof(copy));
+  Struct copy{};  // zeroed: the members the other side did not know stay 0
   const std::size_t known = std::min<std::size_t>(declared_struct_size(source), sizeof(Struct));
   std::memcpy(&copy, source, known);
   return copy;
