@@ -238,20 +238,10 @@ cv::Rect centre_crop(const cv::Size& source, const FrameSize& target) {
 // 2 atan(tan(hfov / 2) crop / source)); intrinsics in source pixels (brought
 // there first when calibrated at another size) move to the crop's corner and
 // scale with it. A vertical crop keeps the field of view.
-monocle::CameraSettings cropped_camera(monocle::CameraSettings camera, const cv::Size& source,
+monocle::CameraSettings cropped_camera(const monocle::CameraSettings& given, const cv::Size& source,
                                        const cv::Rect& crop, const FrameSize& target) {
+  monocle::CameraSettings camera = monocle::intrinsics_at_size(given, source.width, source.height);
   if (camera.fx.has_value()) {
-    if (camera.image_width.has_value() && camera.image_height.has_value()) {
-      // Calibrated at another size: first at the source's, as camera_for would.
-      const double to_source_x = static_cast<double>(source.width) / *camera.image_width;
-      const double to_source_y = static_cast<double>(source.height) / *camera.image_height;
-      camera.fy = camera.fy.value_or(*camera.fx) * to_source_y;
-      camera.fx = *camera.fx * to_source_x;
-      if (camera.cx) camera.cx = *camera.cx * to_source_x;
-      if (camera.cy) camera.cy = *camera.cy * to_source_y;
-      camera.image_width.reset();
-      camera.image_height.reset();
-    }
     const double scale_x = static_cast<double>(target.width) / crop.width;
     const double scale_y = static_cast<double>(target.height) / crop.height;
     camera.cx = (camera.cx.value_or(0.5 * source.width) - crop.x) * scale_x;

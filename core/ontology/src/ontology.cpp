@@ -16,6 +16,22 @@ const char* arbiter_name(ArbiterKind kind) noexcept {
   return "most_confident";
 }
 
+CameraSettings intrinsics_at_size(CameraSettings camera, int width, int height) noexcept {
+  if (!camera.fx.has_value() || !camera.image_width.has_value() ||
+      !camera.image_height.has_value()) {
+    return camera;
+  }
+  const double scale_x = static_cast<double>(width) / *camera.image_width;
+  const double scale_y = static_cast<double>(height) / *camera.image_height;
+  camera.fy = camera.fy.value_or(*camera.fx) * scale_y;
+  camera.fx = *camera.fx * scale_x;
+  if (camera.cx.has_value()) camera.cx = *camera.cx * scale_x;
+  if (camera.cy.has_value()) camera.cy = *camera.cy * scale_y;
+  camera.image_width.reset();
+  camera.image_height.reset();
+  return camera;
+}
+
 std::vector<const AgentSettings*> Ontology::enabled_agents() const {
   std::vector<const AgentSettings*> enabled;
   for (const AgentSettings& agent : agents) {

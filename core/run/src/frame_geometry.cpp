@@ -14,23 +14,18 @@ constexpr double kAspectTolerance = 0.01;
 
 }  // namespace
 
-monocle_camera camera_for(const CameraSettings& camera, int width, int height) noexcept {
+monocle_camera camera_for(const CameraSettings& given, int width, int height) noexcept {
+  const CameraSettings camera = intrinsics_at_size(given, width, height);
   monocle_camera abi{};
   abi.struct_size = sizeof(abi);
   abi.height_m = camera.height_m;
   const double half_width = 0.5 * static_cast<double>(width);
   const double half_height = 0.5 * static_cast<double>(height);
   if (camera.fx.has_value()) {
-    // Intrinsics calibrated at another size scale with the image, each axis
-    // by its own ratio (continuous coordinates: the image's corner stays put).
-    const double scale_x =
-        camera.image_width.has_value() ? static_cast<double>(width) / *camera.image_width : 1.0;
-    const double scale_y =
-        camera.image_height.has_value() ? static_cast<double>(height) / *camera.image_height : 1.0;
-    abi.fx = *camera.fx * scale_x;
-    abi.fy = camera.fy.value_or(*camera.fx) * scale_y;
-    abi.cx = camera.cx.has_value() ? *camera.cx * scale_x : half_width;
-    abi.cy = camera.cy.has_value() ? *camera.cy * scale_y : half_height;
+    abi.fx = *camera.fx;
+    abi.fy = camera.fy.value_or(*camera.fx);
+    abi.cx = camera.cx.value_or(half_width);
+    abi.cy = camera.cy.value_or(half_height);
   } else {
     const double hfov_rad = camera.hfov_deg.value_or(60.0) * std::numbers::pi / 180.0;
     abi.fx = half_width / std::tan(0.5 * hfov_rad);

@@ -16,9 +16,9 @@ namespace monocle {
 // Pinhole intrinsics for a `width` x `height` image: from the field of view
 // (square pixels, principal point at the centre) or from fx (fy defaults to
 // fx, the principal point to the centre), in continuous image coordinates.
-// Intrinsics given with the size they were calibrated at (image_width,
-// image_height) are scaled to `width` x `height`, each axis by its ratio.
-[[nodiscard]] monocle_camera camera_for(const CameraSettings& camera, int width,
+// Intrinsics given with the size they were calibrated at are first brought
+// to `width` x `height` (intrinsics_at_size).
+[[nodiscard]] monocle_camera camera_for(const CameraSettings& given, int width,
                                         int height) noexcept;
 
 // What the user should hear about using `camera`'s intrinsics for frames of

@@ -95,6 +95,14 @@ struct CameraSettings {
   double roll_deg = 0.0;            // mounting roll, with pitch_deg
 };
 
+// `camera` for frames of `width` x `height`: intrinsics given with the size
+// they were calibrated at are scaled to it, each axis by its own ratio
+// (continuous coordinates: the image's corner stays put), and the result
+// names no calibrated size (its intrinsics are the frames'). Anything else
+// is returned as it is.
+[[nodiscard]] CameraSettings intrinsics_at_size(CameraSettings camera, int width,
+                                                int height) noexcept;
+
 // When something is in the way: nearer than `distance_m`, or reached sooner
 // than `ttc_s`. One definition for every agent and for the evaluation.
 struct DangerSettings {
