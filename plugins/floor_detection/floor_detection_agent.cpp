@@ -170,12 +170,24 @@ float FloorDetectionAgent::evaluate_confidence(const monocle_frame& frame) {
 }
 
 void FloorDetectionAgent::process(const monocle_frame& frame, sdk::Result& result) {
+  const std::optional<plugins::common::FloorCamera> camera =
+      plugins::common::floor_camera_of(frame);
+  const std::optional<double> pitch = plugins::common::downward_pitch_deg(frame);
+  // Neither a camera nor a pitch: nothing tells where the floor is, so the
+  // answer is "no obstacle, confidence 0" whatever the cells look like.
+  // Classifying them anyway cost about 2.5 ms a frame at 640x480 and would
+  // teach the floor memory from a strip that need not be floor.
+  if (!camera.has_value() && !pitch.has_value()) {
+    result.set_confidence(0.0F);
+    result.add_value("floor_view_confidence", 0.0);
+    return;
+  }
   if (!working_.update(frame)) {
     result.set_confidence(0.0F);
     return;
   }
   classify_cells(frame);
-  if (const auto camera = plugins::common::floor_camera_of(frame); camera.has_value()) {
+  if (camera.has_value()) {
     report_with_camera(frame, *camera, result);
   } else {
     report_by_pitch(frame, result);

@@ -84,6 +84,36 @@ TEST(FloorDetection, LevelOrUnknownPitchIsNotConfident) {
   }
 }
 
+// Without a camera and a pitch nothing says where the floor is: the agent
+// answers "no obstacle" at confidence 0 without classifying the cells, and
+// learns nothing from those frames (the floor memory of a later, pitched
+// frame is what a fresh agent's would be).
+TEST(FloorDetection, WithoutPitchOrCameraItAnswersNothingAndLearnsNothing) {
+  const auto scene = monocle::test::floor_from_above(-75.0, FloorStyle::kCarpet, true, 41);
+  const DefaultParams params(floor_detection_descriptor());
+  FloorDetectionAgent agent(monocle::sdk::Host(nullptr), params.params());
+  uint64_t sequence = 0;
+  for (; sequence < 5; ++sequence) {
+    const TestFrame frame(scene.image, sequence, 0.1 * static_cast<double>(sequence), std::nullopt);
+    monocle_result result{};
+    result.struct_size = sizeof(monocle_result);
+    monocle::sdk::Result writer(result);
+    agent.process(frame.frame(), writer);
+    EXPECT_EQ(result.obstacle, 0);
+    EXPECT_EQ(result.confidence, 0.0F);
+    EXPECT_EQ(result.has_region, 0) << "no blob is looked for";
+  }
+  const TestFrame pitched(scene.image, sequence, 0.1 * static_cast<double>(sequence), -75.0F);
+  monocle_result after_unknown{};
+  after_unknown.struct_size = sizeof(monocle_result);
+  monocle::sdk::Result writer(after_unknown);
+  agent.process(pitched.frame(), writer);
+  const Outcome fresh = run(scene.image, -75.0F, params);
+  EXPECT_EQ(after_unknown.obstacle, fresh.result.obstacle);
+  EXPECT_EQ(after_unknown.confidence, fresh.result.confidence);
+  EXPECT_EQ(region_of(after_unknown), region_of(fresh.result));
+}
+
 TEST(FloorDetection, ConfidenceRisesWithDownwardPitch) {
   // The default active_pitch_deg.
   const double settings = 15.0;
