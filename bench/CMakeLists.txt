@@ -12,6 +12,9 @@ target_link_libraries(bench_cell_statistics PRIVATE monocle_agent_appearance_var
   opencv_imgproc opencv_videoio)
 target_include_directories(bench_cell_statistics PRIVATE ${CMAKE_SOURCE_DIR}/plugins/appearance_variation)
 target_compile_definitions(bench_cell_statistics PRIVATE MONOCLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# bench_gray_reduction decodes the bundled clip itself.
+target_link_libraries(bench_gray_reduction PRIVATE opencv_imgproc opencv_videoio)
+target_compile_definitions(bench_gray_reduction PRIVATE MONOCLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # bench_measure runs clips as `monocle eval` does and re-encodes them itself.
 target_link_libraries(bench_measure PRIVATE monocle_eval opencv_imgproc opencv_videoio)
 # bench_measure_crop_check compares a kept clip with its source (the test below).

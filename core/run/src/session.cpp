@@ -10,6 +10,7 @@
 #include "monocle/output/latency_bound.hpp"
 #include "monocle/output/latency_record.hpp"
 #include "monocle/plugin/plugin_library.hpp"
+#include "monocle/run/gray_reduction.hpp"
 #include "monocle/schedule/scheduler.hpp"
 #include "monocle/schedule/scheduler_factory.hpp"
 
@@ -82,7 +83,7 @@ void add_small_gray(const CapturedFrame& captured, cv::Mat& buffer, monocle_fram
   if (factor == 1) {
     frame.small_gray = frame.gray;
   } else {
-    sdk::reduce_by(captured.gray, factor, buffer);
+    reduce_gray_by(captured.gray, factor, buffer);
     frame.small_gray = sdk::image_view_of(buffer);
   }
   frame.small_factor = factor;
