@@ -78,7 +78,7 @@ fs::path isolated_copy(const fs::path& config, const fs::path& work) {
     replace("calibration: calibration.yaml",
             "calibration: " + (folder / "calibration.yaml").string());
   }
-  const fs::path copy = work / "isolated.yaml";
+  fs::path copy = work / "isolated.yaml";
   std::ofstream(copy) << text;
   return copy;
 }
@@ -87,7 +87,7 @@ fs::path isolated_copy(const fs::path& config, const fs::path& work) {
 fs::path scaled_clip(const fs::path& video, const cv::Size& size, const fs::path& work) {
   cv::VideoCapture in(video.string());
   const double fps = in.get(cv::CAP_PROP_FPS);
-  const fs::path out = work / fmt::format("clip_{}x{}.avi", size.width, size.height);
+  fs::path out = work / fmt::format("clip_{}x{}.avi", size.width, size.height);
   cv::VideoWriter writer(out.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size);
   cv::Mat frame;
   cv::Mat scaled;

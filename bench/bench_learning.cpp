@@ -53,7 +53,7 @@ fs::path learning_ontology(const fs::path& config, const fs::path& work) {
       fs::copy_file(entry.path(), work / entry.path().filename(),
                     fs::copy_options::overwrite_existing);
   }
-  const fs::path out = work / "learning.yaml";
+  fs::path out = work / "learning.yaml";
   std::ofstream(out) << yaml;
   return out;
 }

@@ -406,10 +406,9 @@ struct Measured {
         if (run.obstacle != reps.front().obstacle) return false;
       }
     }
-    for (const Run& run : one_thread) {
-      if (run.obstacle != runs.at(ScheduleKind::adaptive).front().obstacle) return false;
-    }
-    return true;
+    return std::ranges::all_of(one_thread, [&](const Run& run) {
+      return run.obstacle == runs.at(ScheduleKind::adaptive).front().obstacle;
+    });
   }
 };
 

@@ -57,9 +57,10 @@ void collect(const std::vector<FrameLabel>& labels, const std::vector<FrameTrace
         continue;
       }
       const FrameLabel& label = labels[frame.frame];
-      seen.agents.push_back(SeenAnswer{it->second.confidence, *it->second.obstacle, it->second.ran,
-                                       relative_error(it->second.distance_m, label.distance_m),
-                                       relative_error(it->second.ttc_s, label.ttc_s)});
+      seen.agents.emplace_back(SeenAnswer{it->second.confidence, *it->second.obstacle,
+                                          it->second.ran,
+                                          relative_error(it->second.distance_m, label.distance_m),
+                                          relative_error(it->second.ttc_s, label.ttc_s)});
     }
     frames.push_back(std::move(seen));
   }

@@ -117,6 +117,7 @@ double loss_of(const AgentCalibration& calibration, const std::vector<AnswerSamp
 std::vector<size_t> fold_of_clips(const std::vector<AnswerSample>& samples, size_t folds,
                                   size_t& fold_count) {
   std::vector<size_t> clips;
+  clips.reserve(samples.size());
   for (const AnswerSample& s : samples) clips.push_back(s.clip);
   std::sort(clips.begin(), clips.end());
   clips.erase(std::unique(clips.begin(), clips.end()), clips.end());

@@ -185,8 +185,8 @@ std::vector<EvalMode> expand_modes(const std::vector<std::string>& words,
       const std::string name = word.substr(8);
       const std::array<ArbiterKind, 3> kinds{ArbiterKind::most_confident, ArbiterKind::calibrated,
                                              ArbiterKind::fused};
-      const auto kind = std::find_if(kinds.begin(), kinds.end(),
-                                     [&](ArbiterKind k) { return name == arbiter_name(k); });
+      const auto* const kind = std::find_if(kinds.begin(), kinds.end(),
+                                            [&](ArbiterKind k) { return name == arbiter_name(k); });
       if (kind == kinds.end()) {
         throw InputError({Diagnostic{"--modes",
                                      {},

@@ -23,7 +23,7 @@ struct FrameLabel {
 std::vector<FrameLabel> read_labels(const std::filesystem::path& file);
 
 // Same, from the file's text; `file` names it in diagnostics.
-std::vector<FrameLabel> parse_labels(std::string_view text, const std::filesystem::path& file);
+std::vector<FrameLabel> parse_labels(std::string_view content, const std::filesystem::path& file);
 
 // Scores by the question asked: each frame with a labelled distance or TTC
 // gets obstacle = distance < danger.distance_m or TTC < danger.ttc_s (no TTC

@@ -44,7 +44,7 @@ struct FrameTrace {
 
 // One decision line (output/decision_json.hpp). Throws nlohmann::json's
 // exceptions when the object is not a decision.
-FrameTrace frame_trace_of(const nlohmann::json& decision_line);
+FrameTrace frame_trace_of(const nlohmann::json& json);
 
 // Throws InputError naming file:line when a line is not a decision object.
 std::vector<FrameTrace> read_decision_trace(const std::filesystem::path& file);
