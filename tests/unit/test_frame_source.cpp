@@ -360,6 +360,25 @@ TEST(SourcePacing, RealtimeFileDropsTheFramesWhoseTimeHasPassed) {
   EXPECT_FALSE(source->failure().has_value());
 }
 
+// A file read slower than it plays: at a million frames a second, passing
+// over one frame (grabbing it) takes longer than a frame period, so
+// skipping can never catch up. The pacer used to skip to the end and deliver
+// the first frame alone; now each read passes over at most the frames it
+// can afford and takes the next, so the run still decides on a good share
+// of the frames, each counted as delivered or dropped.
+TEST(SourcePacing, RealtimeFileSlowerThanItsRateStillDeliversFrames) {
+  const TempDir dir;
+  const fs::path file = write_video(dir, "clip.avi", "MJPG", 30);
+  const auto source = open_frame_source(Options(file.string()).fps(1e6).realtime());
+  const SlowRead read = read_slowly(*source, std::chrono::milliseconds(0), true);
+  EXPECT_GE(read.sequences.size(), 15U) << "at least every other frame is delivered";
+  EXPECT_EQ(read.sequences.size() + source->dropped_frames(), 30U)
+      << "every frame of the file is either delivered or counted as dropped";
+  expect_increasing(read.sequences);
+  EXPECT_TRUE(read.pictures_match_numbers);
+  EXPECT_FALSE(source->failure().has_value());
+}
+
 TEST(SourcePacing, FileWithoutRealtimeIsNeverDropped) {
   const TempDir dir;
   const fs::path file = write_video(dir, "clip.avi", "MJPG", 6);

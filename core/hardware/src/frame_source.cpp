@@ -95,7 +95,10 @@ class SpeedSource {
 // timestamp, measured from when the first frame came out, and a frame whose
 // successor is already due when it would be read is passed over (latest
 // frame wins), so a run slower than the file falls behind by at most one
-// frame instead of queueing.
+// frame instead of queueing. When reading the file is itself slower than
+// its rate, passing over frames cannot catch up: the pacer then takes the
+// next frame and moves its clock on to it, so the run decides on what it
+// can read instead of skipping to the end.
 class RealtimePacer {
  public:
   using Clock = std::chrono::steady_clock;
@@ -108,10 +111,17 @@ class RealtimePacer {
     const double period_s = 1.0 / fps;
     // Frame n+1 (at last + period) is stale when frame n+2 is due already.
     while (due(last_timestamp_s_ + 2.0 * period_s) <= Clock::now()) {
+      const Clock::time_point before = Clock::now();
       const std::optional<double> skipped = source.skip_next();
       if (!skipped) return false;
       last_timestamp_s_ = *skipped;
       ++dropped_;
+      // Grabbing one frame took a period or more: every skip loses as much
+      // time as it wins, so skipping on would pass over the rest of the file.
+      if (Clock::now() - before >= seconds(period_s)) {
+        fall_behind(source, fps);
+        break;
+      }
     }
     return true;
   }
@@ -133,6 +143,25 @@ class RealtimePacer {
   [[nodiscard]] uint64_t dropped() const noexcept { return dropped_; }
 
  private:
+  // The file cannot be read at its rate: its next frame is due now, so a
+  // frame waits for no backlog of earlier ones (bounded latency), and the
+  // run says so once.
+  void fall_behind(const FrameSource& source, double fps) {
+    const Clock::time_point next_due = due(last_timestamp_s_ + (1.0 / fps));
+    const Clock::time_point now = Clock::now();
+    if (next_due < now) *start_ += now - next_due;
+    if (!warned_) {
+      warned_ = true;
+      spdlog::warn(
+          "--realtime: passing over a frame of {} took longer than a frame period at {:g} "
+          "frames a second, so skipping could not catch up: the next frame was taken and the "
+          "clock moved on to it. When reading the file is slower than its frame rate this "
+          "repeats (said once): it plays as fast as it can be read, about every other frame "
+          "decided",
+          source.describe(), fps);
+    }
+  }
+
   static Clock::duration seconds(double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
@@ -143,6 +172,7 @@ class RealtimePacer {
   std::optional<Clock::time_point> start_;
   double last_timestamp_s_ = 0.0;
   uint64_t dropped_ = 0;
+  bool warned_ = false;
 };
 
 class ConfiguredSource final : public FrameSource {
