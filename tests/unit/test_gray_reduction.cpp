@@ -88,6 +88,11 @@ TEST(GrayReduction, ViewsReusedOutputsAndOtherCasesToo) {
   expect_opencv_bytes(wide(cv::Rect(0, 0, 642, 480)), 4, "642 columns by 4");
   expect_opencv_bytes(wide(cv::Rect(0, 0, 640, 482)), 8, "482 rows by 8");
 
+  cv::Mat in_place = wide(cv::Rect(0, 0, 640, 480)).clone();
+  const cv::Mat expected = opencv_area(in_place, 4);
+  reduce_gray_by(in_place, 4, in_place);
+  EXPECT_EQ(cv::countNonZero(in_place != expected), 0) << "in place";
+
   cv::Mat colour(480, 640, CV_8UC3);
   random.fill(colour, cv::RNG::UNIFORM, 0, 256);
   cv::Mat reduced;

@@ -20,7 +20,9 @@ namespace {
 // for a power of two). tests/unit/test_gray_reduction.cpp compares the bytes
 // with cv::resize's.
 template <int kFactor>
-void reduce_by_power_of_two(const cv::Mat& source, cv::Mat& out) {
+void reduce_by_power_of_two(const cv::Mat& given, cv::Mat& out) {
+  // A header of its own holds the pixels, so `out` may be `given` itself.
+  const cv::Mat source = given;
   static_assert(kFactor >= 4 && kFactor <= 16 && std::has_single_bit(unsigned{kFactor}));
   constexpr int kShift = 2 * std::countr_zero(unsigned{kFactor});  // f^2 = 2^kShift
   constexpr unsigned kHalf = 1U << (kShift - 1);

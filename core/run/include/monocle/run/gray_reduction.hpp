@@ -12,8 +12,7 @@ namespace monocle {
 // sdk::reduce_by, so an agent that reduces the gray plane itself gets the
 // pixels the host gives. 8-bit gray that factor 4, 8 or 16 divides takes a
 // path of its own, 2.5 to 4 times faster than OpenCV's (see the .cpp); any
-// other image or factor goes to sdk::reduce_by. `source` and `out` must not
-// be the same Mat.
+// other image or factor goes to sdk::reduce_by. `out` may be `source`.
 void reduce_gray_by(const cv::Mat& source, int factor, cv::Mat& out);
 
 }  // namespace monocle
