@@ -22,20 +22,22 @@ constexpr uint32_t kApiSize = sizeof(monocle_agent_api);
 const monocle_agent_descriptor kDescriptor = {
     kDescriptorSize, "below_v1", "Below revision 1", "0.0.1", "Too small a struct.", nullptr, 0};
 
-monocle_status create(const monocle_host*, const monocle_param_value*, uint32_t,
-                      monocle_agent** out) noexcept {
+monocle_status create(const monocle_host* /*host*/, const monocle_param_value* /*params*/,
+                      uint32_t /*param_count*/, monocle_agent** out) noexcept {
   *out = nullptr;
   return MONOCLE_ERROR;
 }
-void destroy(monocle_agent*) noexcept {}
-monocle_status evaluate(monocle_agent*, const monocle_frame*, float* confidence) noexcept {
+void destroy(monocle_agent* /*self*/) noexcept {}
+monocle_status evaluate(monocle_agent* /*self*/, const monocle_frame* /*frame*/,
+                        float* confidence) noexcept {
   *confidence = 0.0F;
   return MONOCLE_OK;
 }
-monocle_status process(monocle_agent*, const monocle_frame*, monocle_result*) noexcept {
+monocle_status process(monocle_agent* /*self*/, const monocle_frame* /*frame*/,
+                       monocle_result* /*result*/) noexcept {
   return MONOCLE_OK;
 }
-const char* last_error(const monocle_agent*) noexcept {
+const char* last_error(const monocle_agent* /*self*/) noexcept {
   return "";
 }
 

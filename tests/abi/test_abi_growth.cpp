@@ -325,7 +325,7 @@ TEST(AbiGrowth, SdkAgentReadsAndWritesOnlyTheRevisionOneSizeAnOlderHostGives) {
 
   // A frame of exactly revision 1's size, then guard bytes where the grown
   // members would be.
-  std::vector<uint8_t> pixels(16 * 8, 50);
+  std::vector<uint8_t> pixels(std::size_t{16} * 8, 50);
   alignas(monocle_frame) std::array<uint8_t, sizeof(monocle_frame) + kGuardBytes> frame_bytes{};
   frame_bytes.fill(kFrameGuard);
   {

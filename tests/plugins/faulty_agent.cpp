@@ -75,7 +75,7 @@ void write_report(const std::string& path, const std::string& text) {
 
 // What a plugin thread left running past destroy() does: call the host's
 // services, which must refuse safely, then say what they answered.
-void call_host_after_destroy(const monocle::sdk::Host host, const std::string report) {
+void call_host_after_destroy(const monocle::sdk::Host host, const std::string& report) {
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   int refused_posts = 0;
   int64_t now = -1;
@@ -129,6 +129,8 @@ class ResidentChunk {
                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0)) {}
   ResidentChunk(const ResidentChunk&) = delete;
   ResidentChunk& operator=(const ResidentChunk&) = delete;
+  ResidentChunk(ResidentChunk&&) = delete;
+  ResidentChunk& operator=(ResidentChunk&&) = delete;
   ~ResidentChunk() {
     if (address_ != MAP_FAILED) munmap(address_, size_);
   }

@@ -11,13 +11,14 @@ const monocle_agent_descriptor kDescriptor = {sizeof(monocle_agent_descriptor),
                                               0,
                                               0,  // reserved_r4
                                               0};
-monocle_status create(const monocle_host*, const monocle_param_value*, uint32_t,
-                      monocle_agent** out) noexcept {
+monocle_status create(const monocle_host* /*host*/, const monocle_param_value* /*params*/,
+                      uint32_t /*param_count*/, monocle_agent** out) noexcept {
   *out = nullptr;
   return MONOCLE_ERROR;
 }
-void destroy(monocle_agent*) noexcept {}
-monocle_status evaluate(monocle_agent*, const monocle_frame*, float* confidence) noexcept {
+void destroy(monocle_agent* /*self*/) noexcept {}
+monocle_status evaluate(monocle_agent* /*self*/, const monocle_frame* /*frame*/,
+                        float* confidence) noexcept {
   *confidence = 0.0F;
   return MONOCLE_OK;
 }

@@ -112,18 +112,18 @@ monocle_camera camera_for(cv::Size size, double height_m, double hfov_deg) {
   return camera;
 }
 
-cv::Mat floor_plane_scene(const monocle_camera& abi, cv::Size size, double pitch_deg,
+cv::Mat floor_plane_scene(const monocle_camera& camera, cv::Size size, double pitch_deg,
                           const std::optional<BoxOnFloor>& box, uint64_t seed, double travel_m) {
   // Rendered at twice the size and area-averaged down: the far floor then
   // blurs as a real camera's would instead of aliasing.
   constexpr int kSupersample = 2;
-  const FloorCamera camera = floor_camera(abi, pitch_deg);
+  const FloorCamera pitched = floor_camera(camera, pitch_deg);
   cv::Mat large(size.height * kSupersample, size.width * kSupersample, CV_8UC3);
   for (int y = 0; y < large.rows; ++y) {
     auto* row = large.ptr<cv::Vec3b>(y);
     for (int x = 0; x < large.cols; ++x) {
       const cv::Point2d pixel((x + 0.5) / kSupersample, (y + 0.5) / kSupersample);
-      const auto floor = plugins::common::floor_point_m(camera, pixel);
+      const auto floor = plugins::common::floor_point_m(pitched, pixel);
       if (!floor.has_value() || floor->y > 60.0) {
         // A far, plain blue-gray wall beyond the floor.
         const double v = 150.0 + 10.0 * value_noise(pixel.x, pixel.y, 7.0, seed + 1);
@@ -147,18 +147,18 @@ cv::Mat floor_plane_scene(const monocle_camera& abi, cv::Size size, double pitch
     const double top = box->height_m;
     const double scale = kSupersample;
     // Top face first (seen from above), then the front face over it.
-    fill_face(large, camera,
+    fill_face(large, pitched,
               {cv::Vec3d(left, front, top), cv::Vec3d(right, front, top),
                cv::Vec3d(right, back, top), cv::Vec3d(left, back, top)},
               cv::Scalar(60, 150, 235), scale);
     const std::array<cv::Vec3d, 4> front_face{
         cv::Vec3d(left, front, 0.0), cv::Vec3d(right, front, 0.0), cv::Vec3d(right, front, top),
         cv::Vec3d(left, front, top)};
-    fill_face(large, camera, front_face, cv::Scalar(30, 110, 220), scale);
+    fill_face(large, pitched, front_face, cv::Scalar(30, 110, 220), scale);
     if (box->textured) {
       cv::Mat face_mask = cv::Mat::zeros(large.size(), CV_8UC1);
-      fill_face(face_mask, camera, front_face, cv::Scalar(255), scale);
-      texture_front_face(large, camera, face_mask, front, scale, seed);
+      fill_face(face_mask, pitched, front_face, cv::Scalar(255), scale);
+      texture_front_face(large, pitched, face_mask, front, scale, seed);
     }
   }
   cv::Mat image;

@@ -46,16 +46,21 @@ HostRun run_host(const std::vector<std::string>& args) {
   return run;
 }
 
-HostChild::HostChild(const std::vector<std::string>& args) {
-  const std::string out = (capture_ / "stdout").string();
-  const std::string err = (capture_ / "stderr").string();
+namespace {
+
+// Forks `monocle <args>` with stdout and stderr into files in `capture`;
+// the child's process id, or -1 when fork failed.
+pid_t start_host(const std::vector<std::string>& args, const TempDir& capture) {
+  const std::string out = (capture / "stdout").string();
+  const std::string err = (capture / "stderr").string();
   std::vector<std::string> argv_text{MONOCLE_HOST_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(argv_text.size() + 1);
   for (std::string& arg : argv_text) argv.push_back(arg.data());
   argv.push_back(nullptr);
-  pid_ = ::fork();
-  if (pid_ == 0) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
     const int in_fd = ::open("/dev/null", O_RDONLY);
     const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -66,6 +71,12 @@ HostChild::HostChild(const std::vector<std::string>& args) {
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  return pid;
+}
+
+}  // namespace
+
+HostChild::HostChild(const std::vector<std::string>& args) : pid_(start_host(args, capture_)) {
   if (pid_ < 0) ADD_FAILURE() << "fork failed";
 }
 
@@ -76,7 +87,7 @@ HostChild::~HostChild() {
   }
 }
 
-void HostChild::signal(int signal_number) {
+void HostChild::signal(int signal_number) const {
   if (pid_ > 0) ::kill(pid_, signal_number);
 }
 
@@ -120,7 +131,7 @@ std::string read_text(const std::filesystem::path& file) {
 
 std::filesystem::path plugin_folder_of(const std::filesystem::path& dir,
                                        const std::vector<std::string>& test_plugins) {
-  const std::filesystem::path folder = dir / "plugins";
+  std::filesystem::path folder = dir / "plugins";
   std::filesystem::create_directories(folder);
   for (const std::string& plugin : test_plugins) {
     const std::filesystem::path from = std::filesystem::path(MONOCLE_TEST_PLUGIN_DIR) / plugin;

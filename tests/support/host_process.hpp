@@ -51,7 +51,7 @@ class HostChild {
   HostChild& operator=(HostChild&&) = delete;
   ~HostChild();  // kills a child still running
 
-  void signal(int signal_number);
+  void signal(int signal_number) const;
   // The child's process id, -1 once waited for.
   [[nodiscard]] int pid() const noexcept { return pid_; }
   // Waits for the end; exit_code is 128 + the signal when one killed it.

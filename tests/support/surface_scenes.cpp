@@ -154,12 +154,13 @@ FloorScene floor_from_above(double pitch_deg, FloorStyle style, bool with_object
   const double near_half = texture_size.width * 0.25;
   const double far_half = near_half * (1.0 + 1.2 * tilt);
   const double mid = texture_size.width / 2.0;
+  // The texture's middle row (its height is even).
+  const float near_row = static_cast<float>(texture_size.height) / 2.0F;
   const std::array<cv::Point2f, 4> floor_quad{
       cv::Point2f(static_cast<float>(mid - far_half), 0.0F),
       cv::Point2f(static_cast<float>(mid + far_half), 0.0F),
-      cv::Point2f(static_cast<float>(mid + near_half), static_cast<float>(texture_size.height / 2)),
-      cv::Point2f(static_cast<float>(mid - near_half),
-                  static_cast<float>(texture_size.height / 2))};
+      cv::Point2f(static_cast<float>(mid + near_half), near_row),
+      cv::Point2f(static_cast<float>(mid - near_half), near_row)};
   const std::array<cv::Point2f, 4> image_quad{
       cv::Point2f(0.0F, 0.0F), cv::Point2f(kSceneWidth, 0.0F),
       cv::Point2f(kSceneWidth, kSceneHeight), cv::Point2f(0.0F, kSceneHeight)};

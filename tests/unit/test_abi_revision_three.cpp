@@ -25,7 +25,7 @@ fs::path plugin_folder(const TempDir& dir) {
 }
 
 std::vector<json> run_probes(const TempDir& dir, const std::vector<std::string>& extra) {
-  const std::vector<json> lines = monocle::test::run_sample(
+  std::vector<json> lines = monocle::test::run_sample(
       dir.path(), "version: 1\nagents:\n  state_probe: {}\n  state_probe_v2: {}\n  frozen_v1: {}\n",
       plugin_folder(dir), 3, extra);
   EXPECT_EQ(lines.size(), 3U);

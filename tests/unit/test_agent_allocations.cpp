@@ -360,6 +360,7 @@ void print_busiest_sites() {
     ++sites[site];
   }
   std::vector<std::pair<uint64_t, std::string>> ranked;
+  ranked.reserve(sites.size());
   for (const auto& [site, n] : sites) ranked.emplace_back(n, site);
   std::sort(ranked.rbegin(), ranked.rend());
   for (size_t i = 0; i < std::min<size_t>(ranked.size(), 25); ++i) {
@@ -389,7 +390,7 @@ TEST_P(AgentAllocations, NoneInTheSteadyState) {
   void* (*volatile allocate)(size_t) = std::malloc;
   counting.store(true);
   const uint64_t before = allocations.load();
-  std::free(allocate(1000));
+  std::free(allocate(1000));  // NOLINT(cppcoreguidelines-no-malloc): counts one malloc on purpose
   counting.store(false);
   ASSERT_EQ(allocations.load() - before, 1U) << "malloc is not interposed";
 

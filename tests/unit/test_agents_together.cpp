@@ -73,6 +73,7 @@ class AgentsTogether : public ::testing::Test {
 
   static std::vector<cv::Mat> images_of(const std::vector<SceneFrame>& frames) {
     std::vector<cv::Mat> images;
+    images.reserve(frames.size());
     for (const SceneFrame& frame : frames) images.push_back(frame.image);
     return images;
   }

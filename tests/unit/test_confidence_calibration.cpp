@@ -27,7 +27,7 @@ fs::path write_temp(const std::string& name, const std::string& text) {
       fs::temp_directory_path() /
       ("monocle_test_calibration_" + std::string(test->name()) + "_" + std::to_string(::getpid()));
   fs::create_directories(folder);
-  const fs::path file = folder / name;
+  fs::path file = folder / name;
   std::ofstream(file) << text;
   return file;
 }

@@ -38,8 +38,8 @@ struct EvalFixture : ::testing::Test {
     // Wrong on purpose: frames 5..19 claimed obstacle, the clip is dark on 0..9.
     write_labels(dir / "shifted.csv", [](int i) { return i >= 5 ? 1 : 0; });
   }
-  monocle::test::HostRun eval(const std::string& manifest,
-                              const std::vector<std::string>& extra = {}) {
+  [[nodiscard]] monocle::test::HostRun eval(const std::string& manifest,
+                                            const std::vector<std::string>& extra = {}) const {
     write_text(dir / "manifest.yaml", manifest);
     std::vector<std::string> args{"eval",
                                   "--manifest",
@@ -53,7 +53,7 @@ struct EvalFixture : ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     return run_host(args);
   }
-  nlohmann::json report() const {
+  [[nodiscard]] nlohmann::json report() const {
     return nlohmann::json::parse(read_text(dir / "out" / "report.json"));
   }
 };

@@ -25,8 +25,13 @@ TEST(EvalLearnedState, EverySessionFindsWhatTheOnesBeforeItLeft) {
   const std::string sample = std::string(MONOCLE_SOURCE_DIR) + "/tests/data/sample/";
   std::string manifest = "clips:\n";
   for (const char* name : {"first", "second", "third"}) {
-    manifest += std::string("  - name: ") + name + "\n    source: " + sample +
-                "video.avi\n    labels: " + sample + "labels.csv\n";
+    manifest.append("  - name: ")
+        .append(name)
+        .append("\n    source: ")
+        .append(sample)
+        .append("video.avi\n    labels: ")
+        .append(sample)
+        .append("labels.csv\n");
   }
   monocle::test::write_text(dir / "manifest.yaml", manifest);
   const fs::path state = dir / "state";

@@ -35,6 +35,7 @@ FrameOutcome outcome(bool known, bool obstacle, std::optional<double> ttc_s = st
 
 std::vector<FrameOutcome> outcomes_of(const std::vector<bool>& values) {
   std::vector<FrameOutcome> outcomes;
+  outcomes.reserve(values.size());
   for (const bool v : values) outcomes.push_back(outcome(true, v));
   return outcomes;
 }

@@ -101,8 +101,8 @@ TEST(ExecutionRate, OneOddFrameDoesNotSwingThePeriod) {
 TEST(ExecutionRate, ConfidenceOnARoundingBoundaryDoesNotFlicker) {
   ExecutionRate rate(1, 10);
   // Ideal periods 5.45 and 5.55 alternate around the 5/6 boundary.
-  const float below = static_cast<float>((10.0 - 5.45) / 9.0);
-  const float above = static_cast<float>((10.0 - 5.55) / 9.0);
+  const auto below = static_cast<float>((10.0 - 5.45) / 9.0);
+  const auto above = static_cast<float>((10.0 - 5.55) / 9.0);
   for (int i = 0; i < 10; ++i) (void)rate.observe(i % 2 == 0 ? below : above);
   const int settled = rate.period();
   for (int i = 0; i < 20; ++i) {

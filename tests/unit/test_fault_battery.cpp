@@ -31,7 +31,7 @@ constexpr int kFaultFrame = 10;
 constexpr int kSampleHeight = 240;
 const char* const kRealAgents[] = {"optical_flow", "appearance_variation", "floor_detection"};
 
-struct Outcome {
+struct Outcome {  // NOLINT(bugprone-exception-escape): nlohmann::json's implicit members
   monocle::test::HostRun run;
   std::vector<nlohmann::json> lines;
   nlohmann::json summary;

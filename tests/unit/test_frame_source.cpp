@@ -35,6 +35,8 @@ class TempDir {
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
+  TempDir(TempDir&&) = delete;
+  TempDir& operator=(TempDir&&) = delete;
   ~TempDir() {
     std::error_code ec;
     fs::remove_all(path_, ec);
@@ -61,7 +63,7 @@ int index_of(const cv::Mat& gray) {
 
 fs::path write_video(const TempDir& dir, const std::string& name, const char (&fourcc)[5],
                      int frames = video_frames) {
-  const fs::path file = dir / name;
+  fs::path file = dir / name;
   cv::VideoWriter writer(file.string(), cv::CAP_FFMPEG,
                          cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]),
                          video_fps, {width, height});

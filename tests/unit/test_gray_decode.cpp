@@ -46,7 +46,7 @@ cv::Mat colour_frame(int index) {
 
 // `dir`/frames holding kFrames colour images of the extension given.
 fs::path write_folder(const TempDir& dir, const std::string& extension) {
-  const fs::path folder = dir / "frames";
+  fs::path folder = dir / "frames";
   fs::create_directories(folder);
   for (int i = 0; i < kFrames; ++i) {
     const fs::path file = folder / ("frame" + std::to_string(i) + extension);
@@ -140,7 +140,7 @@ TEST(GrayDecode, AGray8PipelineIsTakenAsGray) {
 
 // The real binary on a JPEG folder with the agents `agents_yaml` and the
 // options `extra`: the summary and the decision lines.
-struct FolderRun {
+struct FolderRun {  // NOLINT(bugprone-exception-escape): nlohmann::json's implicit members
   json summary;
   std::vector<json> lines;
 };

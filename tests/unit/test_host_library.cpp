@@ -49,7 +49,7 @@ host::SourceOptions sample_source() {
 // A decision line without what depends on the machine's timing.
 std::string without_timing(const std::string& line) {
   nlohmann::json json = nlohmann::json::parse(line);
-  for (auto& [id, agent] : json["agents"].items()) agent.erase("cpu_ms");
+  for (auto& agent : json["agents"]) agent.erase("cpu_ms");
   return json.dump();
 }
 
@@ -61,7 +61,7 @@ std::vector<std::string> lines_of(const fs::path& file) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("monocle_host_library_" + name);
+  fs::path folder = fs::temp_directory_path() / ("monocle_host_library_" + name);
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;
@@ -168,7 +168,7 @@ TEST(HostLibrary, PushedFramesAreDecidedAsTheSameFramesFromTheFile) {
 
 TEST(HostLibrary, AMalformedFrameIsRefusedWithTheFieldNamed) {
   host::Host embedded(sample_options());
-  const std::vector<uint8_t> pixels(16 * 16 * 3);
+  const std::vector<uint8_t> pixels(std::size_t{16} * 16 * 3);
   host::Frame frame;
   frame.width = 16;
   frame.height = 16;
@@ -230,8 +230,7 @@ TEST(HostLibrary, StopFromAnotherThreadEndsTheRun) {
 // pitch samples to it every 20 ms until stopped.
 class UdpPitchSender {
  public:
-  UdpPitchSender() {
-    socket_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+  UdpPitchSender() : socket_(::socket(AF_INET, SOCK_DGRAM, 0)) {
     sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);

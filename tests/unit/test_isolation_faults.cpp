@@ -52,7 +52,7 @@ std::string ontology_for(const Fault& fault, const std::string& schedule) {
          "\n      repeat: " + (fault.repeat ? "true" : "false") + "\n";
 }
 
-struct Outcome {
+struct Outcome {  // NOLINT(bugprone-exception-escape): nlohmann::json's implicit members
   monocle::test::HostRun run;
   std::vector<nlohmann::json> lines;
   nlohmann::json faulty;  // the faulty agent's summary entry

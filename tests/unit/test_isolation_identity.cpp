@@ -39,7 +39,7 @@ std::string isolated_copy_of_the_shipped_ontology() {
 void drop_timing(nlohmann::json& value) {
   if (value.is_object()) {
     value.erase("cpu_ms");
-    for (auto& [key, member] : value.items()) drop_timing(member);
+    for (auto& member : value) drop_timing(member);
   } else if (value.is_array()) {
     for (auto& member : value) drop_timing(member);
   }

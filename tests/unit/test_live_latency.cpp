@@ -124,13 +124,14 @@ TEST(LiveLatency, LivePipelineFasterThanTheAgentsDropsFramesAndStaysBounded) {
 // A moving bright square on a gradient, 1280x720 at 300 fps: decoding and
 // the agents together take longer than the 3.3 ms a frame has.
 std::filesystem::path write_fast_clip(const TempDir& dir, int frames) {
-  const std::filesystem::path file = dir / "fast.avi";
+  std::filesystem::path file = dir / "fast.avi";
   cv::VideoWriter writer(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
                          300.0, cv::Size(1280, 720));
   EXPECT_TRUE(writer.isOpened());
   cv::Mat gradient(720, 1280, CV_8UC3);
   for (int y = 0; y < gradient.rows; ++y) {
-    gradient.row(y).setTo(cv::Scalar::all(40 + y * 150 / gradient.rows));
+    const int level = 40 + y * 150 / gradient.rows;
+    gradient.row(y).setTo(cv::Scalar::all(level));
   }
   for (int i = 0; i < frames; ++i) {
     cv::Mat frame = gradient.clone();

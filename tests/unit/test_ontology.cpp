@@ -103,6 +103,8 @@ class CapturedLog {
   ~CapturedLog() { spdlog::set_default_logger(previous_); }
   CapturedLog(const CapturedLog&) = delete;
   CapturedLog& operator=(const CapturedLog&) = delete;
+  CapturedLog(CapturedLog&&) = delete;
+  CapturedLog& operator=(CapturedLog&&) = delete;
 
   [[nodiscard]] std::string text() const { return text_.str(); }
 

@@ -21,6 +21,8 @@ class TempDir {
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
+  TempDir(TempDir&&) = delete;
+  TempDir& operator=(TempDir&&) = delete;
   ~TempDir() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
@@ -32,7 +34,7 @@ class TempDir {
 };
 
 std::filesystem::path write_file(const TempDir& dir, const std::string& content) {
-  const std::filesystem::path file = dir.path() / "imu.csv";
+  std::filesystem::path file = dir.path() / "imu.csv";
   std::ofstream(file, std::ios::binary) << content;
   return file;
 }

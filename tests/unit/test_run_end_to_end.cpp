@@ -22,7 +22,7 @@ constexpr int kFrames = 24;
 
 // Bright frames, then dark ones: the test agent reports dark = obstacle.
 std::filesystem::path write_video(const TempDir& dir) {
-  const std::filesystem::path file = dir / "clip.avi";
+  std::filesystem::path file = dir / "clip.avi";
   cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 12.0,
                          cv::Size(96, 64));
   EXPECT_TRUE(writer.isOpened());

@@ -336,8 +336,8 @@ TEST(SceneRender, CameraSidecarAndLabelsAreWrittenAsDocumented) {
   EXPECT_DOUBLE_EQ(camera["hfov_deg"].as<double>(), 60.0);
   EXPECT_DOUBLE_EQ(camera["pitch_deg"].as<double>(), 0.0);
   EXPECT_DOUBLE_EQ(camera["roll_deg"].as<double>(), 0.0);
-  const double distance_rule = danger["distance_m"].as<double>();
-  const double ttc_rule = danger["ttc_s"].as<double>();
+  const auto distance_rule = danger["distance_m"].as<double>();
+  const auto ttc_rule = danger["ttc_s"].as<double>();
   EXPECT_DOUBLE_EQ(distance_rule, 1.0);
   EXPECT_DOUBLE_EQ(ttc_rule, 2.0);
   EXPECT_EQ(
@@ -385,6 +385,7 @@ std::vector<std::string> clip_names(const YAML::Node& manifest) {
 
 std::vector<std::string> names_of(const std::vector<Scenario>& clips) {
   std::vector<std::string> names;
+  names.reserve(clips.size());
   for (const Scenario& s : clips) names.push_back(clip_name(s));
   return names;
 }
@@ -408,7 +409,7 @@ TEST(SceneRender, SplitPutsEachSeedOnOneSideWithEveryScenarioOnBoth) {
   std::map<std::string, std::set<std::string>> scenarios_of_side;
   for (const auto& [side, manifest] : {std::pair{"tune", tune}, std::pair{"report", report}}) {
     for (const YAML::Node& clip : manifest["clips"]) {
-      const std::string name = clip["name"].as<std::string>();
+      const auto name = clip["name"].as<std::string>();
       const Scenario& s = *std::find_if(suite.begin(), suite.end(),
                                         [&](const Scenario& x) { return clip_name(x) == name; });
       side_of_seed[side].insert(s.seed);

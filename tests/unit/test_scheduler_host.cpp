@@ -20,7 +20,7 @@ using nlohmann::json;
 // A textured wall the camera approaches, then a plain wall: the agents'
 // confidences change, so the adaptive rates do too.
 fs::path write_clip(const TempDir& dir) {
-  const fs::path file = dir / "clip.avi";
+  fs::path file = dir / "clip.avi";
   const cv::Size size{320, 240};
   cv::VideoWriter writer(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
                          20.0, size);
@@ -64,7 +64,7 @@ const std::set<std::string> kAgentKeys = {"ran",   "confidence", "gate_confidenc
                                           "ttc_s", "age",        "period",          "cpu_ms"};
 
 json without_cpu(json line) {
-  for (auto& [id, agent] : line["agents"].items()) agent.erase("cpu_ms");
+  for (auto& agent : line["agents"]) agent.erase("cpu_ms");
   return line;
 }
 

@@ -55,7 +55,7 @@ Driven drive(const monocle::PreparedHost& host, const monocle::SessionOptions& o
   Driven driven;
   while (const monocle::FrameRecord* record = session.step()) {
     nlohmann::json line = monocle::to_json(*record);
-    for (auto& [id, agent] : line["agents"].items()) agent.erase("cpu_ms");  // timing varies
+    for (auto& agent : line["agents"]) agent.erase("cpu_ms");  // timing varies
     driven.lines.push_back(line.dump());
   }
   EXPECT_EQ(session.step(), nullptr) << "a finished session stays finished";

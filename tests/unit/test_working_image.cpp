@@ -17,7 +17,7 @@ using monocle::plugins::common::WorkingImage;
 
 // A frame of `gray`, with the host's small gray image when `with_small`.
 struct HostFrame {
-  HostFrame(const cv::Mat& gray_plane, bool with_small) : gray(gray_plane) {
+  HostFrame(cv::Mat gray_plane, bool with_small) : gray(std::move(gray_plane)) {
     frame.struct_size = sizeof(frame);
     frame.sequence = 7;
     frame.gray = monocle::sdk::image_view_of(gray);

@@ -85,7 +85,7 @@ TEST(AppearanceVariationClips, CupPlainWallIsTheProxyObstacleWithoutACamera) {
     central_max = std::max(central_max, row.central_bits);
     central_sum += row.central_bits;
   }
-  const double frames = static_cast<double>(figures.size());
+  const auto frames = static_cast<double>(figures.size());
   std::printf(
       "cup_plain_wall: %zu frames, obstacle %.1f %%, obstacle with confidence >= 0.7 "
       "%.1f %%, central entropy min %.2f mean %.2f max %.2f bits\n",
