@@ -9,6 +9,7 @@
 // Defaults: the bundled sample, the agent's default working width (160 px)
 // and 15 repetitions over all of the clip's frames.
 #include "bench_stats.hpp"
+#include "clip_frames.hpp"
 
 #include "cell_statistics.hpp"
 #include "low_variation_region.hpp"
@@ -17,9 +18,7 @@
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
-#include <chrono>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -27,7 +26,6 @@
 namespace {
 
 namespace av = monocle::agents::appearance_variation;
-using Clock = std::chrono::steady_clock;
 
 constexpr int kColumns = 16;
 constexpr int kRows = 12;
@@ -39,19 +37,11 @@ struct WorkingFrame {
 };
 
 std::vector<WorkingFrame> working_frames(const std::string& video, int width) {
-  cv::VideoCapture capture(video);
-  if (!capture.isOpened()) {
-    fmt::print(stderr, "bench_cell_statistics: cannot open {}\n", video);
-    std::exit(2);
-  }
   std::vector<WorkingFrame> frames;
-  cv::Mat decoded;
-  cv::Mat gray;
-  while (capture.read(decoded)) {
-    cv::cvtColor(decoded, gray, cv::COLOR_BGR2GRAY);
+  for (cv::Mat& gray :
+       monocle::bench::gray_frames("bench_cell_statistics", video, {width, 0}, cv::INTER_AREA)) {
     WorkingFrame frame;
-    const int height = gray.rows * width / gray.cols;
-    cv::resize(gray, frame.gray, {width, height}, 0, 0, cv::INTER_AREA);
+    frame.gray = std::move(gray);
     cv::Mat dx;
     cv::Mat dy;
     av::gradient_magnitude(frame.gray, dx, dy, frame.gradient);
@@ -91,14 +81,6 @@ double one_pass(const std::vector<WorkingFrame>& frames, av::CellStatistics& sta
   return checksum;
 }
 
-template <typename Work>
-double microseconds_per_frame(size_t frames, Work&& work, double& checksum) {
-  const auto start = Clock::now();
-  checksum += work();
-  return std::chrono::duration<double, std::micro>(Clock::now() - start).count() /
-         static_cast<double>(frames);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -117,10 +99,10 @@ int main(int argc, char** argv) {
   std::vector<double> pass_us;
   double checksum = 0.0;
   for (int i = 0; i < repetitions; ++i) {
-    calls_us.push_back(microseconds_per_frame(
-        frames.size(), [&] { return per_cell_calls(frames, grid, entropy); }, checksum));
-    pass_us.push_back(microseconds_per_frame(
-        frames.size(), [&] { return one_pass(frames, statistics); }, checksum));
+    calls_us.push_back(monocle::bench::microseconds_per(
+        frames.size(), [&] { checksum += per_cell_calls(frames, grid, entropy); }));
+    pass_us.push_back(monocle::bench::microseconds_per(
+        frames.size(), [&] { checksum += one_pass(frames, statistics); }));
   }
   const double calls = monocle::bench::median(calls_us);
   const double pass = monocle::bench::median(pass_us);

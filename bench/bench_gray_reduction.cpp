@@ -9,6 +9,7 @@
 // Defaults: the bundled sample and 15 repetitions over all of its frames, at
 // 640x480 (factor 4) and 1280x720 (factor 8), the factors the host uses there.
 #include "bench_stats.hpp"
+#include "clip_frames.hpp"
 
 #include "monocle/run/gray_reduction.hpp"
 
@@ -17,42 +18,20 @@
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
-#include <chrono>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-std::vector<cv::Mat> gray_frames(const std::string& video, cv::Size size) {
-  cv::VideoCapture capture(video);
-  if (!capture.isOpened()) {
-    fmt::print(stderr, "bench_gray_reduction: cannot open {}\n", video);
-    std::exit(2);
-  }
-  std::vector<cv::Mat> frames;
-  cv::Mat decoded;
-  cv::Mat gray;
-  while (capture.read(decoded)) {
-    cv::cvtColor(decoded, gray, cv::COLOR_BGR2GRAY);
-    cv::Mat scaled;
-    cv::resize(gray, scaled, size, 0, 0, cv::INTER_LINEAR);
-    frames.push_back(std::move(scaled));
-  }
-  return frames;
-}
-
+// Each frame of `frames` reduced into its slot of `outputs`, timed.
 template <typename Reduce>
 double microseconds_per_frame(const std::vector<cv::Mat>& frames, Reduce&& reduce,
                               std::vector<cv::Mat>& outputs) {
-  const auto start = Clock::now();
-  for (size_t i = 0; i < frames.size(); ++i) reduce(frames[i], outputs[i]);
-  return std::chrono::duration<double, std::micro>(Clock::now() - start).count() /
-         static_cast<double>(frames.size());
+  return monocle::bench::microseconds_per(frames.size(), [&] {
+    for (size_t i = 0; i < frames.size(); ++i) reduce(frames[i], outputs[i]);
+  });
 }
 
 }  // namespace
@@ -67,7 +46,8 @@ int main(int argc, char** argv) {
       "| size | factor | OpenCV area resize, us | host's reduction, us | ratio | bytes "
       "equal |\n|---|---|---|---|---|---|\n");
   for (const cv::Size size : {cv::Size(640, 480), cv::Size(1280, 720)}) {
-    const std::vector<cv::Mat> frames = gray_frames(video, size);
+    const std::vector<cv::Mat> frames =
+        monocle::bench::gray_frames("bench_gray_reduction", video, size, cv::INTER_LINEAR);
     if (frames.empty()) return 2;
     const int factor = monocle::sdk::reduction_factor(size.width, MONOCLE_SMALL_GRAY_WIDTH);
     std::vector<cv::Mat> theirs(frames.size());
