@@ -106,6 +106,9 @@ retained=$(mosquitto_sub -h 127.0.0.1 -p "$port" -C 1 -W 5 -t will/status)
 run_pid=$!
 wait_for_lines "$work/away.jsonl" 20
 stop_broker
+# Every message the old broker took had its line written first (the line, then
+# the publication), so no decision it may have had in flight is later than this.
+killed_after=$(tail -n 1 "$work/away.jsonl" | python3 -c 'import json, sys; print(json.load(sys.stdin)["frame"])')
 wait_for_lines "$work/away.jsonl" 50  # 30 frames of about 9 messages each: the queue overflows
 restarted_after=$(tail -n 1 "$work/away.jsonl" | python3 -c 'import json, sys; print(json.load(sys.stdin)["frame"])')
 start_broker
@@ -117,7 +120,7 @@ run_pid=
 wait_for_line "$work/away.txt" '^away/status {.*"state":"stopped"'
 stop_subscriber
 grep -c "lost the connection" "$work/away.err" >/dev/null || fail "the lost broker was not warned about"
-python3 - "$work/away.txt" "$work/away.jsonl" "$work/away.summary.json" "$restarted_after" <<'PY'
+python3 - "$work/away.txt" "$work/away.jsonl" "$work/away.summary.json" "$restarted_after" "$killed_after" <<'PY'
 import json, sys
 received = [line.rstrip("\n").split(" ", 1) for line in open(sys.argv[1])]
 lines = {json.loads(l)["frame"]: l.rstrip("\n") for l in open(sys.argv[2])}
@@ -125,8 +128,15 @@ summary = json.load(open(sys.argv[3]))
 assert summary["end_reason"] == "end of input", summary["end_reason"]
 decisions = [payload for topic, payload in received if topic == "away/decision"]
 frames = [json.loads(d)["frame"] for d in decisions]
-restarted_after = int(sys.argv[4])
-assert frames and min(frames) > restarted_after, f"no decisions after frame {restarted_after}: {frames}"
+restarted_after, killed_after = int(sys.argv[4]), int(sys.argv[5])
+assert any(frame > restarted_after for frame in frames), f"no decisions after frame {restarted_after}: {frames}"
+# At least once (QoS 1) allows a decision in flight when the broker died to
+# come again after the restart. The queue keeps the newest 20 messages, at least
+# 4 a frame (the decision and 3 agents), so it can still hold frames from 5
+# before the restart on; the outage's earlier decisions were dropped.
+held_from = restarted_after - 5
+stale = [frame for frame in frames if killed_after < frame < held_from]
+assert not stale, f"dropped decisions of the outage (frames {killed_after + 1}..{held_from - 1}) arrived: {stale}"
 assert frames == sorted(set(frames)), "decisions after the restart are out of order"
 for payload in decisions:
     assert payload == lines[json.loads(payload)["frame"]], "a decision differs from its line"
