@@ -12,6 +12,13 @@ namespace {
 constexpr size_t kMinSamples = 4;
 constexpr double kMinSpan = 0.3;  // share of the window
 
+// The median of `values` (reordered); the upper one of an even count.
+double median(std::vector<double>& values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
 }  // namespace
 
 ContactTrack::ContactTrack(double window_s, double max_jump)
@@ -38,23 +45,25 @@ std::optional<ContactTrack::Line> ContactTrack::fit() const {
   if (samples_.size() < kMinSamples || span < kMinSpan * window_s_) {
     return Line{samples_.back().distance_m, 0.0};
   }
-  double mean_t = 0.0;
-  double mean_d = 0.0;
-  for (const Sample& s : samples_) {
-    mean_t += s.time_s;
-    mean_d += s.distance_m;
+  // Theil-Sen: the median of the slopes between every two samples, then the
+  // median offset from that slope. A least-squares line is pulled far by one
+  // misread distance the jump test let through (a far reading between near
+  // ones): on the tune side it made closing speeds of 7 m/s out of 1, and
+  // most of the agent's TTC-only obstacles were wrong. cv::fitLine's robust
+  // modes fit perpendicular distances, which mix seconds with metres.
+  scratch_.clear();
+  for (size_t i = 0; i < samples_.size(); ++i) {
+    for (size_t j = i + 1; j < samples_.size(); ++j) {
+      const double dt = samples_[j].time_s - samples_[i].time_s;
+      if (dt > 0.0) scratch_.push_back((samples_[j].distance_m - samples_[i].distance_m) / dt);
+    }
   }
-  const auto n = static_cast<double>(samples_.size());
-  mean_t /= n;
-  mean_d /= n;
-  double covariance = 0.0;
-  double variance = 0.0;
-  for (const Sample& s : samples_) {
-    covariance += (s.time_s - mean_t) * (s.distance_m - mean_d);
-    variance += (s.time_s - mean_t) * (s.time_s - mean_t);
-  }
-  const double slope = variance > 0.0 ? covariance / variance : 0.0;
-  return Line{mean_d + slope * (samples_.back().time_s - mean_t), slope};
+  if (scratch_.empty()) return Line{samples_.back().distance_m, 0.0};
+  const double slope = median(scratch_);
+  const double last_t = samples_.back().time_s;
+  scratch_.clear();
+  for (const Sample& s : samples_) scratch_.push_back(s.distance_m - slope * (s.time_s - last_t));
+  return Line{median(scratch_), slope};
 }
 
 std::optional<double> ContactTrack::closing_speed() const {

@@ -8,6 +8,7 @@
 #include <monocle/plugins/common/sliding_window.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace monocle::agents::floor_detection {
 
@@ -42,6 +43,7 @@ class ContactTrack {
   double window_s_;
   double max_jump_;
   plugins::common::SlidingWindow<Sample> samples_;  // no allocation once warm
+  mutable std::vector<double> scratch_;             // fit()'s pair slopes, kept for its capacity
 };
 
 }  // namespace monocle::agents::floor_detection

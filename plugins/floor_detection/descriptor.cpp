@@ -69,7 +69,7 @@ constexpr std::array kParams{
 };
 
 constexpr monocle_agent_descriptor kDescriptor = plugins::common::make_descriptor(
-    "floor_detection", "Floor detection", "3.1.0",
+    "floor_detection", "Floor detection", "3.2.0",
     "Learns the floor's appearance (per-cell gray-level and gradient-strength histograms) from "
     "a strip just ahead of the robot and, with the frame's camera, scans every image column "
     "upward for the first cell unlike the floor: its bottom edge's floor distance is the free "
