@@ -1,4 +1,4 @@
-// The distance ahead over time: a least-squares line through the last
+// The distance ahead over time: a robust (Theil-Sen) line through the last
 // measured distances gives the closing speed, hence a time to contact
 // (distance / closing speed), and carries the distance on while the contact
 // point is out of view (an obstacle nearer than the image's bottom row).
