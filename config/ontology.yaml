@@ -31,9 +31,9 @@ host:
   #   fused: the agents' calibrated obstacle probabilities are combined in
   #     weighted log-odds, so agents that agree can outvote one that is wrong.
   # fused is the default: chosen when it scored best on clips the calibration
-  # was not fitted on. With today's calibration it leads on the generated
-  # report split and trails most_confident by 0.003 F1 over the whole report
-  # set (docs/results.md); the choice is not re-made on the report side.
+  # was not fitted on. With today's calibration it trails most_confident by
+  # 0.003 F1 over the whole report set and by 0.004 on the generated report
+  # split (docs/results.md); the choice is not re-made on the report side.
   arbiter: fused
 
   # What each agent's confidence means, measured: written by
