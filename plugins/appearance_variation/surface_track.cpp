@@ -1,5 +1,7 @@
 #include "surface_track.hpp"
 
+#include <monocle/plugins/common/theil_sen.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -23,39 +25,28 @@ constexpr int kOutliersToRestart = 3;
 // ln-size growth per second below which the surface is not growing.
 constexpr double kMinGrowthRate = 0.02;
 
-// Theil-Sen slope of value over time (the median of the pairwise slopes), or
-// nullopt with too few samples. Robust where a least-squares line is not:
-// the first samples of a surface coming into view during a turn change
-// faster than the approach, and a few of them would tilt the whole line.
-// `slopes` is scratch, reused.
+// Theil-Sen slope of value over time (theil_sen.hpp), or nullopt with too
+// few samples. Robust where a least-squares line is not: the first samples
+// of a surface coming into view during a turn change faster than the
+// approach, and a few of them would tilt the whole line. `slopes` is
+// scratch, reused.
 template <typename Samples>
 std::optional<double> slope_of(const Samples& samples, std::vector<double>& slopes) {
   if (samples.size() < kMinSamples || samples.back().first - samples.front().first < kMinSpan) {
     return std::nullopt;
   }
-  slopes.clear();
-  for (size_t i = 0; i < samples.size(); ++i) {
-    for (size_t j = i + 1; j < samples.size(); ++j) {
-      const double dt = samples[j].first - samples[i].first;
-      if (dt > 1e-6) slopes.push_back((samples[j].second - samples[i].second) / dt);
-    }
-  }
-  if (slopes.empty()) return std::nullopt;
-  const auto middle = slopes.begin() + static_cast<std::ptrdiff_t>(slopes.size() / 2);
-  std::nth_element(slopes.begin(), middle, slopes.end());
-  return *middle;
+  return plugins::common::theil_sen_slope(
+      samples, [](const auto& sample) { return sample.first; },
+      [](const auto& sample) { return sample.second; }, slopes);
 }
 
 // The distance now (at the last sample's time) on the line of slope
 // -speed through the samples: the median of each sample moved to now.
 template <typename Samples>
 double fitted_now(const Samples& samples, double speed, std::vector<double>& moved) {
-  const double now = samples.back().first;
-  moved.clear();
-  for (const auto& [t, distance] : samples) moved.push_back(distance - speed * (now - t));
-  const auto middle = moved.begin() + static_cast<std::ptrdiff_t>(moved.size() / 2);
-  std::nth_element(moved.begin(), middle, moved.end());
-  return *middle;
+  return plugins::common::theil_sen_value_at(
+      samples, -speed, samples.back().first, [](const auto& sample) { return sample.first; },
+      [](const auto& sample) { return sample.second; }, moved);
 }
 
 }  // namespace

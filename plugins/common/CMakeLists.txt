@@ -1,7 +1,9 @@
 # Helpers shared by the shipped agents: the descriptor skeleton (all three)
 # and, for the surface-appearance agents (appearance_variation,
 # floor_detection), histogram entropy, the reduced working image, camera
-# orientation and confidence shaping. Only sdk/ and OpenCV, like any plugin.
+# orientation and confidence shaping, and the Theil-Sen line of their
+# distance tracks (theil_sen.hpp, header only). Only sdk/ and OpenCV, like any
+# plugin.
 add_library(monocle_plugin_common STATIC
   entropy.cpp
   floor_geometry.cpp

@@ -1,5 +1,7 @@
 #include "contact_track.hpp"
 
+#include <monocle/plugins/common/theil_sen.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,13 +13,6 @@ namespace {
 // the cell rows, so two close samples say little.
 constexpr size_t kMinSamples = 4;
 constexpr double kMinSpan = 0.3;  // share of the window
-
-// The median of `values` (reordered); the upper one of an even count.
-double median(std::vector<double>& values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 }  // namespace
 
@@ -45,25 +40,19 @@ std::optional<ContactTrack::Line> ContactTrack::fit() const {
   if (samples_.size() < kMinSamples || span < kMinSpan * window_s_) {
     return Line{samples_.back().distance_m, 0.0};
   }
-  // Theil-Sen: the median of the slopes between every two samples, then the
-  // median offset from that slope. A least-squares line is pulled far by one
-  // misread distance the jump test let through (a far reading between near
-  // ones): on the tune side it made closing speeds of 7 m/s out of 1, and
-  // most of the agent's TTC-only obstacles were wrong. cv::fitLine's robust
-  // modes fit perpendicular distances, which mix seconds with metres.
-  scratch_.clear();
-  for (size_t i = 0; i < samples_.size(); ++i) {
-    for (size_t j = i + 1; j < samples_.size(); ++j) {
-      const double dt = samples_[j].time_s - samples_[i].time_s;
-      if (dt > 0.0) scratch_.push_back((samples_[j].distance_m - samples_[i].distance_m) / dt);
-    }
-  }
-  if (scratch_.empty()) return Line{samples_.back().distance_m, 0.0};
-  const double slope = median(scratch_);
+  // Theil-Sen (theil_sen.hpp), not least squares: one misread distance the
+  // jump test let through (a far reading between near ones) pulled a
+  // least-squares line far; on the tune side it made closing speeds of 7 m/s
+  // out of 1, and most of the agent's TTC-only obstacles were wrong.
+  const auto time_of = [](const Sample& sample) { return sample.time_s; };
+  const auto distance_of = [](const Sample& sample) { return sample.distance_m; };
+  const std::optional<double> slope =
+      plugins::common::theil_sen_slope(samples_, time_of, distance_of, scratch_);
+  if (!slope.has_value()) return Line{samples_.back().distance_m, 0.0};
   const double last_t = samples_.back().time_s;
-  scratch_.clear();
-  for (const Sample& s : samples_) scratch_.push_back(s.distance_m - slope * (s.time_s - last_t));
-  return Line{median(scratch_), slope};
+  return Line{
+      plugins::common::theil_sen_value_at(samples_, *slope, last_t, time_of, distance_of, scratch_),
+      *slope};
 }
 
 std::optional<double> ContactTrack::closing_speed() const {
