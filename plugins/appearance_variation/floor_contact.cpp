@@ -1,5 +1,7 @@
 #include "floor_contact.hpp"
 
+#include <monocle/plugins/common/median.hpp>
+
 #include <opencv2/core.hpp>
 
 #include <algorithm>
@@ -25,12 +27,9 @@ constexpr double kTextureFloorGray = 1.5;
 std::pair<double, double> median_and_spread(const std::vector<double>& from, size_t count,
                                             std::vector<double>& values) {
   values.assign(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(count));
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  const double median = *middle;
+  const double median = plugins::common::median_of(values);
   for (double& value : values) value = std::fabs(value - median);
-  std::nth_element(values.begin(), middle, values.end());
-  return {median, *middle};
+  return {median, plugins::common::median_of(values)};
 }
 
 // Rows either side of the first differing row searched for the gray step.

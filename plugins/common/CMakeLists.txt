@@ -2,8 +2,8 @@
 # and, for the surface-appearance agents (appearance_variation,
 # floor_detection), histogram entropy, the reduced working image, camera
 # orientation and confidence shaping, and the Theil-Sen line of their
-# distance tracks (theil_sen.hpp, header only). Only sdk/ and OpenCV, like any
-# plugin.
+# distance tracks (theil_sen.hpp, median.hpp: header only). Only sdk/ and
+# OpenCV, like any plugin.
 add_library(monocle_plugin_common STATIC
   entropy.cpp
   floor_geometry.cpp

@@ -1,5 +1,7 @@
 #include "floor_speed.hpp"
 
+#include <monocle/plugins/common/median.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -8,6 +10,7 @@ namespace monocle::agents::optical_flow {
 namespace {
 
 using plugins::common::FloorCamera;
+using plugins::common::median_of;
 
 // The first pass knows only the median motion (no yaw yet): it keeps what is
 // roughly near it, and the fitted passes tighten to the set tolerance.
@@ -15,12 +18,6 @@ constexpr double kFirstPassWidening = 2.0;
 constexpr int kFitPasses = 3;
 // Keeps the weights finite for a point right under the camera.
 constexpr double kNoiseFloorM = 0.005;
-
-double median_of(std::vector<double>& values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 std::optional<cv::Point2d> usable_floor_point(const FloorCamera& camera, const cv::Point2f& pixel,
                                               double max_distance_m) {

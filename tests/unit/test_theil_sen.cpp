@@ -1,5 +1,7 @@
 // The Theil-Sen line the agents' distance tracks share
-// (plugins/common/theil_sen.hpp): median pairwise slope, median offset.
+// (plugins/common/theil_sen.hpp): median pairwise slope, median offset; and
+// the median it rests on (median.hpp).
+#include <monocle/plugins/common/median.hpp>
 #include <monocle/plugins/common/theil_sen.hpp>
 
 #include <gtest/gtest.h>

@@ -9,20 +9,13 @@
 #ifndef MONOCLE_PLUGINS_COMMON_THEIL_SEN_HPP
 #define MONOCLE_PLUGINS_COMMON_THEIL_SEN_HPP
 
-#include <algorithm>
+#include "monocle/plugins/common/median.hpp"
+
 #include <cstddef>
 #include <optional>
 #include <vector>
 
 namespace monocle::plugins::common {
-
-// The median of `values`, reordering them; the upper one of an even count.
-// `values` must not be empty.
-[[nodiscard]] inline double median_of(std::vector<double>& values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 // The median slope (value per unit of time) over every two of `samples`
 // whose times differ by more than a microsecond; nullopt when no two do.
