@@ -1,5 +1,7 @@
 #include "held_out_error.hpp"
 
+#include <monocle/plugins/common/median.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -10,9 +12,7 @@ namespace {
 std::optional<double> median_of(const std::deque<double>& values) {
   if (values.size() < kLeastChecks) return std::nullopt;
   std::vector<double> sorted(values.begin(), values.end());
-  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), middle, sorted.end());
-  return *middle;
+  return plugins::common::median_of(sorted);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "centre_votes.hpp"
 
+#include <monocle/plugins/common/median.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,9 +30,7 @@ CentreVotes CentreVoter::vote(const std::vector<cv::Point2f>& from,
   votes.counted = static_cast<int>(ttcs_.size());
   if (ttcs_.empty()) return votes;
   votes.share_below = static_cast<double>(below) / static_cast<double>(ttcs_.size());
-  const auto middle = ttcs_.begin() + static_cast<std::ptrdiff_t>(ttcs_.size() / 2);
-  std::nth_element(ttcs_.begin(), middle, ttcs_.end());
-  votes.median_ttc_s = *middle;
+  votes.median_ttc_s = plugins::common::median_of(ttcs_);
   return votes;
 }
 

@@ -1,5 +1,7 @@
 #include "expanding_regions.hpp"
 
+#include <monocle/plugins/common/median.hpp>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -183,9 +185,7 @@ double ExpandingRegionFinder::median_distance_ratio(double min_distance_px) {
     }
   }
   if (ratios_.empty()) return 1.0;
-  const auto middle = ratios_.begin() + static_cast<std::ptrdiff_t>(ratios_.size() / 2);
-  std::nth_element(ratios_.begin(), middle, ratios_.end());
-  return *middle;
+  return plugins::common::median_of(ratios_);
 }
 
 Similarity ExpandingRegionFinder::trimmed_fit() {
@@ -201,10 +201,8 @@ Similarity ExpandingRegionFinder::trimmed_fit() {
                                        (*to_)[static_cast<std::size_t>(i)]));
     }
     sorted_residuals_ = residuals_;
-    const auto middle =
-        sorted_residuals_.begin() + static_cast<std::ptrdiff_t>(sorted_residuals_.size() / 2);
-    std::nth_element(sorted_residuals_.begin(), middle, sorted_residuals_.end());
-    const double limit = std::max(kTrimFloorPx, kTrimMedians * *middle);
+    const double limit =
+        std::max(kTrimFloorPx, kTrimMedians * plugins::common::median_of(sorted_residuals_));
     trimmed_.clear();
     for (std::size_t k = 0; k < members_.size(); ++k) {
       if (residuals_[k] <= limit) trimmed_.push_back(members_[k]);
