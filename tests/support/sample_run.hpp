@@ -37,7 +37,7 @@ inline HostRun run_sample(const std::filesystem::path& out, const std::vector<st
 inline std::vector<std::string> decisions_without_timing(const std::filesystem::path& file) {
   std::vector<std::string> lines;
   for (nlohmann::json line : read_json_lines(file)) {
-    for (auto& [id, agent] : line.at("agents").items()) agent.erase("cpu_ms");
+    for (nlohmann::json& agent : line.at("agents")) agent.erase("cpu_ms");
     lines.push_back(line.dump());
   }
   return lines;
