@@ -1,5 +1,7 @@
 #include "monocle/decide/fused_arbiter.hpp"
 
+#include "monocle/decide/measure_age.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -91,12 +93,15 @@ Decision FusedArbiter::decide(uint64_t frame, const std::vector<AgentFrameReport
     if (result.has_distance != 0 && std::isfinite(result.distance_m) &&
         (!decision.distance_m || distance_error < best_distance_error)) {
       decision.distance_m = result.distance_m;
+      decision.distance_measured_t = report.result_t;
+      decision.distance_closing_mps = closing_speed_of(result);
       best_distance_error = distance_error;
     }
     const double ttc_error = probability_.ttc_error(report);
     if (result.has_ttc != 0 && std::isfinite(result.ttc_s) &&
         (!decision.ttc_s || ttc_error < best_ttc_error)) {
       decision.ttc_s = result.ttc_s;
+      decision.ttc_measured_t = report.result_t;
       best_ttc_error = ttc_error;
     }
   }

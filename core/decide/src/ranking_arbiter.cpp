@@ -1,5 +1,7 @@
 #include "monocle/decide/ranking_arbiter.hpp"
 
+#include "monocle/decide/measure_age.hpp"
+
 #include <cmath>
 
 namespace monocle {
@@ -60,9 +62,12 @@ Decision RankingArbiter::decide(uint64_t frame, const std::vector<AgentFrameRepo
   decision.result_age = chosen->age(frame);
   if (chosen->result.has_ttc != 0 && std::isfinite(chosen->result.ttc_s)) {
     decision.ttc_s = chosen->result.ttc_s;
+    decision.ttc_measured_t = chosen->result_t;
   }
   if (chosen->result.has_distance != 0 && std::isfinite(chosen->result.distance_m)) {
     decision.distance_m = chosen->result.distance_m;
+    decision.distance_measured_t = chosen->result_t;
+    decision.distance_closing_mps = closing_speed_of(chosen->result);
   }
   if (other != nullptr) {
     decision.runner_up = other->agent_id;

@@ -5,6 +5,7 @@
 #include "monocle/base/diagnostics.hpp"
 #include "monocle/base/opencv_threads.hpp"
 #include "monocle/decide/arbiter.hpp"
+#include "monocle/decide/measure_age.hpp"
 #include "monocle/messages/message_sinks.hpp"
 #include "monocle/messages/message_space.hpp"
 #include "monocle/output/latency_bound.hpp"
@@ -438,6 +439,8 @@ const FrameRecord* Session::step() {
   record.odometry_input = captured.odometry_input;
   record.decision = decide_fresh_enough(*state.arbiter, *state.scheduler, state.agents, frame,
                                         record.agents, state.live);
+  bring_measures_to(record.decision, frame.timestamp_s,
+                    frame.speed_known != 0 ? std::optional<double>(frame.speed_mps) : std::nullopt);
   post_frame_messages(state.space, record);
   accumulate(summary.agents, state.process_wall, record.agents);
   ++summary.frames;

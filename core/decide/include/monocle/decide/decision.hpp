@@ -31,6 +31,13 @@ struct Decision {
   double score = 0.0;           // what the arbiter ranked by (most_confident: confidence x weight)
   std::optional<double> ttc_s;  // finite TTC from the chosen agent
   std::optional<double> distance_m;  // its distance to the nearest obstacle on the path
+  // The times (seconds) of the results that gave ttc_s and distance_m, and
+  // the closing speed distance_m's result implied (its distance over its
+  // finite, positive TTC): the session brings a carried measure up to the
+  // decided frame's time with them (measure_age.hpp).
+  double ttc_measured_t = 0.0;
+  double distance_measured_t = 0.0;
+  std::optional<double> distance_closing_mps;
   std::optional<std::string> runner_up;
   double runner_up_score = 0.0;
   bool held_by_hysteresis = false;  // the leader kept its place within the margin
