@@ -68,18 +68,24 @@ Decision decide_fresh_enough(Arbiter& arbiter, Scheduler& scheduler,
     } else {
       stale = stale_pivot(decision, reports, agents, frame);
     }
+    // What `carried` says when the decision stands as it is: the named
+    // result was calm unless it is the stale one, and then `stopped` says
+    // what kept it from being refreshed.
+    const auto explain = [&](const char* stopped) {
+      if (named_carried) {
+        decision.carried = stale == named ? stopped : carry_verdict_text(CarryVerdict::calm);
+      }
+    };
     if (!stale.has_value()) {
-      if (named_carried) decision.carried = carry_verdict_text(CarryVerdict::calm);
+      explain(nullptr);
       return decision;
     }
     if (live) {
-      if (named_carried) decision.carried = "live";
+      explain("live");
       return decision;
     }
     if (!scheduler.refresh(*stale, frame, reports)) {
-      if (named_carried) {
-        decision.carried = reports[*stale].error.empty() ? "not refreshable" : "refresh failed";
-      }
+      explain(reports[*stale].error.empty() ? "not refreshable" : "refresh failed");
       return decision;
     }
     arbiter.undo_last();
