@@ -4,19 +4,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace monocle {
 namespace {
 
-// The report the decision was taken from, if any.
-std::optional<size_t> chosen_index(const Decision& decision,
-                                   const std::vector<AgentFrameReport>& reports) {
-  if (!decision.agent.has_value()) return std::nullopt;
-  const auto found = std::find_if(reports.begin(), reports.end(), [&](const auto& report) {
-    return report.agent_id == *decision.agent;
-  });
+// The report of agent `id`, if any.
+std::optional<size_t> report_of(const std::string& id,
+                                const std::vector<AgentFrameReport>& reports) {
+  const auto found = std::find_if(reports.begin(), reports.end(),
+                                  [&](const auto& report) { return report.agent_id == id; });
   if (found == reports.end()) return std::nullopt;
   return static_cast<size_t>(found - reports.begin());
+}
+
+// Whether report `index`'s carried result may stand on `frame`.
+bool calm(size_t index, const std::vector<AgentFrameReport>& reports,
+          const std::vector<std::unique_ptr<AgentInstance>>& agents, const monocle_frame& frame) {
+  return judge_carry(reports[index], frame, agents.at(index)->max_period()) == CarryVerdict::calm;
 }
 
 // A carried result the fused decision turns on besides the one it is named
@@ -34,14 +39,9 @@ std::optional<size_t> stale_pivot(const Decision& decision,
   for (const AgentContribution& contribution : decision.contributions) {
     if ((contribution.log_odds > 0.0) != decision.obstacle) continue;             // pulls against
     if ((log_odds - contribution.log_odds > 0.0) == decision.obstacle) continue;  // not pivotal
-    const auto found = std::find_if(reports.begin(), reports.end(), [&](const auto& report) {
-      return report.agent_id == contribution.agent;
-    });
-    if (found == reports.end() || found->age(frame.sequence) == 0) continue;
-    const auto index = static_cast<size_t>(found - reports.begin());
-    if (judge_carry(*found, frame, agents.at(index)->max_period()) != CarryVerdict::calm) {
-      return index;
-    }
+    const std::optional<size_t> index = report_of(contribution.agent, reports);
+    if (!index.has_value() || reports[*index].age(frame.sequence) == 0) continue;
+    if (!calm(*index, reports, agents, frame)) return index;
   }
   return std::nullopt;
 }
@@ -56,14 +56,14 @@ Decision decide_fresh_enough(Arbiter& arbiter, Scheduler& scheduler,
   // Each pass refreshes another agent (a refreshed result is fresh), so at
   // most one pass per agent.
   for (size_t pass = 0; pass < reports.size(); ++pass) {
-    const std::optional<size_t> named = chosen_index(decision, reports);
+    if (!decision.agent.has_value()) return decision;
+    const std::optional<size_t> named = report_of(*decision.agent, reports);
     if (!named.has_value()) return decision;
     // `carried` speaks of the named result only; a pivot's age is on its
     // own report in the line.
     const bool named_carried = decision.result_age > 0;
     std::optional<size_t> stale;
-    if (named_carried && judge_carry(reports[*named], frame, agents.at(*named)->max_period()) !=
-                             CarryVerdict::calm) {
+    if (named_carried && !calm(*named, reports, agents, frame)) {
       stale = named;
     } else {
       stale = stale_pivot(decision, reports, agents, frame);

@@ -439,8 +439,7 @@ const FrameRecord* Session::step() {
   record.odometry_input = captured.odometry_input;
   record.decision = decide_fresh_enough(*state.arbiter, *state.scheduler, state.agents, frame,
                                         record.agents, state.live);
-  bring_measures_to(record.decision, frame.timestamp_s,
-                    frame.speed_known != 0 ? std::optional<double>(frame.speed_mps) : std::nullopt);
+  bring_measures_to(record.decision, captured.timestamp_s, captured.speed_mps);
   post_frame_messages(state.space, record);
   accumulate(summary.agents, state.process_wall, record.agents);
   ++summary.frames;
